@@ -32,7 +32,11 @@ namespace terraplan
             horizontal length into length along the surface. Its minimum is 1 (at g = 0). */
         inline double slopeFactor(double g, double kUp, double kDown)
         {
-            return (1.0 + kUp * std::max(g, 0.0) + kDown * std::max(-g, 0.0)) * std::sqrt(1.0 + g * g);
+            // The coefficient is picked by indexing, not by a branch or std::max: grid searches
+            // evaluate this on every edge, and the sign of g is as good as random on real terrain
+            // (a mispredicted branch per edge). 1 + (-k_down) g equals 1 + k_down (-g) exactly.
+            const double k[2] = {kUp, -kDown};
+            return (1.0 + k[g < 0.0] * g) * std::sqrt(1.0 + g * g);
         }
     }  // namespace objectives
 }  // namespace terraplan
