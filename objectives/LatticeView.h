@@ -4,6 +4,7 @@
 #include "maps/Types.h"
 #include "objectives/SlopeModel.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <variant>
@@ -52,6 +53,8 @@ namespace terraplan
             /** \brief Admissible and consistent lower bound from cell (x, y) to cell (gx, gy):
                 octile distance x w_min. */
             double heuristic(int x, int y, int gx, int gy) const { return octile(x, y, gx, gy, hOrth, hDiag); }
+            /** \brief A lower bound of every edge cost: w_min x the orthogonal step. */
+            double minEdgeCost() const { return std::min(hOrth, hDiag); }
         };
 
         /** \brief Edge costs of the paper's step model: a step into b costs w(b) orthogonally,
@@ -66,6 +69,8 @@ namespace terraplan
             double edge(CellIndex, CellIndex b, int d) const { return (isDiagonal(d) ? 1.4 : 1.0) * weight[b]; }
             /** \brief Admissible and consistent: w_min (max + 0.4 min) of the cell differences. */
             double heuristic(int x, int y, int gx, int gy) const { return octile(x, y, gx, gy, hOrth, hDiag); }
+            /** \brief A lower bound of every edge cost: w_min. */
+            double minEdgeCost() const { return std::min(hOrth, hDiag); }
         };
 
         /** \brief Edge costs of the weighted-slope cost on the lattice: an edge is one terrain
@@ -90,6 +95,8 @@ namespace terraplan
                 return halfStep[diag] * (double(weight[a]) + double(weight[b])) * slopeFactor(g, kUp, kDown);
             }
             double heuristic(int x, int y, int gx, int gy) const { return octile(x, y, gx, gy, hOrth, hDiag); }
+            /** \brief A lower bound of every edge cost: w_min x the orthogonal step (slope factor >= 1). */
+            double minEdgeCost() const { return std::min(hOrth, hDiag); }
         };
 
         /** \brief The cell graph an objective offers grid planners: width x height cells, linear
@@ -98,7 +105,9 @@ namespace terraplan
             Planners visit the kernel once per search, so the hot loop inlines it.
 
             A kernel offers edges(c) (bit d set: an edge from c in direction d), edge(a, b, d) (its
-            exact cost) and heuristic(x, y, gx, gy) (an admissible, consistent lower bound). */
+            exact cost), heuristic(x, y, gx, gy) (an admissible, consistent lower bound) and
+            minEdgeCost() (a lower bound of every edge cost, 0 when none is known; a positive one
+            lets Dijkstra use bucket queues on continuous costs). */
         class LatticeView
         {
         public:

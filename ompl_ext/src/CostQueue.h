@@ -1,6 +1,7 @@
 #ifndef TERRAPLAN_OMPL_EXT_SRC_COST_QUEUE_H
 #define TERRAPLAN_OMPL_EXT_SRC_COST_QUEUE_H
 
+#include "ompl_ext/src/BucketQueue.h"
 #include "ompl_ext/src/RadixHeap.h"
 
 #include <cstddef>
@@ -37,7 +38,7 @@ namespace terraplan
                 void grow()
                 {
                     // Small at first: a search that meets many costs sets up all FIFOs, then
-                    // leaves them for the radix heap (memory budgets count every buffer).
+                    // leaves them for another queue (memory budgets count every buffer).
                     std::vector<Item> b(buf_.empty() ? 16 : 2 * buf_.size());
                     const std::size_t n = size();
                     for (std::size_t i = 0; i < n; ++i)
@@ -55,12 +56,12 @@ namespace terraplan
             };
 
             /** The exact monotone queue of Dijkstra (keys are costs, member \e f of Item): one FIFO
-                per distinct edge cost while the lattice has at most MAX_COSTS of them, a RadixHeap
-                beyond. The caller passes with every item the edge cost c it added to the popped
-                key to make the item's key. Popped keys never decrease, so the keys pushed with the
-                same c never decrease either (rounding is monotone too): every FIFO is sorted by
-                construction, and the smallest of the FIFO fronts is the smallest key. Push and pop
-                are O(MAX_COSTS) scans over a few cache-resident doubles, no sifting.
+                per distinct edge cost while the lattice has at most MAX_COSTS of them; beyond, a
+                BucketQueue when the edge costs have a positive lower bound, else a RadixHeap. The caller passes with
+               every item the edge cost c it added to the popped key to make the item's key. Popped keys never decrease,
+               so the keys pushed with the same c never decrease either (rounding is monotone too): every FIFO is sorted
+               by construction, and the smallest of the FIFO fronts is the smallest key. Push and pop are O(MAX_COSTS)
+               scans over a few cache-resident doubles, no sifting.
 
                 This is the "multiple FIFO" (K-queue) variant of Dijkstra's algorithm for few
                 distinct arc lengths: J. B. Orlin, K. Madduri, K. Subramani, M. Williamson, A faster
@@ -73,30 +74,58 @@ namespace terraplan
                 first seen), in insertion order within one: deterministic. Start items, pushed with
                 cost 0, share the FIFO of cost 0 (both hold keys >= 0 in push order, so it stays
                 sorted). When a search meets more distinct costs (continuous weight rasters,
-                terrain), the queued items move to the RadixHeap, which serves the rest of that
-                search: the same keys in the same min-order, so the same costs. */
+                terrain), the queued items move to the BucketQueue (or RadixHeap), which serves
+                the rest of that search: the same costs. */
             template <class Item>
             class CostQueue
             {
             public:
-                /** Distinct edge costs served by FIFOs; more switch the search to the radix heap. */
+                /** Distinct edge costs served by FIFOs; more switch the search to another queue. */
                 static constexpr int MAX_COSTS = 16;
 
-                bool empty() const { return radix_ ? heap_.empty() : size_ == 0; }
+                /** Before a search: its least edge cost bound (0: none known) and the cell state a
+                    BucketQueue de-duplicates with. Empties the queue. */
+                void setCells(double minEdgeCost, std::uint8_t *flags, float *gUpper)
+                {
+                    clear();
+                    minEdge_ = minEdgeCost;
+                    flags_ = flags;
+                    gUpper_ = gUpper;
+                }
+                /** Not const: the BucketQueue opens its next bucket here. */
+                bool empty()
+                {
+                    switch (mode_)
+                    {
+                        case Mode::FIFOS:
+                            return size_ == 0;
+                        case Mode::BUCKETS:
+                            return buckets_.empty();
+                        default:
+                            return heap_.empty();
+                    }
+                }
                 void clear()
                 {
                     for (int i = 0; i < count_; ++i)
                         fifo_[i].clear();
                     count_ = 0;
                     size_ = 0;
-                    radix_ = false;
+                    lastKey_ = 0.0;
+                    mode_ = Mode::FIFOS;
                     heap_.clear();
+                    buckets_.clear();
                 }
                 /** Queue \e item, whose key is the last key popped (0 before the first pop) plus
                     \e cost, a non-negative edge cost. */
                 void push(const Item &item, double cost)
                 {
-                    if (radix_)
+                    if (mode_ == Mode::BUCKETS)
+                    {
+                        buckets_.push(item);
+                        return;
+                    }
+                    if (mode_ == Mode::RADIX)
                     {
                         heap_.push(item);
                         return;
@@ -109,8 +138,8 @@ namespace terraplan
                     {
                         if (count_ == MAX_COSTS)
                         {
-                            toRadix();
-                            heap_.push(item);
+                            leaveFifos();
+                            push(item, cost);
                             return;
                         }
                         cost_[i] = cost;
@@ -125,7 +154,9 @@ namespace terraplan
                 /** The item of smallest key (the queue must not be empty). */
                 Item pop()
                 {
-                    if (radix_)
+                    if (mode_ == Mode::BUCKETS)
+                        return buckets_.pop();
+                    if (mode_ == Mode::RADIX)
                         return heap_.pop();
                     // Fronts of empty FIFOs are +inf, so one scan over a few doubles finds the least
                     // (strict <: ties go to the lowest index).
@@ -140,11 +171,12 @@ namespace terraplan
                     const Item top = f.pop();
                     front_[best] = f.empty() ? INF : f.front().f;
                     --size_;
+                    lastKey_ = top.f;
                     return top;
                 }
                 std::size_t bytes() const
                 {
-                    std::size_t n = heap_.bytes();
+                    std::size_t n = heap_.bytes() + buckets_.bytes();
                     for (const auto &f : fifo_)
                         n += f.bytes();
                     return n;
@@ -153,27 +185,50 @@ namespace terraplan
             private:
                 static constexpr double INF = std::numeric_limits<double>::infinity();
 
-                /** Move every queued item to the radix heap (once per search, at most). Its last
-                    popped key starts at 0, below every key, so it orders them all. */
-                void toRadix()
+                /** Move every queued item to the BucketQueue, or to the RadixHeap when no
+                    positive edge cost bound is known (once per search, at most). The BucketQueue
+                    serves keys from the last one popped on; the RadixHeap's last popped key starts
+                    at 0, below every key. */
+                void leaveFifos()
                 {
-                    heap_.clear();
+                    const bool buckets = minEdge_ > 0.0 && minEdge_ < INF;
+                    if (buckets)
+                        buckets_.start(minEdge_, lastKey_, flags_, gUpper_);
+                    else
+                        heap_.clear();
+                    mode_ = buckets ? Mode::BUCKETS : Mode::RADIX;
                     for (int i = 0; i < count_; ++i)
                     {
                         while (!fifo_[i].empty())
-                            heap_.push(fifo_[i].pop());
+                        {
+                            if (buckets)
+                                buckets_.push(fifo_[i].pop());
+                            else
+                                heap_.push(fifo_[i].pop());
+                        }
                     }
                     size_ = 0;
-                    radix_ = true;
                 }
+
+                enum class Mode
+                {
+                    FIFOS,    ///< few distinct costs so far
+                    BUCKETS,  ///< many, with a positive lower bound
+                    RADIX     ///< many, no bound known
+                };
 
                 double front_[MAX_COSTS];  ///< key at the front of each FIFO, +inf when empty
                 double cost_[MAX_COSTS];   ///< the edge cost of each FIFO, in order first seen
                 RingFifo<Item> fifo_[MAX_COSTS];
                 int count_{0};  ///< FIFOs in use
                 std::size_t size_{0};
-                bool radix_{false};  ///< too many distinct costs: heap_ holds every item
+                double lastKey_{0.0};  ///< the last key the FIFOs popped
+                Mode mode_{Mode::FIFOS};
+                double minEdge_{0.0};  ///< lower bound of every edge cost (0: unknown)
+                std::uint8_t *flags_{nullptr};
+                float *gUpper_{nullptr};
                 RadixHeap<Item> heap_;
+                BucketQueue<Item> buckets_;
             };
         }  // namespace detail
     }      // namespace ompl_ext

@@ -3,9 +3,10 @@
 
 // The search core of GridDijkstra and GridAStar: best-first search over an 8-connected
 // lattice, generic over the edge-cost kernel (see objectives/LatticeView.h for the concept:
-// edges(c), edge(a, b, d), heuristic(x, y, gx, gy)). Kept apart from the OMPL adapter (Smac style).
+// edges(c), edge(a, b, d), heuristic(x, y, gx, gy), minEdgeCost()). Kept apart from the OMPL adapter (Smac style).
 
 #include "objectives/LatticeView.h"
+#include "ompl_ext/src/CellFlags.h"
 #include "ompl_ext/src/CostQueue.h"
 #include "ompl_ext/src/RadixHeap.h"
 
@@ -27,20 +28,9 @@ namespace terraplan
         {
             using objectives::CellIndex;
 
-            /** Per-cell flags, one byte: bits 0-2 the direction the cell was reached by, then: */
-            enum : std::uint8_t
-            {
-                DIR_MASK = 0x07,
-                START = 0x08,   ///< a start cell (no parent)
-                SEEN = 0x10,    ///< gUpper is valid
-                CLOSED = 0x20,  ///< expanded: its cost and parent are final
-                GOAL = 0x40     ///< satisfies the goal
-            };
-
             /** Queue entry of Dijkstra, 16 bytes: without a heuristic the key is the exact cost,
                 so it is stored once (a third less queue traffic than Entry). Edge costs are
-                non-negative, so neither CostQueue nor its RadixHeap ever raises such a key (which
-                would change the cost). */
+                non-negative, so no queue ever raises such a key (which would change the cost). */
             struct CostEntry
             {
                 double f;  ///< exact cost from the start, also the key
@@ -139,22 +129,6 @@ namespace terraplan
                 double cost{0.0};
                 std::uint64_t expansions{0};
             };
-
-            /** Smallest float >= v: stored bounds never undercut the exact double cost, so every
-                improving relaxation is still queued (the queue keeps exact doubles). */
-            inline float roundUp(double v)
-            {
-                float f = static_cast<float>(v);
-                if (static_cast<double>(f) < v)
-                {
-                    // next float up: for finite non-negative floats, the next bit pattern
-                    std::uint32_t b;
-                    std::memcpy(&b, &f, sizeof b);
-                    ++b;
-                    std::memcpy(&f, &b, sizeof f);
-                }
-                return f;
-            }
 
             /** Lower f first; on equal f, larger g first (closer to the goal). */
             struct Later
@@ -311,7 +285,8 @@ namespace terraplan
             }
 
             /** search() with the queue the query needs: the per-edge-cost FIFOs of CostQueue for
-                Dijkstra (a radix heap when the costs are many), a radix heap for A* with weight 1
+                Dijkstra (Dinitz's buckets, or a radix heap without a positive least edge cost, when
+                the costs are many), a radix heap for A* with weight 1
                 (monotone keys, but f = g + h takes too many values for FIFOs), a binary heap for
                 weighted A* (keys not monotone). */
             template <class Kernel>
@@ -319,7 +294,10 @@ namespace terraplan
                           const ompl::base::PlannerTerminationCondition &ptc)
             {
                 if (!q.useHeuristic)
+                {
+                    ws.dijkstra.setCells(kernel.minEdgeCost(), ws.flags.get(), ws.gUpper.get());
                     return search<CostEntry>(kernel, q, ws, ws.dijkstra, ptc);
+                }
                 if (q.heuristicWeight != 1.0)
                 {
                     BinaryQueue queue(ws.heap);

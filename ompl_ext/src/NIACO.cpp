@@ -155,6 +155,7 @@ namespace
         }
         double edge(CellIndex a, CellIndex b, int d) const { return kernel.edge(a, b, d); }
         double heuristic(int x, int y, int gx, int gy) const { return kernel.heuristic(x, y, gx, gy); }
+        double minEdgeCost() const { return kernel.minEdgeCost(); }
     };
 
     /** One ant's walk over a kernel: the pseudo-random proportional rule with tabu and

@@ -63,6 +63,9 @@ namespace terraplan
                     return opt_.motionCostHeuristic(a_.get(), b_.get()).value();
                 }
 
+                /** No bound known: an OMPL objective's costs may be anything >= 0. */
+                double minEdgeCost() const { return 0.0; }
+
             private:
                 void place(ompl::base::State *s, int x, int y) const
                 {
