@@ -37,7 +37,8 @@ terraplan_test(test_ompl_ext
   ompl_ext/test_grid_planner.cpp
   ompl_ext/test_niaco.cpp
   ompl_ext/test_registry.cpp
-  ompl_ext/test_terrain_planning.cpp)
+  ompl_ext/test_terrain_planning.cpp
+  ompl_ext/test_search_queues.cpp)
 
 # The command line, run as a user runs it.
 terraplan_test(test_apps apps/test_plan_cli.cpp apps/test_bench_cli.cpp)

@@ -1,0 +1,194 @@
+// The search core's queues against a plain binary-heap Dijkstra, on synthetic lattices whose
+// edge costs come from a table: few costs (the per-cost FIFOs), continuous costs (Dinitz's
+// buckets after the switch), near ties a float cannot tell apart (the buckets' de-duplication)
+// and a cost range far beyond the bucket ring (its side vector).
+#include "ompl_ext/src/GridSearch.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <random>
+#include <vector>
+
+namespace
+{
+    using terraplan::objectives::CellIndex;
+    using terraplan::objectives::LATTICE_DX;
+    using terraplan::objectives::LATTICE_DY;
+    namespace detail = terraplan::ompl_ext::detail;
+
+    /** Edge costs from a table (8 per cell); the heuristic charges the least cost per step. */
+    struct TableKernel
+    {
+        const std::uint8_t *neighbours;
+        const double *cost;
+        double least;
+
+        std::uint8_t edges(CellIndex c) const { return neighbours[c]; }
+        double edge(CellIndex a, CellIndex, int d) const { return cost[8 * static_cast<std::size_t>(a) + d]; }
+        double heuristic(int x, int y, int gx, int gy) const
+        {
+            return least * std::max(std::abs(x - gx), std::abs(y - gy));
+        }
+        double minEdgeCost() const { return least; }
+    };
+
+    struct Lattice
+    {
+        int w, h;
+        std::vector<std::uint8_t> neighbours;
+        std::vector<double> cost;
+    };
+
+    /** A w x h lattice with a fifth of the cells blocked and each edge's cost from \e draw. */
+    template <class Draw>
+    Lattice randomLattice(int w, int h, std::mt19937 &rng, Draw draw)
+    {
+        Lattice L{w, h, std::vector<std::uint8_t>(std::size_t(w) * h, 0), std::vector<double>(8 * std::size_t(w) * h)};
+        std::vector<bool> blocked(std::size_t(w) * h);
+        std::bernoulli_distribution block(0.2);
+        for (std::size_t i = 0; i < blocked.size(); ++i)
+            blocked[i] = block(rng);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+            {
+                const std::size_t c = std::size_t(y) * w + x;
+                for (int d = 0; d < 8; ++d)
+                {
+                    const int nx = x + LATTICE_DX[d], ny = y + LATTICE_DY[d];
+                    L.cost[8 * c + d] = draw(rng);
+                    if (nx >= 0 && ny >= 0 && nx < w && ny < h && !blocked[c] && !blocked[std::size_t(ny) * w + nx])
+                        L.neighbours[c] |= static_cast<std::uint8_t>(1u << d);
+                }
+            }
+        return L;
+    }
+
+    /** The reference: every cell's cost from \e start by a textbook binary-heap Dijkstra. */
+    std::vector<double> reference(const Lattice &L, CellIndex start)
+    {
+        std::vector<double> dist(L.neighbours.size(), std::numeric_limits<double>::infinity());
+        using Item = std::pair<double, CellIndex>;
+        std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
+        dist[start] = 0.0;
+        pq.push({0.0, start});
+        while (!pq.empty())
+        {
+            const auto [g, c] = pq.top();
+            pq.pop();
+            if (g > dist[c])
+                continue;
+            for (int d = 0; d < 8; ++d)
+                if (L.neighbours[c] & (1u << d))
+                {
+                    const CellIndex n = static_cast<CellIndex>(long(c) + LATTICE_DY[d] * long(L.w) + LATTICE_DX[d]);
+                    const double ng = g + L.cost[8 * std::size_t(c) + d];
+                    if (ng < dist[n])
+                    {
+                        dist[n] = ng;
+                        pq.push({ng, n});
+                    }
+                }
+        }
+        return dist;
+    }
+
+    /** Both searches (Dijkstra, A*) from one start to many goals match the reference exactly,
+        and the path each returns adds up to its cost. */
+    void expectExact(const Lattice &L, std::mt19937 &rng, double least, int goals)
+    {
+        const TableKernel kernel{L.neighbours.data(), L.cost.data(), least};
+        std::uniform_int_distribution<CellIndex> cell(0, static_cast<CellIndex>(L.neighbours.size() - 1));
+        const CellIndex start = cell(rng);
+        const auto dist = reference(L, start);
+        detail::Workspace ws;
+        for (int i = 0; i < goals; ++i)
+        {
+            const CellIndex goal = cell(rng);
+            for (bool informed : {false, true})
+            {
+                detail::Query q;
+                q.width = L.w;
+                q.height = L.h;
+                q.starts.push_back(start);
+                q.goals.push_back(goal);
+                q.useHeuristic = informed;
+                ws.reserve(L.neighbours.size());
+                const auto r = detail::search(kernel, q, ws, ompl::base::plannerNonTerminatingCondition());
+                SCOPED_TRACE(::testing::Message() << "start " << start << " goal " << goal << " A* " << informed);
+                if (!std::isfinite(dist[goal]))
+                {
+                    EXPECT_EQ(r.outcome, detail::Outcome::EXHAUSTED);
+                    continue;
+                }
+                ASSERT_EQ(r.outcome, detail::Outcome::FOUND);
+                EXPECT_EQ(r.cost, dist[goal]);
+                const auto path = detail::tracePath(ws, L.w, r.goal);
+                ASSERT_EQ(path.front(), start);
+                double sum = 0.0;
+                for (std::size_t k = 1; k < path.size(); ++k)
+                {
+                    const long step = long(path[k]) - long(path[k - 1]);
+                    int d = 0;
+                    while (LATTICE_DY[d] * long(L.w) + LATTICE_DX[d] != step)
+                        ++d;
+                    sum += L.cost[8 * std::size_t(path[k - 1]) + d];
+                }
+                EXPECT_EQ(sum, r.cost);
+            }
+        }
+    }
+}  // namespace
+
+TEST(SearchQueues, FewDistinctCostsUseTheFifos)
+{
+    std::mt19937 rng(11);
+    const double costs[4] = {1.0, 1.5, 2.0, 7.25};
+    std::uniform_int_distribution<int> pick(0, 3);
+    for (int trial = 0; trial < 20; ++trial)
+    {
+        const auto L = randomLattice(30, 25, rng, [&](std::mt19937 &r) { return costs[pick(r)]; });
+        expectExact(L, rng, 1.0, 5);
+    }
+}
+
+TEST(SearchQueues, ContinuousCostsUseExactBuckets)
+{
+    std::mt19937 rng(12);
+    std::uniform_real_distribution<double> u(1.0, 4.0);
+    for (int trial = 0; trial < 30; ++trial)
+    {
+        const auto L = randomLattice(40, 30, rng, [&](std::mt19937 &r) { return u(r); });
+        expectExact(L, rng, 1.0, 5);
+    }
+}
+
+TEST(SearchQueues, NearTiesBelowFloatResolutionKeepTheCheaperEntry)
+{
+    // Costs 1 + k 1e-13: many paths to a cell differ by less than a float's resolution, so the
+    // buckets' float bounds cannot tell their entries apart and the exact comparison must.
+    std::mt19937 rng(13);
+    std::uniform_int_distribution<int> k(0, 40);
+    std::bernoulli_distribution diagonal(0.5);
+    for (int trial = 0; trial < 30; ++trial)
+    {
+        const auto L =
+            randomLattice(35, 35, rng, [&](std::mt19937 &r) { return (diagonal(r) ? 1.4 : 1.0) + k(r) * 1e-13; });
+        expectExact(L, rng, 1.0, 6);
+    }
+}
+
+TEST(SearchQueues, CostRangeBeyondTheBucketRing)
+{
+    // Costs 1e4 .. 1e7 (log-uniform) under a loose bound of 1: buckets of width 1, so keys reach
+    // far past the ring's 65536 buckets and wait in its side vector, in order.
+    std::mt19937 rng(14);
+    std::uniform_real_distribution<double> e(4.0, 7.0);
+    for (int trial = 0; trial < 15; ++trial)
+    {
+        const auto L = randomLattice(30, 30, rng, [&](std::mt19937 &r) { return std::pow(10.0, e(r)); });
+        expectExact(L, rng, 1.0, 5);
+    }
+}
