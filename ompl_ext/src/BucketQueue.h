@@ -33,11 +33,11 @@ namespace terraplan
                 experimental evaluation, Math. Programming 73, 129-174, 1996.)
 
                 What the order inside a bucket would decide, the cost of a cell queued twice in
-                one bucket, is settled when the bucket opens: of a cell's entries only the least
-                (exact double comparison; the first of equal ones) is kept, with the search's
-                per-cell float bound gUpper (roundUp of the least cost queued) dropping the entries
-                it proves stale, and MARK plus gUpper's storage noting, during that one pass, where
-                the kept entry of a cell sits. So every cell pops once, with its exact cost, and
+                one bucket, is settled when the bucket opens: entries of closed cells are dropped
+                and of an open cell's entries only the least (exact double comparison; the first
+                of equal ones) is kept, MARK and the cell's gUpper storage noting, during that one
+                pass, where its kept entry sits (gUpper is restored after). So every cell pops
+                once, with its exact cost, and
                 GridDijkstra finds the same costs as with an exact heap; only the order of cells
                 inside one bucket (ties in the heap's terms) differs.
 
@@ -61,21 +61,14 @@ namespace terraplan
                     // despite the rounding of the product below (relative 1e-16 per bucket index).
                     inverse_ = 1.0 / (minEdge * (1.0 - 1e-9));
                     current_ = bucketOf(lastKey) - 1;  // served, empty: bucketOf(lastKey) comes next
+                    if (ring_.empty())
+                        grow(64);
                     flags_ = flags;
                     gUpper_ = gUpper;
                 }
                 /** Whether no entry remains; opens the next bucket when the served one is done
                     (which drops stale entries, so this is not const). */
-                bool empty()
-                {
-                    while (pos_ == served_.size())
-                    {
-                        if (ringCount_ == 0 && far_.empty())
-                            return true;
-                        openNext();
-                    }
-                    return false;
-                }
+                [[gnu::always_inline]] bool empty() { return pos_ == served_.size() && !openNonEmpty(); }
                 void clear()
                 {
                     for (auto &b : ring_)
@@ -88,12 +81,13 @@ namespace terraplan
                     current_ = 0;
                     ringCount_ = 0;
                 }
-                void push(const Item &item) { file(item, bucketOf(item.f)); }
+                [[gnu::always_inline]] void push(const Item &item) { file(item, bucketOf(item.f)); }
                 /** The next entry (call only after empty() returned false). */
                 Item pop() { return served_[pos_++]; }
                 std::size_t bytes() const
                 {
                     std::size_t n = (served_.capacity() + far_.capacity()) * sizeof(Item) +
+                                    requeued_.capacity() * sizeof(std::uint32_t) +
                                     ring_.capacity() * sizeof(std::vector<Item>) +
                                     filled_.capacity() * sizeof(std::uint64_t);
                     for (const auto &b : ring_)
@@ -112,7 +106,21 @@ namespace terraplan
                     return b < 9.0e18 ? static_cast<std::uint64_t>(b > 0.0 ? b : 0.0) + 1 : NONE - 1;
                 }
 
-                void file(const Item &item, std::uint64_t b)
+                [[gnu::always_inline]] void file(const Item &item, std::uint64_t b)
+                {
+                    // The common case inline: a bucket the ring holds (current_ + 1 .. + size - 1).
+                    if (b - current_ - 1 < ring_.size() - 1)
+                    {
+                        const std::size_t slot = b & (ring_.size() - 1);
+                        ring_[slot].push_back(item);
+                        filled_[slot >> 6] |= std::uint64_t(1) << (slot & 63);
+                        ++ringCount_;
+                        return;
+                    }
+                    fileElsewhere(item, b);
+                }
+
+                [[gnu::noinline]] void fileElsewhere(const Item &item, std::uint64_t b)
                 {
                     if (b <= current_)
                     {
@@ -121,23 +129,19 @@ namespace terraplan
                         served_.push_back(item);
                         return;
                     }
-                    if (b - current_ >= ring_.size())
-                        grow(b - current_ + 1);
-                    if (b - current_ >= ring_.size())
+                    grow(b - current_ + 1);
+                    if (b - current_ < ring_.size())
+                        file(item, b);
+                    else
                     {
                         far_.push_back(item);
                         farMin_ = std::min(farMin_, b);
-                        return;
                     }
-                    const std::size_t slot = b & (ring_.size() - 1);
-                    ring_[slot].push_back(item);
-                    filled_[slot >> 6] |= std::uint64_t(1) << (slot & 63);
-                    ++ringCount_;
                 }
 
                 /** Ring of at least \e span slots (a power of two, at most MAX_RING); queued items
                     keep their buckets. */
-                void grow(std::uint64_t span)
+                [[gnu::noinline]] void grow(std::uint64_t span)
                 {
                     std::size_t n = ring_.empty() ? 64 : ring_.size();
                     while (n < span && n < MAX_RING)
@@ -151,6 +155,18 @@ namespace terraplan
                     for (auto &bucket : old)
                         for (const Item &it : bucket)
                             file(it, bucketOf(it.f));
+                }
+
+                /** Open buckets until one keeps an entry; false when none is left. */
+                [[gnu::noinline]] bool openNonEmpty()
+                {
+                    while (pos_ == served_.size())
+                    {
+                        if (ringCount_ == 0 && far_.empty())
+                            return false;
+                        openNext();
+                    }
+                    return true;
                 }
 
                 /** Serve the next non-empty bucket, after moving in the side items that come no
@@ -175,42 +191,55 @@ namespace terraplan
                     keepLeast();
                 }
 
-                /** Of each open cell's entries in the served bucket keep the least, in place. */
+                /** Of each open cell's entries in the served bucket keep the least, in place.
+                    A cell's least entry overall is in this bucket or an earlier one (keys order
+                    buckets), and in an earlier one the cell is closed by now: so the least entry
+                    kept here is the cell's least, and gUpper, restored from it, is unchanged.
+                    Cells queued once (no REQUEUED flag) have one entry: kept without a look. */
                 void keepLeast()
                 {
                     std::size_t kept = 0;
-                    for (std::size_t i = 0; i < served_.size(); ++i)
+                    const std::size_t n = served_.size();
+                    Item *const items = served_.data();
+                    requeued_.clear();
+                    for (std::size_t i = 0; i < n; ++i)
                     {
-                        const Item e = served_[i];
+                        const Item e = items[i];
                         const std::uint8_t fl = flags_[e.cell];
                         if (fl & CLOSED)
                             continue;
+                        if (!(fl & REQUEUED))
+                        {
+                            items[kept++] = e;
+                            continue;
+                        }
+                        float *const slot = &gUpper_[e.cell];
+                        std::uint32_t at;
                         if (fl & MARK)
                         {
                             // The cell's kept entry sits at the index gUpper holds for now.
-                            std::uint32_t at;
-                            std::memcpy(&at, &gUpper_[e.cell], sizeof at);
-                            if (e.f < served_[at].f)
-                                served_[at] = e;
+                            std::memcpy(&at, slot, sizeof at);
+                            if (e.f < items[at].f)
+                                items[at] = e;
                             continue;
                         }
-                        if (roundUp(e.f) != gUpper_[e.cell])
-                            continue;  // above the least cost queued for the cell: stale
                         flags_[e.cell] = static_cast<std::uint8_t>(fl | MARK);
-                        const std::uint32_t at = static_cast<std::uint32_t>(kept);
-                        std::memcpy(&gUpper_[e.cell], &at, sizeof at);
-                        served_[kept++] = e;
+                        at = static_cast<std::uint32_t>(kept);
+                        std::memcpy(slot, &at, sizeof at);
+                        requeued_.push_back(at);
+                        items[kept++] = e;
                     }
                     served_.resize(kept);
-                    for (const Item &e : served_)
+                    for (const std::uint32_t at : requeued_)
                     {
+                        const Item &e = items[at];
                         flags_[e.cell] = static_cast<std::uint8_t>(flags_[e.cell] & ~MARK);
                         gUpper_[e.cell] = roundUp(e.f);
                     }
                 }
 
                 /** Move the side items that fit in the ring now (all lie above current_). */
-                void refileFar()
+                [[gnu::noinline]] void refileFar()
                 {
                     farMin_ = NONE;
                     std::vector<Item> far;
@@ -250,6 +279,7 @@ namespace terraplan
                 std::vector<std::uint64_t> filled_;    ///< bit per ring slot: non-empty
                 std::vector<Item> served_;             ///< the kept entries of bucket current_
                 std::size_t pos_{0};                   ///< next entry of served_
+                std::vector<std::uint32_t> requeued_;  ///< keepLeast: kept entries of REQUEUED cells
                 std::vector<Item> far_;                ///< buckets beyond the ring
                 std::uint64_t farMin_{NONE};           ///< least bucket in far_
                 std::uint64_t current_{0};             ///< the bucket served

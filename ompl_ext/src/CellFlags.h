@@ -13,15 +13,17 @@ namespace terraplan
     {
         namespace detail
         {
-            /** Per-cell flags, one byte: bits 0-2 the direction the cell was reached by, then: */
+            /** Per-cell flags, one byte: bits 0-2 the direction the cell was reached by (written
+                when it closes; before, bit 0 is REQUEUED), then: */
             enum : std::uint8_t
             {
                 DIR_MASK = 0x07,
-                START = 0x08,   ///< a start cell (no parent)
-                SEEN = 0x10,    ///< gUpper is valid
-                CLOSED = 0x20,  ///< expanded: its cost and parent are final
-                GOAL = 0x40,    ///< satisfies the goal
-                MARK = 0x80     ///< BucketQueue's scratch bit (clear outside its bucket opening)
+                REQUEUED = 0x01,  ///< open and queued more than once (may have duplicate entries)
+                START = 0x08,     ///< a start cell (no parent)
+                SEEN = 0x10,      ///< gUpper is valid
+                CLOSED = 0x20,    ///< expanded: its cost and parent are final
+                GOAL = 0x40,      ///< satisfies the goal
+                MARK = 0x80       ///< BucketQueue's scratch bit (clear outside its bucket opening)
             };
 
             /** Smallest float >= v: stored bounds never undercut the exact double cost, so every

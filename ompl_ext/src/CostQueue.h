@@ -25,7 +25,7 @@ namespace terraplan
                 std::size_t size() const { return tail_ - head_; }
                 const Item &front() const { return buf_[head_ & mask_]; }
                 void clear() { head_ = tail_ = 0; }
-                void push(const Item &item)
+                [[gnu::always_inline]] void push(const Item &item)
                 {
                     if (tail_ - head_ == buf_.size())
                         grow();
@@ -35,7 +35,7 @@ namespace terraplan
                 std::size_t bytes() const { return buf_.capacity() * sizeof(Item); }
 
             private:
-                void grow()
+                [[gnu::noinline]] void grow()
                 {
                     // Small at first: a search that meets many costs sets up all FIFOs, then
                     // leaves them for another queue (memory budgets count every buffer).
@@ -93,7 +93,7 @@ namespace terraplan
                     gUpper_ = gUpper;
                 }
                 /** Not const: the BucketQueue opens its next bucket here. */
-                bool empty()
+                [[gnu::always_inline]] bool empty()
                 {
                     switch (mode_)
                     {
@@ -118,7 +118,7 @@ namespace terraplan
                 }
                 /** Queue \e item, whose key is the last key popped (0 before the first pop) plus
                     \e cost, a non-negative edge cost. */
-                void push(const Item &item, double cost)
+                [[gnu::always_inline]] void push(const Item &item, double cost)
                 {
                     if (mode_ == Mode::BUCKETS)
                     {
@@ -152,7 +152,7 @@ namespace terraplan
                     ++size_;
                 }
                 /** The item of smallest key (the queue must not be empty). */
-                Item pop()
+                [[gnu::always_inline]] Item pop()
                 {
                     if (mode_ == Mode::BUCKETS)
                         return buckets_.pop();
@@ -189,7 +189,7 @@ namespace terraplan
                     positive edge cost bound is known (once per search, at most). The BucketQueue
                     serves keys from the last one popped on; the RadixHeap's last popped key starts
                     at 0, below every key. */
-                void leaveFifos()
+                [[gnu::noinline]] void leaveFifos()
                 {
                     const bool buckets = minEdge_ > 0.0 && minEdge_ < INF;
                     if (buckets)

@@ -165,12 +165,12 @@ namespace terraplan
             /** Queue \e e, reached over an edge of cost \e edgeCost (0 for a start): CostQueue
                 files entries by edge cost, the other queues only need the entry. */
             template <class Queue, class E>
-            inline void push(Queue &queue, const E &e, double)
+            [[gnu::always_inline]] inline void push(Queue &queue, const E &e, double)
             {
                 queue.push(e);
             }
             template <class E>
-            inline void push(CostQueue<E> &queue, const E &e, double edgeCost)
+            [[gnu::always_inline]] inline void push(CostQueue<E> &queue, const E &e, double edgeCost)
             {
                 queue.push(e, edgeCost);
             }
@@ -272,7 +272,9 @@ namespace terraplan
                         if ((fn & SEEN) && !(g < static_cast<double>(gUpper[n])))
                             continue;
                         gUpper[n] = roundUp(g);
-                        flags[n] = fn | SEEN;
+                        // SEEN, and REQUEUED when it was SEEN already (SEEN >> 4 == REQUEUED).
+                        static_assert(SEEN >> 4 == REQUEUED, "flag layout");
+                        flags[n] = static_cast<std::uint8_t>(fn | SEEN | ((fn & SEEN) >> 4));
                         push(heap,
                              makeEntry<E>(
                                  informed ? g + h(ex + objectives::LATTICE_DX[d], ey + objectives::LATTICE_DY[d]) : g,
