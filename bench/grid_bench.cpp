@@ -36,53 +36,72 @@ namespace
         return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
     }
 
-    /** Runs both grid planners on every query; returns the ns per expansion of each run row. */
-    std::vector<double> runCase(const char *model, const ompl::base::SpaceInformationPtr &si,
-                                const ompl::base::OptimizationObjectivePtr &opt, const std::vector<Query> &queries,
-                                std::size_t cells, int runs)
+    /** One planner on one query of one scene, set up once and solved many times. */
+    struct Case
     {
-        std::vector<double> nsPerExpansion;
+        std::string query, model;
+        std::shared_ptr<tp::ompl_ext::GridPlanner> planner;
+        ompl::base::ProblemDefinitionPtr pdef;
+        ompl::base::OptimizationObjectivePtr opt;
+        std::size_t cells{0};
+        std::vector<double> ms;
+        double cost{-1.0};
+
+        bool dijkstra() const { return planner->getName() == "GridDijkstra"; }
+        double nsPerExpansion() const { return 1e6 * median(ms) / std::max<double>(1.0, planner->expansions()); }
+        /** One solve, timed unless \e warmUp. */
+        void solveOnce(bool warmUp)
+        {
+            planner->clear();
+            pdef->clearSolutionPaths();
+            const auto t0 = std::chrono::steady_clock::now();
+            // A time-checking condition: solve(double) would add a watchdog thread whose 1 ms
+            // sleep steps quantise the measured time.
+            planner->solve(ompl::base::timedPlannerTerminationCondition(10.0));
+            if (!warmUp)
+                ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+            cost = pdef->getSolutionPath() ? pdef->getSolutionPath()->cost(opt).value() : -1.0;
+        }
+    };
+
+    /** Both grid planners on every query of a scene. */
+    void addCases(std::vector<Case> &cases, const char *model, const ompl::base::SpaceInformationPtr &si,
+                  const ompl::base::OptimizationObjectivePtr &opt, const std::vector<Query> &queries, std::size_t cells)
+    {
         for (const auto &q : queries)
             for (int which = 0; which < 2; ++which)
             {
-                std::shared_ptr<tp::ompl_ext::GridPlanner> planner;
+                Case c;
+                c.query = q.name;
+                c.model = model;
                 if (which == 0)
-                    planner = std::make_shared<tp::ompl_ext::GridDijkstra>(si);
+                    c.planner = std::make_shared<tp::ompl_ext::GridDijkstra>(si);
                 else
-                    planner = std::make_shared<tp::ompl_ext::GridAStar>(si);
-                auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+                    c.planner = std::make_shared<tp::ompl_ext::GridAStar>(si);
+                c.pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
                 ompl::base::ScopedState<> s(si), g(si);
                 s[0] = q.sx + 0.5;
                 s[1] = q.sy + 0.5;
                 g[0] = q.gx + 0.5;
                 g[1] = q.gy + 0.5;
-                pdef->setStartAndGoalStates(s, g);
-                pdef->setOptimizationObjective(opt);
-                planner->setProblemDefinition(pdef);
-                planner->setup();
-                std::vector<double> ms;
-                double cost = -1.0;
-                for (int r = 0; r < runs; ++r)
-                {
-                    planner->clear();
-                    pdef->clearSolutionPaths();
-                    const auto t0 = std::chrono::steady_clock::now();
-                    // A time-checking condition: solve(double) would add a watchdog thread whose
-                    // 1 ms sleep steps quantise the measured time.
-                    planner->solve(ompl::base::timedPlannerTerminationCondition(10.0));
-                    ms.push_back(
-                        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-                    cost = pdef->getSolutionPath() ? pdef->getSolutionPath()->cost(opt).value() : -1.0;
-                }
-                const double med = median(ms);
-                const double ns = 1e6 * med / std::max<double>(1.0, planner->expansions());
-                nsPerExpansion.push_back(ns);
-                std::printf("%-10s %-6s %-13s %12.4f %10.3f %12llu %10.1f %10.2f\n", q.name, model,
-                            planner->getName().c_str(), cost, med,
-                            static_cast<unsigned long long>(planner->expansions()), ns,
-                            double(planner->memoryBytes()) / double(cells));
+                c.pdef->setStartAndGoalStates(s, g);
+                c.pdef->setOptimizationObjective(opt);
+                c.opt = opt;
+                c.cells = cells;
+                c.planner->setProblemDefinition(c.pdef);
+                c.planner->setup();
+                cases.push_back(std::move(c));
             }
-        return nsPerExpansion;
+    }
+
+    /** Median ns per expansion over the cases of one model and planner. */
+    double medianNs(const std::vector<Case> &cases, const std::string &model, bool dijkstra)
+    {
+        std::vector<double> ns;
+        for (const auto &c : cases)
+            if (c.model == model && c.dijkstra() == dijkstra)
+                ns.push_back(c.nsPerExpansion());
+        return median(ns);
     }
 }  // namespace
 
@@ -97,39 +116,59 @@ int main(int argc, char **argv)
         return 0;
     }
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    std::vector<Case> cases;
     const auto map = std::make_shared<tp::maps::RoadMap>(tp::maps::loadColourMap(map2d, tp::maps::Legend::paper()));
     const auto si = tp::state_spaces::makeRoadSpaceInformation(map);
-    const auto queries2d = terraplan::bench::paperQueries2d();
-    std::printf("%d runs per planner and query, median; solve() only\n", runs);
-    std::printf("%-10s %-6s %-13s %12s %10s %12s %10s %10s\n", "query", "model", "planner", "cost", "time_ms",
-                "expansions", "ns/exp", "bytes/cell");
-    std::vector<double> ns2d;
     for (const char *modelName : {"paper", "exact"})
     {
         auto opt = std::make_shared<tp::objectives::RoadCostObjective>(si, map,
                                                                        tp::objectives::costModelFromString(modelName));
         opt->latticeView();
-        const auto ns = runCase(modelName, si, opt, queries2d, map->size(), runs);
-        if (std::string(modelName) == "exact")
-            ns2d = ns;
+        addCases(cases, modelName, si, opt, terraplan::bench::paperQueries2d(), map->size());
     }
-
     // Terrain.
     const auto terrain = terraplan::bench::paperTerrain(dir);
-    const auto &roads = terrain.roads;
-    const auto &tsi = terrain.si;
-    const auto &topt = terrain.objective;
-    const auto queries3d = terraplan::bench::paperQueries3d();
-    const auto ns3d = runCase("slope", tsi, topt, queries3d, roads->size(), runs);
+    addCases(cases, "slope", terrain.si, terrain.objective, terraplan::bench::paperQueries3d(), terrain.roads->size());
     // The same roads without the terrain: what the slope itself costs per expansion (the wide
     // roads of 70934 give a cell more free neighbours than the thin roads of 70933).
-    const auto flatSi = tp::state_spaces::makeRoadSpaceInformation(roads);
-    auto flatOpt = std::make_shared<tp::objectives::RoadCostObjective>(flatSi, roads);
+    const auto flatSi = tp::state_spaces::makeRoadSpaceInformation(terrain.roads);
+    auto flatOpt = std::make_shared<tp::objectives::RoadCostObjective>(flatSi, terrain.roads);
     flatOpt->latticeView();
-    const auto nsFlat = runCase("exact", flatSi, flatOpt, queries3d, roads->size(), runs);
+    addCases(cases, "flat", flatSi, flatOpt, terraplan::bench::paperQueries3d(), terrain.roads->size());
+
+    // Round robin: every run solves every case, so a change in machine speed during the benchmark
+    // (a shared VM) reaches 2D and 3D cases alike instead of biasing their ratio. Each timed solve
+    // follows an untimed one of the same case: the times are those of warm caches, as in a
+    // benchmark loop, not of whatever the previous case left in them.
+    for (int r = 0; r < runs; ++r)
+        for (auto &c : cases)
+        {
+            c.solveOnce(true);
+            c.solveOnce(false);
+        }
+
     std::printf(
-        "time per expansion, median over planners and queries: 2D exact (70933) %.1f ns, 3D roads without "
-        "terrain %.1f ns, 3D slope %.1f ns; ratio 3D / 2D %.2f, 3D / same roads %.2f\n",
-        median(ns2d), median(nsFlat), median(ns3d), median(ns3d) / median(ns2d), median(ns3d) / median(nsFlat));
+        "%d runs per planner and query (each after an untimed warm-up solve), round robin over all cases, "
+        "median; solve() only\n",
+        runs);
+    std::printf("%-10s %-6s %-13s %12s %10s %12s %10s %10s\n", "query", "model", "planner", "cost", "time_ms",
+                "expansions", "ns/exp", "bytes/cell");
+    for (const auto &c : cases)
+        std::printf("%-10s %-6s %-13s %12.4f %10.3f %12llu %10.1f %10.2f\n", c.query.c_str(), c.model.c_str(),
+                    c.planner->getName().c_str(), c.cost, median(c.ms),
+                    static_cast<unsigned long long>(c.planner->expansions()), c.nsPerExpansion(),
+                    double(c.planner->memoryBytes()) / double(c.cells));
+    std::printf("time per expansion, median over the three queries (ns):\n");
+    std::printf("%-13s %8s %8s %8s %8s %12s\n", "planner", "2D", "3D", "3D flat", "3D/2D", "3D/3D flat");
+    for (bool dijkstra : {true, false})
+    {
+        const double ns2 = medianNs(cases, "exact", dijkstra), ns3 = medianNs(cases, "slope", dijkstra),
+                     nsF = medianNs(cases, "flat", dijkstra);
+        std::printf("%-13s %8.1f %8.1f %8.1f %8.2f %12.2f\n", dijkstra ? "GridDijkstra" : "GridAStar", ns2, ns3, nsF,
+                    ns3 / ns2, ns3 / nsF);
+    }
+    std::printf(
+        "(2D: roads 70933 in the exact model; 3D: the weighted-slope cost; 3D flat: roads 70934 "
+        "without the terrain)\n");
     return 0;
 }

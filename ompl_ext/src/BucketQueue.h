@@ -58,8 +58,8 @@ namespace terraplan
                 {
                     clear();
                     // Just under c_min: a key plus an edge cost then lands in a later bucket
-                    // despite the rounding of the product below (relative 1e-16 per bucket index).
-                    inverse_ = 1.0 / (minEdge * (1.0 - 1e-9));
+                    // despite the rounding of keys and of the product below.
+                    inverse_ = 1.0 / (minEdge * (1.0 - 1e-6));
                     current_ = bucketOf(lastKey) - 1;  // served, empty: bucketOf(lastKey) comes next
                     if (ring_.empty())
                         grow(64);
@@ -124,8 +124,8 @@ namespace terraplan
                 {
                     if (b <= current_)
                     {
-                        // Only if an edge cost undercut c_min: serve it with the current bucket
-                        // (after the entries there; exact again once costs respect the bound).
+                        // Only if an edge cost undercut c_min: served with the current bucket,
+                        // after the entries there.
                         served_.push_back(item);
                         return;
                     }
@@ -219,7 +219,7 @@ namespace terraplan
                         {
                             // The cell's kept entry sits at the index gUpper holds for now.
                             std::memcpy(&at, slot, sizeof at);
-                            if (e.f < items[at].f)
+                            if (e.g() < items[at].g())
                                 items[at] = e;
                             continue;
                         }
@@ -234,7 +234,7 @@ namespace terraplan
                     {
                         const Item &e = items[at];
                         flags_[e.cell] = static_cast<std::uint8_t>(flags_[e.cell] & ~MARK);
-                        gUpper_[e.cell] = roundUp(e.f);
+                        gUpper_[e.cell] = roundUp(e.g());
                     }
                 }
 

@@ -4,6 +4,7 @@
 #include "ompl_ext/src/BucketQueue.h"
 #include "ompl_ext/src/RadixHeap.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -55,6 +56,34 @@ namespace terraplan
                 std::size_t mask_{0};
             };
 
+            /** The distinct edge costs a search has met, up to \e MAX, numbered in the order first
+                seen. Exact equality is right: kernels return the same double for the same inputs. */
+            template <int MAX>
+            class DistinctCosts
+            {
+            public:
+                int size() const { return count_; }
+                void clear() { count_ = 0; }
+                /** The number of \e cost, added when new; -1 when it is new and MAX are known. */
+                [[gnu::always_inline]] int indexOf(double cost)
+                {
+                    int i = 0;
+                    while (i < count_ && !(cost_[i] == cost))
+                        ++i;
+                    if (i == count_)
+                    {
+                        if (count_ == MAX)
+                            return -1;
+                        cost_[count_++] = cost;
+                    }
+                    return i;
+                }
+
+            private:
+                double cost_[MAX];
+                int count_{0};
+            };
+
             /** The exact monotone queue of Dijkstra (keys are costs, member \e f of Item): one FIFO
                 per distinct edge cost while the lattice has at most MAX_COSTS of them; beyond, a
                 BucketQueue when the edge costs have a positive lower bound, else a RadixHeap. The caller passes with
@@ -83,6 +112,8 @@ namespace terraplan
                 /** Distinct edge costs served by FIFOs; more switch the search to another queue. */
                 static constexpr int MAX_COSTS = 16;
 
+                CostQueue() { clear(); }
+
                 /** Before a search: its least edge cost bound (0: none known) and the cell state a
                     BucketQueue de-duplicates with. Empties the queue. */
                 void setCells(double minEdgeCost, std::uint8_t *flags, float *gUpper)
@@ -107,9 +138,10 @@ namespace terraplan
                 }
                 void clear()
                 {
-                    for (int i = 0; i < count_; ++i)
+                    for (int i = 0; i < costs_.size(); ++i)
                         fifo_[i].clear();
-                    count_ = 0;
+                    costs_.clear();
+                    std::fill(front_, front_ + MAX_COSTS, INF);
                     size_ = 0;
                     lastKey_ = 0.0;
                     mode_ = Mode::FIFOS;
@@ -130,21 +162,12 @@ namespace terraplan
                         heap_.push(item);
                         return;
                     }
-                    // Exact equality is right: kernels return the same double for the same inputs.
-                    int i = 0;
-                    while (i < count_ && !(cost_[i] == cost))
-                        ++i;
-                    if (i == count_)
+                    const int i = costs_.indexOf(cost);
+                    if (i < 0)
                     {
-                        if (count_ == MAX_COSTS)
-                        {
-                            leaveFifos();
-                            push(item, cost);
-                            return;
-                        }
-                        cost_[i] = cost;
-                        front_[i] = INF;
-                        ++count_;
+                        leaveFifos();
+                        push(item, cost);
+                        return;
                     }
                     if (fifo_[i].empty())
                         front_[i] = item.f;
@@ -161,7 +184,7 @@ namespace terraplan
                     // Fronts of empty FIFOs are +inf, so one scan over a few doubles finds the least
                     // (strict <: ties go to the lowest index).
                     int best = 0;
-                    for (int i = 1; i < count_; ++i)
+                    for (int i = 1; i < costs_.size(); ++i)
                         if (front_[i] < front_[best])
                             best = i;
                     if (fifo_[best].empty())  // only when every front is +inf: items of infinite cost
@@ -197,7 +220,7 @@ namespace terraplan
                     else
                         heap_.clear();
                     mode_ = buckets ? Mode::BUCKETS : Mode::RADIX;
-                    for (int i = 0; i < count_; ++i)
+                    for (int i = 0; i < costs_.size(); ++i)
                     {
                         while (!fifo_[i].empty())
                         {
@@ -217,10 +240,9 @@ namespace terraplan
                     RADIX     ///< many, no bound known
                 };
 
-                double front_[MAX_COSTS];  ///< key at the front of each FIFO, +inf when empty
-                double cost_[MAX_COSTS];   ///< the edge cost of each FIFO, in order first seen
+                double front_[MAX_COSTS];         ///< key at the front of each FIFO, +inf when empty
+                DistinctCosts<MAX_COSTS> costs_;  ///< FIFO i holds the items pushed with cost i
                 RingFifo<Item> fifo_[MAX_COSTS];
-                int count_{0};  ///< FIFOs in use
                 std::size_t size_{0};
                 double lastKey_{0.0};  ///< the last key the FIFOs popped
                 Mode mode_{Mode::FIFOS};

@@ -6,6 +6,7 @@
 // edges(c), edge(a, b, d), heuristic(x, y, gx, gy), minEdgeCost()). Kept apart from the OMPL adapter (Smac style).
 
 #include "objectives/LatticeView.h"
+#include "ompl_ext/src/AStarQueue.h"
 #include "ompl_ext/src/CellFlags.h"
 #include "ompl_ext/src/CostQueue.h"
 #include "ompl_ext/src/RadixHeap.h"
@@ -16,6 +17,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <type_traits>
 #include <vector>
@@ -70,6 +72,7 @@ namespace terraplan
                 std::unique_ptr<std::uint8_t[]> flags;  ///< per cell, see the enum above
                 std::unique_ptr<float[]> gUpper;        ///< per cell, >= the best g queued so far
                 CostQueue<CostEntry> dijkstra;          ///< the queue of Dijkstra (FIFOs per edge cost)
+                AStarQueue<Entry> astar;                ///< the queue of A* (weight 1, least edge cost known)
                 RadixHeap<Entry> monotone;              ///< the queue of A* (weight 1: keys are monotone)
                 std::vector<Entry> heap;                ///< the queue of weighted A* (keys not monotone)
 
@@ -83,6 +86,7 @@ namespace terraplan
                     }
                     std::memset(flags.get(), 0, n);
                     dijkstra.clear();
+                    astar.clear();
                     monotone.clear();
                     heap.clear();
                 }
@@ -91,14 +95,15 @@ namespace terraplan
                     flags.reset();
                     gUpper.reset();
                     dijkstra = CostQueue<CostEntry>();
+                    astar = AStarQueue<Entry>();
                     monotone = RadixHeap<Entry>();
                     std::vector<Entry>().swap(heap);
                     cells = 0;
                 }
                 std::size_t bytes() const
                 {
-                    return cells * (sizeof(std::uint8_t) + sizeof(float)) + dijkstra.bytes() + monotone.bytes() +
-                           heap.capacity() * sizeof(Entry);
+                    return cells * (sizeof(std::uint8_t) + sizeof(float)) + dijkstra.bytes() + astar.bytes() +
+                           monotone.bytes() + heap.capacity() * sizeof(Entry);
                 }
             };
 
@@ -162,8 +167,8 @@ namespace terraplan
                 std::vector<Entry> &v_;
             };
 
-            /** Queue \e e, reached over an edge of cost \e edgeCost (0 for a start): CostQueue
-                files entries by edge cost, the other queues only need the entry. */
+            /** Queue \e e, reached over an edge of cost \e edgeCost (0 for a start): CostQueue and
+                AStarQueue track the edge costs, the other queues only need the entry. */
             template <class Queue, class E>
             [[gnu::always_inline]] inline void push(Queue &queue, const E &e, double)
             {
@@ -171,6 +176,11 @@ namespace terraplan
             }
             template <class E>
             [[gnu::always_inline]] inline void push(CostQueue<E> &queue, const E &e, double edgeCost)
+            {
+                queue.push(e, edgeCost);
+            }
+            template <class E>
+            [[gnu::always_inline]] inline void push(AStarQueue<E> &queue, const E &e, double edgeCost)
             {
                 queue.push(e, edgeCost);
             }
@@ -286,11 +296,15 @@ namespace terraplan
                 return result;
             }
 
-            /** search() with the queue the query needs: the per-edge-cost FIFOs of CostQueue for
-                Dijkstra (Dinitz's buckets, or a radix heap without a positive least edge cost, when
-                the costs are many), a radix heap for A* with weight 1
-                (monotone keys, but f = g + h takes too many values for FIFOs), a binary heap for
-                weighted A* (keys not monotone). */
+            /** The share of the heuristic A* gives up once it searches with buckets (AStarQueue). */
+            constexpr double ASTAR_SLACK = 1.0 / 64.0;
+
+            /** search() with the queue the query needs: for Dijkstra the per-edge-cost FIFOs of
+                CostQueue (Dinitz's buckets, or a radix heap without a positive least edge cost,
+                when the costs are many); for A* with weight 1 the AStarQueue (a radix heap, then
+                buckets on a heuristic weakened by ASTAR_SLACK when the costs are many), or a radix
+                heap when no positive least edge cost is known; a binary heap for weighted A*
+                (keys not monotone). */
             template <class Kernel>
             Result search(const Kernel &kernel, const Query &q, Workspace &ws,
                           const ompl::base::PlannerTerminationCondition &ptc)
@@ -304,6 +318,12 @@ namespace terraplan
                 {
                     BinaryQueue queue(ws.heap);
                     return search<Entry>(kernel, q, ws, queue, ptc);
+                }
+                const double least = kernel.minEdgeCost();
+                if (least > 0.0 && least < std::numeric_limits<double>::infinity())
+                {
+                    ws.astar.setCells(least, ASTAR_SLACK, ws.flags.get(), ws.gUpper.get());
+                    return search<Entry>(kernel, q, ws, ws.astar, ptc);
                 }
                 return search<Entry>(kernel, q, ws, ws.monotone, ptc);
             }

@@ -24,6 +24,7 @@ namespace terraplan
             {
             public:
                 bool empty() const { return size_ == 0; }
+                std::size_t size() const { return size_; }
                 void clear()
                 {
                     for (auto &b : buckets_)

@@ -97,11 +97,11 @@ namespace
 
     /** Both searches (Dijkstra, A*) from one start to many goals match the reference exactly,
         and the path each returns adds up to its cost. */
-    void expectExact(const Lattice &L, std::mt19937 &rng, double least, int goals)
+    void expectExact(const Lattice &L, std::mt19937 &rng, double least, int goals, long fixedStart = -1)
     {
         const TableKernel kernel{L.neighbours.data(), L.cost.data(), least};
         std::uniform_int_distribution<CellIndex> cell(0, static_cast<CellIndex>(L.neighbours.size() - 1));
-        const CellIndex start = cell(rng);
+        const CellIndex start = fixedStart >= 0 ? static_cast<CellIndex>(fixedStart) : cell(rng);
         const auto dist = reference(L, start);
         detail::Workspace ws;
         for (int i = 0; i < goals; ++i)
@@ -162,6 +162,29 @@ TEST(SearchQueues, ContinuousCostsUseExactBuckets)
     {
         const auto L = randomLattice(40, 30, rng, [&](std::mt19937 &r) { return u(r); });
         expectExact(L, rng, 1.0, 5);
+    }
+}
+
+TEST(SearchQueues, SwitchFromFewToManyCostsMidSearch)
+{
+    // Two costs in the left half, continuous costs in the right: the searches start on the left
+    // and meet the 17th distinct cost part way, moving their queued entries to the buckets.
+    std::mt19937 rng(15);
+    const int w = 40, h = 30;
+    std::uniform_real_distribution<double> u(1.0, 4.0);
+    std::bernoulli_distribution coin(0.5);
+    for (int trial = 0; trial < 30; ++trial)
+    {
+        int index = 0;  // which edge is drawn: 8 per cell, row by row
+        const auto L = randomLattice(w, h, rng,
+                                     [&](std::mt19937 &r)
+                                     {
+                                         const int x = (index++ / 8) % w;
+                                         return x < w / 2 ? (coin(r) ? 1.0 : 1.5) : u(r);
+                                     });
+        const long start =
+            std::uniform_int_distribution<long>(0, h - 1)(rng) * w + std::uniform_int_distribution<long>(0, w / 4)(rng);
+        expectExact(L, rng, 1.0, 6, start);
     }
 }
 
