@@ -202,8 +202,13 @@ namespace terraplan
                     const std::size_t n = served_.size();
                     Item *const items = served_.data();
                     requeued_.clear();
+                    constexpr std::size_t AHEAD = 8;  // flags of random cells: fetch them early
+                    for (std::size_t i = 0; i < std::min(n, AHEAD); ++i)
+                        __builtin_prefetch(flags_ + items[i].cell);
                     for (std::size_t i = 0; i < n; ++i)
                     {
+                        if (i + AHEAD < n)
+                            __builtin_prefetch(flags_ + items[i + AHEAD].cell);
                         const Item e = items[i];
                         const std::uint8_t fl = flags_[e.cell];
                         if (fl & CLOSED)
