@@ -87,6 +87,9 @@ namespace terraplan
             double kUp, kDown;
             double hOrth, hDiag;  ///< w_min x step [m]: the slope factor is at least 1
 
+            /** \brief A square root per edge: planners evaluate a cell's edges before relaxing them. */
+            static constexpr bool COSTLY_EDGES = true;
+
             std::uint8_t edges(CellIndex c) const { return neighbours[c]; }
             double edge(CellIndex a, CellIndex b, int d) const
             {
@@ -107,7 +110,8 @@ namespace terraplan
             A kernel offers edges(c) (bit d set: an edge from c in direction d), edge(a, b, d) (its
             exact cost), heuristic(x, y, gx, gy) (an admissible, consistent lower bound) and
             minEdgeCost() (a lower bound of every edge cost, 0 when none is known; a positive one
-            lets Dijkstra use bucket queues on continuous costs). */
+            lets the planners use bucket queues on continuous costs). A kernel whose edges take
+            long to evaluate declares static constexpr bool COSTLY_EDGES = true. */
         class LatticeView
         {
         public:

@@ -185,6 +185,22 @@ namespace terraplan
                 queue.push(e, edgeCost);
             }
 
+            /** Whether a kernel says its edges are costly to evaluate (member COSTLY_EDGES). */
+            template <class Kernel, class = void>
+            struct CostlyEdges : std::false_type
+            {
+            };
+            template <class Kernel>
+            struct CostlyEdges<Kernel, std::void_t<decltype(Kernel::COSTLY_EDGES)>>
+                : std::integral_constant<bool, Kernel::COSTLY_EDGES>
+            {
+            };
+            template <class Kernel>
+            constexpr bool costlyEdges()
+            {
+                return CostlyEdges<Kernel>::value;
+            }
+
             /** Best-first search from q.starts to any cell flagged GOAL. Dijkstra when \e E is
                 CostEntry, A* otherwise (the kernel's heuristic is consistent, so closed cells are
                 final and the first goal popped is optimal). */
@@ -269,15 +285,34 @@ namespace terraplan
                     const int ex = informed ? static_cast<int>(e.cell % static_cast<CellIndex>(w)) : 0;
                     const int ey = informed ? static_cast<int>(e.cell / static_cast<CellIndex>(w)) : 0;
                     unsigned m = k.edges(e.cell);
+                    double cost[8];
+                    if constexpr (costlyEdges<Kernel>())
+                    {
+                        // Costly edges (a square root each): their costs first, from independent
+                        // arithmetic the processor overlaps, so that the hard-to-predict
+                        // "improves?" branches below wait on no long chain.
+                        unsigned open = 0;
+                        for (unsigned mm = m; mm; mm &= mm - 1)
+                        {
+                            const int d = __builtin_ctz(mm);
+                            open |= static_cast<unsigned>(!(flags[static_cast<long>(e.cell) + delta[d]] & CLOSED)) << d;
+                        }
+                        m = open;
+                        for (unsigned mm = m; mm; mm &= mm - 1)
+                        {
+                            const int d = __builtin_ctz(mm);
+                            cost[d] = k.edge(e.cell, static_cast<CellIndex>(static_cast<long>(e.cell) + delta[d]), d);
+                        }
+                    }
                     while (m)
                     {
                         const int d = __builtin_ctz(m);
                         m &= m - 1;
                         const CellIndex n = static_cast<CellIndex>(static_cast<long>(e.cell) + delta[d]);
                         const std::uint8_t fn = flags[n];
-                        if (fn & CLOSED)
+                        if (!costlyEdges<Kernel>() && (fn & CLOSED))
                             continue;
-                        const double c = k.edge(e.cell, n, d);
+                        const double c = costlyEdges<Kernel>() ? cost[d] : k.edge(e.cell, n, d);
                         const double g = eg + c;
                         if ((fn & SEEN) && !(g < static_cast<double>(gUpper[n])))
                             continue;
