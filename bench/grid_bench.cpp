@@ -4,7 +4,8 @@
 // 70934 over its grey elevation raster as a DEM (0.1 m per grey level, 0.5 m cells) with the
 // weighted-slope cost (k_up 2, k_down 0.5, max grade 1). Prints figures; asserts nothing.
 //
-// usage: grid_bench [PAPER_DIR] [RUNS]   (PAPER_DIR defaults to ../shared/paper)
+// usage: grid_bench [PAPER_DIR] [RUNS] [WARMUP]   (PAPER_DIR defaults to ../shared/paper, RUNS to 25,
+// WARMUP, the untimed solves of a case before each timed one, to 1)
 #include "bench/PaperScenes.h"
 #include "maps/Legend.h"
 #include "maps/RoadMapIO.h"
@@ -109,6 +110,7 @@ int main(int argc, char **argv)
 {
     const std::string dir = argc > 1 ? argv[1] : "../shared/paper";
     const int runs = argc > 2 ? std::max(1, std::atoi(argv[2])) : 25;
+    const int warmup = argc > 3 ? std::max(0, std::atoi(argv[3])) : 1;
     const std::string map2d = dir + "/maps/70933_weighted.png";
     if (!std::ifstream(map2d))
     {
@@ -138,19 +140,20 @@ int main(int argc, char **argv)
 
     // Round robin: every run solves every case, so a change in machine speed during the benchmark
     // (a shared VM) reaches 2D and 3D cases alike instead of biasing their ratio. Each timed solve
-    // follows an untimed one of the same case: the times are those of warm caches, as in a
-    // benchmark loop, not of whatever the previous case left in them.
+    // follows WARMUP untimed ones of the same case: the caches then hold that case's data, as in
+    // OMPL's Benchmark, which runs a planner's runs on a problem back to back.
     for (int r = 0; r < runs; ++r)
         for (auto &c : cases)
         {
-            c.solveOnce(true);
+            for (int k = 0; k < warmup; ++k)
+                c.solveOnce(true);
             c.solveOnce(false);
         }
 
     std::printf(
-        "%d runs per planner and query (each after an untimed warm-up solve), round robin over all cases, "
-        "median; solve() only\n",
-        runs);
+        "%d runs per planner and query (each after %d untimed solves of the same case), round robin over "
+        "all cases, median; solve() only\n",
+        runs, warmup);
     std::printf("%-10s %-6s %-13s %12s %10s %12s %10s %10s\n", "query", "model", "planner", "cost", "time_ms",
                 "expansions", "ns/exp", "bytes/cell");
     for (const auto &c : cases)
