@@ -1,6 +1,7 @@
 #include "apps/BenchConfig.h"
 
 #include "apps/Query.h"
+#include "maps/TextNumber.h"
 #include "ompl_ext/PlannerRegistry.h"
 
 #include <cmath>
@@ -83,19 +84,10 @@ namespace
 
     double number(const Where &w, const std::string &key, const std::string &text)
     {
-        std::size_t used = 0;
-        double v = 0.0;
-        try
-        {
-            v = std::stod(text, &used);
-        }
-        catch (const std::exception &)
-        {
-            used = 0;
-        }
-        if (text.empty() || used != text.size() || !std::isfinite(v))
+        const auto v = terraplan::maps::parseFiniteNumber(text);
+        if (!v)
             w.fail(key, "'" + text + "' is not a number");
-        return v;
+        return *v;
     }
 
     unsigned long whole(const Where &w, const std::string &key, const std::string &text)

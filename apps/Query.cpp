@@ -1,5 +1,7 @@
 #include "apps/Query.h"
 
+#include "maps/TextNumber.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -8,19 +10,12 @@ namespace
 {
     bool parseNumber(const std::string &s, double &v, bool &integer)
     {
-        if (s.empty())
+        const auto n = terraplan::maps::parseFiniteNumber(s);
+        if (!n)
             return false;
-        std::size_t used = 0;
-        try
-        {
-            v = std::stod(s, &used);
-        }
-        catch (const std::exception &)
-        {
-            return false;
-        }
+        v = *n;
         integer = s.find_first_of(".eE") == std::string::npos;
-        return used == s.size() && std::isfinite(v);
+        return true;
     }
 }  // namespace
 

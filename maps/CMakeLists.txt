@@ -20,5 +20,6 @@ terraplan_library(maps
     RoadMapIO.h
     TerrainPieces.h
     TerrainRoads.h
+    TextNumber.h
     Types.h
   PRIVATE_DEPS GDAL::GDAL opencv_core opencv_imgproc)

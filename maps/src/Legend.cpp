@@ -1,6 +1,7 @@
 #include "maps/Legend.h"
 
 #include "maps/MapError.h"
+#include "maps/TextNumber.h"
 #include "maps/Types.h"
 
 #include <cmath>
@@ -48,19 +49,10 @@ namespace
     {
         if (tok == "blocked")
             return terraplan::maps::BLOCKED;
-        std::size_t used = 0;
-        double w = 0.0;
-        try
-        {
-            w = std::stod(tok, &used);
-        }
-        catch (const std::exception &)
-        {
-            used = 0;
-        }
-        if (used != tok.size() || !std::isfinite(w) || !(w > 0.0))
+        const auto w = terraplan::maps::parseFiniteNumber(tok);
+        if (!w || !(*w > 0.0))
             throw MapError(where, "weight '" + tok + "' is not a finite number > 0 nor 'blocked'");
-        return static_cast<float>(w);
+        return static_cast<float>(*w);
     }
 }  // namespace
 
