@@ -9,9 +9,9 @@
 #include "objectives/LatticeView.h"
 #include "ompl_ext/GridPlanner.h"
 #include "ompl_ext/PlannerRegistry.h"
+#include "state_spaces/RasterProblem.h"
 
 #include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
@@ -209,15 +209,8 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     auto planner = ompl_ext::PlannerRegistry::instance().allocate(o.planner, si);
     ompl_ext::applySettings(*planner, o.settings);
 
-    auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
-    ompl::base::ScopedState<> s(si), g(si);
-    s[0] = start[0];
-    s[1] = start[1];
-    g[0] = goal[0];
-    g[1] = goal[1];
-    pdef->setStartAndGoalStates(s, g);
     const auto &opt = problem.objective;
-    pdef->setOptimizationObjective(opt);
+    const auto pdef = state_spaces::makeRasterProblem(si, start[0], start[1], goal[0], goal[1], opt);
     planner->setProblemDefinition(pdef);
     planner->setup();
     // Build the lattice before timing: it belongs to the objective, not to the search.

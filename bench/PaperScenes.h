@@ -8,6 +8,7 @@
 #include "maps/RoadMapIO.h"
 #include "maps/TerrainRoads.h"
 #include "objectives/WeightedSlopeObjective.h"
+#include "state_spaces/RasterProblem.h"
 #include "state_spaces/TerrainSpace.h"
 
 #include <string>
@@ -23,6 +24,14 @@ namespace terraplan
             const char *name;
             int sx, sy, gx, gy;
         };
+
+        /** The problem of query \e q (its cells' centres) on \e si, optimizing \e opt. */
+        inline ompl::base::ProblemDefinitionPtr paperProblem(const ompl::base::SpaceInformationPtr &si,
+                                                             const ompl::base::OptimizationObjectivePtr &opt,
+                                                             const Query &q)
+        {
+            return state_spaces::makeRasterProblem(si, q.sx + 0.5, q.sy + 0.5, q.gx + 0.5, q.gy + 0.5, opt);
+        }
 
         /** The paper's Table I queries on 70933_weighted.png. */
         inline std::vector<Query> paperQueries2d()

@@ -14,7 +14,6 @@
 #include "ompl_ext/GridDijkstra.h"
 #include "state_spaces/RoadSpace.h"
 
-#include <ompl/base/ScopedState.h>
 #include <ompl/util/Console.h>
 
 #include <algorithm>
@@ -79,14 +78,7 @@ namespace
                     c.planner = std::make_shared<tp::ompl_ext::GridDijkstra>(si);
                 else
                     c.planner = std::make_shared<tp::ompl_ext::GridAStar>(si);
-                c.pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
-                ompl::base::ScopedState<> s(si), g(si);
-                s[0] = q.sx + 0.5;
-                s[1] = q.sy + 0.5;
-                g[0] = q.gx + 0.5;
-                g[1] = q.gy + 0.5;
-                c.pdef->setStartAndGoalStates(s, g);
-                c.pdef->setOptimizationObjective(opt);
+                c.pdef = terraplan::bench::paperProblem(si, opt, q);
                 c.opt = opt;
                 c.cells = cells;
                 c.planner->setProblemDefinition(c.pdef);

@@ -19,7 +19,6 @@
 #include "ompl_ext/NIACO.h"
 #include "state_spaces/RoadSpace.h"
 
-#include <ompl/base/ScopedState.h>
 #include <ompl/util/Console.h>
 
 #include <algorithm>
@@ -48,15 +47,7 @@ namespace
     ob::ProblemDefinitionPtr problem(const ob::SpaceInformationPtr &si, const ob::OptimizationObjectivePtr &opt,
                                      const Query &q)
     {
-        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-        ob::ScopedState<> s(si), g(si);
-        s[0] = q.sx + 0.5;
-        s[1] = q.sy + 0.5;
-        g[0] = q.gx + 0.5;
-        g[1] = q.gy + 0.5;
-        pdef->setStartAndGoalStates(s, g);
-        pdef->setOptimizationObjective(opt);
-        return pdef;
+        return terraplan::bench::paperProblem(si, opt, q);
     }
 
     double solutionCost(const ob::ProblemDefinitionPtr &pdef, const ob::OptimizationObjectivePtr &opt)

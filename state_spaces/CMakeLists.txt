@@ -2,6 +2,7 @@
 terraplan_library(state_spaces
   SOURCES
     src/RasterMotionValidator.cpp
+    src/RasterProblem.cpp
     src/RasterStateSpace.cpp
     src/RoadSpace.cpp
     src/RoadValidityChecker.cpp
@@ -10,6 +11,7 @@ terraplan_library(state_spaces
     src/TerrainStateSpace.cpp
   HEADERS
     RasterMotionValidator.h
+    RasterProblem.h
     RasterStateSpace.h
     RoadSpace.h
     RoadValidityChecker.h

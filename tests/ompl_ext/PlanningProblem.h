@@ -4,11 +4,11 @@
 // A road map, its space, an objective and a query, wired as a user would.
 
 #include "objectives/RoadCostObjective.h"
+#include "state_spaces/RasterProblem.h"
 #include "state_spaces/RoadSpace.h"
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/ScopedState.h>
 #include <ompl/geometric/PathGeometric.h>
 
 namespace terraplan
@@ -26,15 +26,8 @@ namespace terraplan
                 : map(std::move(m)),
                   si(state_spaces::makeRoadSpaceInformation(map)),
                   opt(std::make_shared<objectives::RoadCostObjective>(si, map, model)),
-                  pdef(std::make_shared<ompl::base::ProblemDefinition>(si))
+                  pdef(state_spaces::makeRasterProblem(si, sx, sy, gx, gy, opt))
             {
-                ompl::base::ScopedState<> s(si), g(si);
-                s[0] = sx;
-                s[1] = sy;
-                g[0] = gx;
-                g[1] = gy;
-                pdef->setStartAndGoalStates(s, g);
-                pdef->setOptimizationObjective(opt);
             }
 
             /** Cost of the solution path under the objective (inf if none). */

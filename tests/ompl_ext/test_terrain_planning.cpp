@@ -4,6 +4,7 @@
 #include "objectives/WeightedSlopeObjective.h"
 #include "ompl_ext/GridAStar.h"
 #include "ompl_ext/GridDijkstra.h"
+#include "state_spaces/RasterProblem.h"
 #include "state_spaces/TerrainMotionValidator.h"
 #include "state_spaces/TerrainSpace.h"
 #include "state_spaces/TerrainStateSpace.h"
@@ -45,14 +46,7 @@ namespace
         double plan(bool astar, double sx, double sy, double gx, double gy,
                     ompl::geometric::PathGeometric *pathOut = nullptr) const
         {
-            auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-            ob::ScopedState<> s(si), g(si);
-            s[0] = sx;
-            s[1] = sy;
-            g[0] = gx;
-            g[1] = gy;
-            pdef->setStartAndGoalStates(s, g);
-            pdef->setOptimizationObjective(opt);
+            const auto pdef = terraplan::state_spaces::makeRasterProblem(si, sx, sy, gx, gy, opt);
             ob::PlannerPtr planner;
             if (astar)
                 planner = std::make_shared<te::GridAStar>(si);
