@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace terraplan
@@ -31,13 +32,15 @@ namespace terraplan
             class AStarQueue
             {
             public:
-                /** Before a search: a positive lower bound of every edge cost, the share \e slack
-                    of the heuristic (0 < s < 1) given up for the buckets, and the cell state the
-                    buckets de-duplicate with. Empties the queue. */
+                /** Before a search: a lower bound of every edge cost (0: none known, and the
+                    radix heap serves the whole search), the share \e slack of the heuristic
+                    (0 < s < 1) given up for the buckets, and the cell state the buckets
+                    de-duplicate with. Empties the queue. */
                 void setCells(double minEdgeCost, double slack, std::uint8_t *flags, float *gUpper)
                 {
                     clear();
                     minEdge_ = minEdgeCost;
+                    mayMove_ = minEdgeCost > 0.0 && minEdgeCost < std::numeric_limits<double>::infinity();
                     slack_ = slack;
                     flags_ = flags;
                     gUpper_ = gUpper;
@@ -55,7 +58,7 @@ namespace terraplan
                 /** Queue \e item, reached over an edge of \e cost (0 for a start). */
                 [[gnu::always_inline]] void push(const Item &item, double cost)
                 {
-                    if (!many_ && costs_.indexOf(cost) < 0)
+                    if (!many_ && costs_.indexOf(cost) < 0 && mayMove_)
                         toBuckets();
                     if (many_)
                         buckets_.push(weakened(item));
@@ -108,6 +111,7 @@ namespace terraplan
                 bool many_{false};                ///< many distinct costs met: buckets_ holds every item
                 double lastF_{0.0}, lastG_{0.0};  ///< key and cost of the last item the radix heap popped
                 double minEdge_{1.0};
+                bool mayMove_{false};  ///< a positive least edge cost is known: buckets are exact
                 double slack_{0.5};
                 std::uint8_t *flags_{nullptr};
                 float *gUpper_{nullptr};

@@ -9,7 +9,6 @@
 #include "ompl_ext/src/AStarQueue.h"
 #include "ompl_ext/src/CellFlags.h"
 #include "ompl_ext/src/CostQueue.h"
-#include "ompl_ext/src/RadixHeap.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 
@@ -17,7 +16,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <limits>
 #include <memory>
 #include <type_traits>
 #include <vector>
@@ -69,11 +67,10 @@ namespace terraplan
             struct Workspace
             {
                 std::size_t cells{0};
-                std::unique_ptr<std::uint8_t[]> flags;  ///< per cell, see the enum above
+                std::unique_ptr<std::uint8_t[]> flags;  ///< per cell, see CellFlags.h
                 std::unique_ptr<float[]> gUpper;        ///< per cell, >= the best g queued so far
                 CostQueue<CostEntry> dijkstra;          ///< the queue of Dijkstra (FIFOs per edge cost)
-                AStarQueue<Entry> astar;                ///< the queue of A* (weight 1, least edge cost known)
-                RadixHeap<Entry> monotone;              ///< the queue of A* (weight 1: keys are monotone)
+                AStarQueue<Entry> astar;                ///< the queue of A* (weight 1: keys are monotone)
                 std::vector<Entry> heap;                ///< the queue of weighted A* (keys not monotone)
 
                 void reserve(std::size_t n)
@@ -87,7 +84,6 @@ namespace terraplan
                     std::memset(flags.get(), 0, n);
                     dijkstra.clear();
                     astar.clear();
-                    monotone.clear();
                     heap.clear();
                 }
                 void release()
@@ -96,14 +92,13 @@ namespace terraplan
                     gUpper.reset();
                     dijkstra = CostQueue<CostEntry>();
                     astar = AStarQueue<Entry>();
-                    monotone = RadixHeap<Entry>();
                     std::vector<Entry>().swap(heap);
                     cells = 0;
                 }
                 std::size_t bytes() const
                 {
                     return cells * (sizeof(std::uint8_t) + sizeof(float)) + dijkstra.bytes() + astar.bytes() +
-                           monotone.bytes() + heap.capacity() * sizeof(Entry);
+                           heap.capacity() * sizeof(Entry);
                 }
             };
 
@@ -337,8 +332,8 @@ namespace terraplan
             /** search() with the queue the query needs: for Dijkstra the per-edge-cost FIFOs of
                 CostQueue (Dinitz's buckets, or a radix heap without a positive least edge cost,
                 when the costs are many); for A* with weight 1 the AStarQueue (a radix heap, then
-                buckets on a heuristic weakened by ASTAR_SLACK when the costs are many), or a radix
-                heap when no positive least edge cost is known; a binary heap for weighted A*
+                buckets on a heuristic weakened by ASTAR_SLACK when the costs are many and a
+                positive least edge cost is known); a binary heap for weighted A*
                 (keys not monotone). */
             template <class Kernel>
             Result search(const Kernel &kernel, const Query &q, Workspace &ws,
@@ -354,13 +349,8 @@ namespace terraplan
                     BinaryQueue queue(ws.heap);
                     return search<Entry>(kernel, q, ws, queue, ptc);
                 }
-                const double least = kernel.minEdgeCost();
-                if (least > 0.0 && least < std::numeric_limits<double>::infinity())
-                {
-                    ws.astar.setCells(least, ASTAR_SLACK, ws.flags.get(), ws.gUpper.get());
-                    return search<Entry>(kernel, q, ws, ws.astar, ptc);
-                }
-                return search<Entry>(kernel, q, ws, ws.monotone, ptc);
+                ws.astar.setCells(kernel.minEdgeCost(), ASTAR_SLACK, ws.flags.get(), ws.gUpper.get());
+                return search<Entry>(kernel, q, ws, ws.astar, ptc);
             }
 
             /** Cells from a start to \e goal, following the parent directions of closed cells. */

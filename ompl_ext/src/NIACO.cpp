@@ -156,6 +156,7 @@ namespace
         double edge(CellIndex a, CellIndex b, int d) const { return kernel.edge(a, b, d); }
         double heuristic(int x, int y, int gx, int gy) const { return kernel.heuristic(x, y, gx, gy); }
         double minEdgeCost() const { return kernel.minEdgeCost(); }
+        static constexpr bool COSTLY_EDGES = terraplan::ompl_ext::detail::costlyEdges<Kernel>();
     };
 
     /** One ant's walk over a kernel: the pseudo-random proportional rule with tabu and
