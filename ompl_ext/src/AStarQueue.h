@@ -2,6 +2,7 @@
 #define TERRAPLAN_OMPL_EXT_SRC_ASTAR_QUEUE_H
 
 #include "ompl_ext/src/BucketQueue.h"
+#include "ompl_ext/src/CellFlags.h"
 #include "ompl_ext/src/CostQueue.h"
 #include "ompl_ext/src/RadixHeap.h"
 
@@ -34,16 +35,21 @@ namespace terraplan
             public:
                 /** Before a search: a lower bound of every edge cost (0: none known, and the
                     radix heap serves the whole search), the share \e slack of the heuristic
-                    (0 < s < 1) given up for the buckets, and the cell state the buckets
-                    de-duplicate with. Empties the queue. */
-                void setCells(double minEdgeCost, double slack, std::uint8_t *flags, float *gUpper)
+                    (0 < s < 1) given up for the buckets, and the cells' flags and bounds
+                    (CellFlags.h), whose bounds this queue keeps. Empties the queue. */
+                void setCells(double minEdgeCost, double slack, std::uint8_t *flags, std::uint32_t *bound)
                 {
                     clear();
                     minEdge_ = minEdgeCost;
                     mayMove_ = minEdgeCost > 0.0 && minEdgeCost < std::numeric_limits<double>::infinity();
                     slack_ = slack;
                     flags_ = flags;
-                    gUpper_ = gUpper;
+                    bound_ = FloatBound{bound};
+                }
+                /** Whether cost \e g improves on what is queued for \e cell (SEEN, open). */
+                [[gnu::always_inline]] bool improves(std::uint32_t cell, double g) const
+                {
+                    return many_ ? buckets_.improves(cell, g) : bound_.improves(cell, g);
                 }
                 /** Not const: the BucketQueue opens its next bucket here. */
                 [[gnu::always_inline]] bool empty() { return many_ ? buckets_.empty() : radix_.empty(); }
@@ -55,15 +61,19 @@ namespace terraplan
                     many_ = false;
                     lastF_ = lastG_ = 0.0;
                 }
-                /** Queue \e item, reached over an edge of \e cost (0 for a start). */
+                /** Queue \e item, reached over an edge of \e cost (0 for a start); its cell's
+                    bound follows. */
                 [[gnu::always_inline]] void push(const Item &item, double cost)
                 {
-                    if (!many_ && costs_.indexOf(cost) < 0 && mayMove_)
-                        toBuckets();
                     if (many_)
                         buckets_.push(weakened(item));
+                    else if (costs_.indexOf(cost) < 0 && mayMove_)
+                        toBuckets(item);
                     else
+                    {
+                        bound_.set(item.cell, item.g());
                         radix_.push(item);
+                    }
                 }
                 /** The item of smallest key (call only after empty() returned false). */
                 [[gnu::always_inline]] Item pop()
@@ -78,10 +88,11 @@ namespace terraplan
                 std::size_t bytes() const { return radix_.bytes() + buckets_.bytes(); }
 
             private:
-                /** Move every queued item to the buckets (once per search, at most). They start
-                    at or below every weakened key to come: the queued ones, and those the cell
-                    being expanded (the last popped, p) and later cells push, >= g_p + h'_p. */
-                [[gnu::noinline]] void toBuckets()
+                /** Move every queued item, and then \e item, to the buckets (once per search, at
+                    most), keeping the least of each cell's entries. They start at or below every
+                    weakened key to come: the queued ones, and those the cell being expanded (the
+                    last popped, p) and later cells push, >= g_p + h'_p. */
+                [[gnu::noinline]] void toBuckets(const Item &item)
                 {
                     std::vector<Item> queued;
                     queued.reserve(radix_.size());
@@ -91,9 +102,12 @@ namespace terraplan
                         queued.push_back(weakened(radix_.pop()));
                         least = std::min(least, queued.back().f);
                     }
-                    buckets_.start(slack_ * minEdge_, std::max(0.0, least), flags_, gUpper_);
+                    least = std::min(least, weakened(item).f);
+                    buckets_.start(slack_ * minEdge_, std::max(0.0, least), flags_, bound_.bound);
                     for (const Item &it : queued)
-                        buckets_.push(it);
+                        buckets_.adopt(it);
+                    buckets_.adopt(weakened(item));
+                    buckets_.adopted();
                     many_ = true;
                 }
 
@@ -107,14 +121,14 @@ namespace terraplan
 
                 DistinctCosts<CostQueue<Item>::MAX_COSTS> costs_;
                 RadixHeap<Item> radix_;
-                BucketQueue<Item> buckets_;
+                BucketQueue<Item, 16> buckets_;
                 bool many_{false};                ///< many distinct costs met: buckets_ holds every item
                 double lastF_{0.0}, lastG_{0.0};  ///< key and cost of the last item the radix heap popped
                 double minEdge_{1.0};
                 bool mayMove_{false};  ///< a positive least edge cost is known: buckets are exact
                 double slack_{0.5};
                 std::uint8_t *flags_{nullptr};
-                float *gUpper_{nullptr};
+                FloatBound bound_{nullptr};  ///< the cells' bounds while the radix heap serves
             };
         }  // namespace detail
     }      // namespace ompl_ext

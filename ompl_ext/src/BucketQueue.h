@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -21,7 +20,7 @@ namespace terraplan
                 Keys (member \e f of Item: exact costs) are filed into buckets of width just under
                 c_min, bucket floor(f / width), and a bucket is served in the order its items came.
                 No sorting and no sifting: each item is written once, into its bucket, and read
-                once or twice.
+                once.
 
                 Why that is exact: when bucket k is served, every queued key is >= k width, so a
                 path through any other queued cell costs at least k width + c_min > (k + 1) width,
@@ -32,29 +31,39 @@ namespace terraplan
                 Cherkassky, A. V. Goldberg, T. Radzik, Shortest paths algorithms: theory and
                 experimental evaluation, Math. Programming 73, 129-174, 1996.)
 
-                What the order inside a bucket would decide, the cost of a cell queued twice in
-                one bucket, is settled when the bucket opens: entries of closed cells are dropped
-                and of an open cell's entries only the least (exact double comparison; the first
-                of equal ones) is kept, MARK and the cell's gUpper storage noting, during that one
-                pass, where its kept entry sits (gUpper is restored after). So every cell pops
-                once, with its exact cost, and
-                GridDijkstra finds the same costs as with an exact heap; only the order of cells
-                inside one bucket (ties in the heap's terms) differs.
+                What the order inside a bucket would decide, which of a cell's entries is its
+                least, never arises: the queue keeps the exact cost of each open cell's one live
+                entry. Entries sit in a pool of fixed-size chunks, each bucket a chain of chunks,
+                and the cell's 4-byte bound (CellFlags.h) holds the pool index of its live entry.
+                A relaxation improves a cell only when its cost is below that entry's exact double
+                (improves()), so equal-cost paths, common on quantised elevation, queue nothing
+                more; a cell improved again gets a new entry and the old one, whose index no longer
+                matches the cell's, is skipped when reached. So every cell pops once, with its
+                exact cost, and GridDijkstra finds the same costs as with an exact heap; only the
+                order of cells inside one bucket (ties in the heap's terms) differs. The cells'
+                state stays 5 bytes each; the price is one more load per relaxation of an open
+                cell.
 
-                The caller (CostQueue) starts it at the last key popped, so items queued before
-                keep their meaning, and pushes keys >= that key + c_min only (edge costs >= c_min).
-                Keys beyond MAX_RING buckets wait in a side vector until the ring reaches them. */
-            template <class Item>
+                The caller (CostQueue, AStarQueue) starts it at the last key popped, hands over
+                the items of its previous queue through adopt() (which keeps each cell's least),
+                and then pushes keys >= that key + c_min only (edge costs >= c_min). Keys beyond
+                MAX_RING buckets wait in a side chain until the ring reaches them.
+
+                \e CHUNK entries per chunk (a power of two): longer chunks read faster, shorter
+                ones waste less in the partly filled last chunk of each bucket. */
+            template <class Item, std::uint32_t CHUNK>
             class BucketQueue
             {
+                static_assert(CHUNK >= 2 && (CHUNK & (CHUNK - 1)) == 0, "CHUNK: a power of two");
+
             public:
-                /** Ring slots at most (a far larger key range waits in the side vector). */
+                /** Ring slots at most (a far larger key range waits in the side chain). */
                 static constexpr std::size_t MAX_RING = std::size_t(1) << 16;
 
                 /** Serve keys after \e lastKey (every key queued later is >= it), over the
-                    search's cell \e flags and bounds \e gUpper, with edge costs >= \e minEdge
+                    search's cell \e flags and \e bound storage, with edge costs >= \e minEdge
                     (> 0, finite). Empties the queue. */
-                void start(double minEdge, double lastKey, std::uint8_t *flags, float *gUpper)
+                void start(double minEdge, double lastKey, std::uint8_t *flags, std::uint32_t *bound)
                 {
                     clear();
                     // Just under c_min: a key plus an edge cost then lands in a later bucket
@@ -64,39 +73,96 @@ namespace terraplan
                     if (ring_.empty())
                         grow(64);
                     flags_ = flags;
-                    gUpper_ = gUpper;
+                    bound_ = bound;
                 }
-                /** Whether no entry remains; opens the next bucket when the served one is done
-                    (which drops stale entries, so this is not const). */
-                [[gnu::always_inline]] bool empty() { return pos_ == served_.size() && !openNonEmpty(); }
                 void clear()
                 {
-                    for (auto &b : ring_)
-                        b.clear();
+                    std::fill(ring_.begin(), ring_.end(), Chain());
                     std::fill(filled_.begin(), filled_.end(), 0);
-                    served_.clear();
-                    far_.clear();
-                    pos_ = 0;
+                    filledSlots_ = 0;
+                    far_ = Chain();
                     farMin_ = NONE;
+                    pos_ = end_ = DONE;
+                    tail_ = NO_CHUNK;
                     current_ = 0;
-                    ringCount_ = 0;
+                    usedChunks_ = 0;
+                    free_.clear();
+                    adopted_.clear();
                 }
+
+                /** Whether \e g is below the exact cost of the live entry of \e cell (an open cell
+                    with an entry here). */
+                [[gnu::always_inline]] bool improves(objectives::CellIndex cell, double g) const
+                {
+                    return g < pool_[bound_[cell]].g();
+                }
+                /** Queue \e item, the least entry of its cell from now on. */
                 [[gnu::always_inline]] void push(const Item &item) { file(item, bucketOf(item.f)); }
+                /** Queue \e item, handed over from another queue with the cell's other entries
+                    there: the least of them is kept (the first of equal ones), entries of closed
+                    cells are dropped. End the hand-over with adopted(). */
+                void adopt(const Item &item)
+                {
+                    std::uint8_t &fl = flags_[item.cell];
+                    if (fl & CLOSED)
+                        return;
+                    if (fl & MARK)
+                    {
+                        if (!improves(item.cell, item.g()))
+                            return;
+                    }
+                    else
+                    {
+                        fl = static_cast<std::uint8_t>(fl | MARK);
+                        adopted_.push_back(item.cell);
+                    }
+                    push(item);
+                }
+                void adopted()
+                {
+                    for (const objectives::CellIndex c : adopted_)
+                        flags_[c] = static_cast<std::uint8_t>(flags_[c] & ~MARK);
+                    adopted_.clear();
+                }
+
+                /** Whether no entry remains; skips stale entries and opens the next bucket when
+                    the served one is done (so this is not const). */
+                [[gnu::always_inline]] bool empty()
+                {
+                    while (pos_ != end_)
+                    {
+                        if (bound_[pool_[pos_].cell] == pos_)
+                            return false;  // the live entry of its cell
+                        advance();
+                    }
+                    return !openNonEmpty();
+                }
                 /** The next entry (call only after empty() returned false). */
-                Item pop() { return served_[pos_++]; }
+                [[gnu::always_inline]] Item pop()
+                {
+                    const Item e = pool_[pos_];
+                    advance();
+                    return e;
+                }
                 std::size_t bytes() const
                 {
-                    std::size_t n = (served_.capacity() + far_.capacity()) * sizeof(Item) +
-                                    requeued_.capacity() * sizeof(std::uint32_t) +
-                                    ring_.capacity() * sizeof(std::vector<Item>) +
-                                    filled_.capacity() * sizeof(std::uint64_t);
-                    for (const auto &b : ring_)
-                        n += b.capacity() * sizeof(Item);
-                    return n;
+                    return pool_.capacity() * sizeof(Item) +
+                           (link_.capacity() + free_.capacity() + adopted_.capacity()) * sizeof(std::uint32_t) +
+                           ring_.capacity() * sizeof(Chain) + filled_.capacity() * sizeof(std::uint64_t);
                 }
 
             private:
                 static constexpr std::uint64_t NONE = std::numeric_limits<std::uint64_t>::max();
+                static constexpr std::uint32_t DONE = std::numeric_limits<std::uint32_t>::max();  ///< pos_ of no entry
+                static constexpr std::uint32_t NO_CHUNK = std::numeric_limits<std::uint32_t>::max();
+
+                /** A list of entries: the pool index of its first chunk and one past its last
+                    entry (end 0: empty; chunk 0 ends at CHUNK at the earliest). */
+                struct Chain
+                {
+                    std::uint32_t head{0};
+                    std::uint32_t end{0};
+                };
 
                 /** Bucket index of a key, from 1 (0 is "before every key"); huge and infinite keys
                     share the last index below NONE. */
@@ -106,27 +172,70 @@ namespace terraplan
                     return b < 9.0e18 ? static_cast<std::uint64_t>(b > 0.0 ? b : 0.0) + 1 : NONE - 1;
                 }
 
+                /** Append \e item to \e chain; it becomes the live entry of its cell. */
+                [[gnu::always_inline]] void append(Chain &chain, const Item &item)
+                {
+                    std::uint32_t at = chain.end;
+                    if (!(at & (CHUNK - 1)))
+                        at = newChunk(chain);  // empty, or its last chunk is full
+                    pool_[at] = item;
+                    bound_[item.cell] = at;
+                    chain.end = at + 1;
+                }
+
+                /** Link a free chunk to the end of \e chain; its first index. */
+                [[gnu::noinline]] std::uint32_t newChunk(Chain &chain)
+                {
+                    std::uint32_t k;
+                    if (!free_.empty())
+                    {
+                        k = free_.back();
+                        free_.pop_back();
+                    }
+                    else
+                    {
+                        k = usedChunks_++;
+                        if (pool_.size() < std::size_t(usedChunks_) * CHUNK)
+                        {
+                            pool_.resize(std::max<std::size_t>(std::size_t(usedChunks_) * CHUNK, 2 * pool_.size()));
+                            link_.resize(pool_.size() / CHUNK);
+                        }
+                    }
+                    if (chain.end == 0)
+                        chain.head = k;
+                    else
+                        link_[(chain.end - 1) / CHUNK] = k;
+                    return k * CHUNK;
+                }
+
                 [[gnu::always_inline]] void file(const Item &item, std::uint64_t b)
                 {
                     // The common case inline: a bucket the ring holds (current_ + 1 .. + size - 1).
                     if (b - current_ - 1 < ring_.size() - 1)
                     {
                         const std::size_t slot = b & (ring_.size() - 1);
-                        ring_[slot].push_back(item);
-                        filled_[slot >> 6] |= std::uint64_t(1) << (slot & 63);
-                        ++ringCount_;
+                        Chain &chain = ring_[slot];
+                        if (chain.end == 0)
+                            markFilled(slot);
+                        append(chain, item);
                         return;
                     }
                     fileElsewhere(item, b);
                 }
 
+                void markFilled(std::size_t slot)
+                {
+                    filled_[slot >> 6] |= std::uint64_t(1) << (slot & 63);
+                    ++filledSlots_;
+                }
+
                 [[gnu::noinline]] void fileElsewhere(const Item &item, std::uint64_t b)
                 {
+                    // b <= current_ only if an edge cost undercut c_min (a kernel's bound that
+                    // is wrong): served with the next bucket.
                     if (b <= current_)
                     {
-                        // Only if an edge cost undercut c_min: served with the current bucket,
-                        // after the entries there.
-                        served_.push_back(item);
+                        file(item, current_ + 1);
                         return;
                     }
                     grow(b - current_ + 1);
@@ -134,49 +243,121 @@ namespace terraplan
                         file(item, b);
                     else
                     {
-                        far_.push_back(item);
+                        append(far_, item);
                         farMin_ = std::min(farMin_, b);
                     }
                 }
 
                 /** Ring of at least \e span slots (a power of two, at most MAX_RING); queued items
-                    keep their buckets. */
+                    keep their buckets and their pool indices (the chains move). */
                 [[gnu::noinline]] void grow(std::uint64_t span)
                 {
-                    std::size_t n = ring_.empty() ? 64 : ring_.size();
+                    const std::size_t old = ring_.size();
+                    std::size_t n = old == 0 ? 64 : old;
                     while (n < span && n < MAX_RING)
                         n *= 2;
-                    if (n == ring_.size())
+                    if (n == old)
                         return;
-                    std::vector<std::vector<Item>> old(n);
-                    old.swap(ring_);
+                    std::vector<Chain> ring(n);
+                    ring.swap(ring_);
                     filled_.assign(n / 64, 0);
-                    ringCount_ = 0;
-                    for (auto &bucket : old)
-                        for (const Item &it : bucket)
-                            file(it, bucketOf(it.f));
+                    filledSlots_ = 0;
+                    // Old slot s holds bucket current_ + 1 + ((s - first) mod old).
+                    const std::size_t first = old ? (current_ + 1) & (old - 1) : 0;
+                    for (std::size_t s = 0; s < old; ++s)
+                        if (ring[s].end != 0)
+                        {
+                            const std::uint64_t b = current_ + 1 + ((s - first) & (old - 1));
+                            const std::size_t slot = b & (n - 1);
+                            ring_[slot] = ring[s];
+                            markFilled(slot);
+                        }
                 }
 
-                /** Open buckets until one keeps an entry; false when none is left. */
+                /** Move on from the entry at pos_, at a chunk's end to the next chunk of the
+                    served chain; the flags and bound of entries a few places ahead are fetched
+                    early (random cells). */
+                [[gnu::always_inline]] void advance()
+                {
+                    constexpr std::uint32_t AHEAD = 8;
+                    ++pos_;
+                    if (pos_ & (CHUNK - 1))
+                    {
+                        const std::uint32_t a = pos_ + AHEAD;
+                        if ((a ^ pos_) < CHUNK)
+                            prefetch(a);
+                    }
+                    else
+                        nextChunk();
+                }
+
+                /** The served chain's chunk just read is done: on to the next, or to DONE after
+                    its full last chunk (freed when the next bucket opens). */
+                [[gnu::noinline]] void nextChunk()
+                {
+                    const std::uint32_t k = pos_ / CHUNK - 1;
+                    if (k == tail_)
+                    {
+                        pos_ = DONE;
+                        return;
+                    }
+                    free_.push_back(k);
+                    pos_ = link_[k] * CHUNK;
+                    for (std::uint32_t i = 0; i < 8 && i < CHUNK; ++i)
+                        prefetch(pos_ + i);
+                }
+
+                /** Fetch the cell state of the entry at pool index \e i early (its content may be
+                    stale: a prefetch of any cell is harmless). */
+                [[gnu::always_inline]] void prefetch(std::uint32_t i) const
+                {
+                    __builtin_prefetch(bound_ + pool_[i].cell);
+                    __builtin_prefetch(flags_ + pool_[i].cell);
+                }
+
+                /** Serve \e chain from its first entry (it has one at least). pos_ == end_ when it
+                    is done: end_ is its end inside its partly filled last chunk, or DONE after a
+                    full one (whose end would be the first index of another chunk). */
+                void serve(const Chain &chain)
+                {
+                    pos_ = chain.head * CHUNK;
+                    tail_ = (chain.end - 1) / CHUNK;
+                    end_ = chain.end & (CHUNK - 1) ? chain.end : DONE;
+                    for (std::uint32_t i = 0; i < 8 && ((pos_ + i) ^ pos_) < CHUNK; ++i)
+                        prefetch(pos_ + i);
+                }
+
+                /** Open buckets until one has a live entry at pos_; false when none is left. */
                 [[gnu::noinline]] bool openNonEmpty()
                 {
-                    while (pos_ == served_.size())
+                    for (;;)
                     {
-                        if (ringCount_ == 0 && far_.empty())
+                        while (pos_ != end_)
+                        {
+                            if (bound_[pool_[pos_].cell] == pos_)
+                                return true;
+                            advance();
+                        }
+                        if (tail_ != NO_CHUNK)
+                        {
+                            free_.push_back(tail_);  // the served chain's last chunk
+                            tail_ = NO_CHUNK;
+                            pos_ = end_ = DONE;
+                        }
+                        if (filledSlots_ == 0 && far_.end == 0)
                             return false;
                         openNext();
                     }
-                    return true;
                 }
 
                 /** Serve the next non-empty bucket, after moving in the side items that come no
                     later. */
                 void openNext()
                 {
-                    const std::uint64_t next = ringCount_ ? nextFilled() : NONE;
+                    const std::uint64_t next = filledSlots_ ? nextFilled() : NONE;
                     if (farMin_ != NONE && farMin_ <= next)
                     {
-                        if (ringCount_ == 0)
+                        if (filledSlots_ == 0)
                             current_ = farMin_ - 1;  // nothing queued before them: jump
                         refileFar();
                         return;
@@ -184,77 +365,34 @@ namespace terraplan
                     current_ = next;
                     const std::size_t slot = next & (ring_.size() - 1);
                     filled_[slot >> 6] &= ~(std::uint64_t(1) << (slot & 63));
-                    ringCount_ -= ring_[slot].size();
-                    served_.clear();
-                    served_.swap(ring_[slot]);  // the slot keeps the old buffer's capacity
-                    pos_ = 0;
-                    keepLeast();
+                    --filledSlots_;
+                    serve(ring_[slot]);
+                    ring_[slot] = Chain();
                 }
 
-                /** Of each open cell's entries in the served bucket keep the least, in place.
-                    A cell's least entry overall is in this bucket or an earlier one (keys order
-                    buckets), and in an earlier one the cell is closed by now: so the least entry
-                    kept here is the cell's least, and gUpper, restored from it, is unchanged.
-                    Cells queued once (no REQUEUED flag) have one entry: kept without a look. */
-                void keepLeast()
-                {
-                    std::size_t kept = 0;
-                    const std::size_t n = served_.size();
-                    Item *const items = served_.data();
-                    requeued_.clear();
-                    constexpr std::size_t AHEAD = 8;  // flags of random cells: fetch them early
-                    for (std::size_t i = 0; i < std::min(n, AHEAD); ++i)
-                        __builtin_prefetch(flags_ + items[i].cell);
-                    for (std::size_t i = 0; i < n; ++i)
-                    {
-                        if (i + AHEAD < n)
-                            __builtin_prefetch(flags_ + items[i + AHEAD].cell);
-                        const Item e = items[i];
-                        const std::uint8_t fl = flags_[e.cell];
-                        if (fl & CLOSED)
-                            continue;
-                        if (!(fl & REQUEUED))
-                        {
-                            items[kept++] = e;
-                            continue;
-                        }
-                        float *const slot = &gUpper_[e.cell];
-                        std::uint32_t at;
-                        if (fl & MARK)
-                        {
-                            // The cell's kept entry sits at the index gUpper holds for now.
-                            std::memcpy(&at, slot, sizeof at);
-                            if (e.g() < items[at].g())
-                                items[at] = e;
-                            continue;
-                        }
-                        flags_[e.cell] = static_cast<std::uint8_t>(fl | MARK);
-                        at = static_cast<std::uint32_t>(kept);
-                        std::memcpy(slot, &at, sizeof at);
-                        requeued_.push_back(at);
-                        items[kept++] = e;
-                    }
-                    served_.resize(kept);
-                    for (const std::uint32_t at : requeued_)
-                    {
-                        const Item &e = items[at];
-                        flags_[e.cell] = static_cast<std::uint8_t>(flags_[e.cell] & ~MARK);
-                        gUpper_[e.cell] = roundUp(e.g());
-                    }
-                }
-
-                /** Move the side items that fit in the ring now (all lie above current_). */
+                /** Move the live side items that fit in the ring now (all lie above current_);
+                    the others start a new side chain. */
                 [[gnu::noinline]] void refileFar()
                 {
+                    const Chain far = far_;
+                    far_ = Chain();
                     farMin_ = NONE;
-                    std::vector<Item> far;
-                    far.swap(far_);
-                    for (const Item &it : far)
-                        file(it, bucketOf(it.f));
-                    if (far_.empty())
+                    std::uint32_t k = far.head;
+                    const std::uint32_t last = (far.end - 1) / CHUNK;
+                    for (;;)
                     {
-                        far.clear();
-                        far_.swap(far);  // keep the larger buffer
+                        const std::uint32_t stop = k == last ? far.end : (k + 1) * CHUNK;
+                        for (std::uint32_t i = k * CHUNK; i < stop; ++i)
+                        {
+                            const Item it = pool_[i];
+                            if (bound_[it.cell] == i)
+                                file(it, bucketOf(it.f));
+                        }
+                        const std::uint32_t next = link_[k];
+                        free_.push_back(k);
+                        if (k == last)
+                            break;
+                        k = next;
                     }
                 }
 
@@ -277,21 +415,26 @@ namespace terraplan
                         w = w + 1 == words ? 0 : w + 1;
                         bits = filled_[w];
                     }
-                    return NONE;  // not reached while ringCount_ > 0
+                    return NONE;  // not reached while filledSlots_ > 0
                 }
 
-                std::vector<std::vector<Item>> ring_;  ///< bucket b in slot b mod size
-                std::vector<std::uint64_t> filled_;    ///< bit per ring slot: non-empty
-                std::vector<Item> served_;             ///< the kept entries of bucket current_
-                std::size_t pos_{0};                   ///< next entry of served_
-                std::vector<std::uint32_t> requeued_;  ///< keepLeast: kept entries of REQUEUED cells
-                std::vector<Item> far_;                ///< buckets beyond the ring
-                std::uint64_t farMin_{NONE};           ///< least bucket in far_
-                std::uint64_t current_{0};             ///< the bucket served
-                std::size_t ringCount_{0};             ///< items in the ring
-                double inverse_{1.0};                  ///< 1 / width
+                std::vector<Item> pool_;                     ///< chunks of CHUNK entries
+                std::vector<std::uint32_t> link_;            ///< per chunk: the next of its chain
+                std::vector<std::uint32_t> free_;            ///< chunks to reuse
+                std::uint32_t usedChunks_{0};                ///< chunks handed out at least once
+                std::vector<Chain> ring_;                    ///< bucket b in slot b mod size
+                std::vector<std::uint64_t> filled_;          ///< bit per ring slot: non-empty
+                std::size_t filledSlots_{0};                 ///< non-empty ring slots
+                std::uint32_t pos_{DONE};                    ///< next entry of the served bucket
+                std::uint32_t end_{DONE};                    ///< pos_ once it is done (see serve())
+                std::uint32_t tail_{NO_CHUNK};               ///< its last chunk (NO_CHUNK: none served)
+                Chain far_;                                  ///< buckets beyond the ring
+                std::uint64_t farMin_{NONE};                 ///< least bucket in far_
+                std::uint64_t current_{0};                   ///< the bucket served
+                double inverse_{1.0};                        ///< 1 / width
+                std::vector<objectives::CellIndex> adopted_;  ///< cells MARKed by adopt()
                 std::uint8_t *flags_{nullptr};
-                float *gUpper_{nullptr};
+                std::uint32_t *bound_{nullptr};
             };
         }  // namespace detail
     }      // namespace ompl_ext

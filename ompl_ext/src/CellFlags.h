@@ -1,8 +1,10 @@
 #ifndef TERRAPLAN_OMPL_EXT_SRC_CELL_FLAGS_H
 #define TERRAPLAN_OMPL_EXT_SRC_CELL_FLAGS_H
 
-// The per-cell state of a lattice search (see GridSearch.h): one flag byte and one float bound
-// per cell, shared by the search loop and the queue that de-duplicates its entries (BucketQueue).
+// The per-cell state of a lattice search (see GridSearch.h): one flag byte and a 4-byte bound per
+// cell. The flags belong to the search loop; the bound to the queue, which alone reads and writes
+// it: a float >= the cell's best queued cost (FloatBound), or in Dinitz's buckets the pool index of
+// the cell's live entry (BucketQueue).
 
 #include <cstdint>
 #include <cstring>
@@ -14,16 +16,15 @@ namespace terraplan
         namespace detail
         {
             /** Per-cell flags, one byte: bits 0-2 the direction the cell was reached by (written
-                when it closes; before, bit 0 is REQUEUED), then: */
+                when it closes), then: */
             enum : std::uint8_t
             {
                 DIR_MASK = 0x07,
-                REQUEUED = 0x01,  ///< open and queued more than once (may have duplicate entries)
-                START = 0x08,     ///< a start cell (no parent)
-                SEEN = 0x10,      ///< gUpper is valid
-                CLOSED = 0x20,    ///< expanded: its cost and parent are final
-                GOAL = 0x40,      ///< satisfies the goal
-                MARK = 0x80       ///< BucketQueue's scratch bit (clear outside its bucket opening)
+                START = 0x08,   ///< a start cell (no parent)
+                SEEN = 0x10,    ///< queued at least once: the bound is valid
+                CLOSED = 0x20,  ///< expanded: its cost and parent are final
+                GOAL = 0x40,    ///< satisfies the goal
+                MARK = 0x80     ///< BucketQueue's scratch bit (clear outside its adopt())
             };
 
             /** Smallest float >= v: stored bounds never undercut the exact double cost, so every
@@ -41,6 +42,26 @@ namespace terraplan
                 }
                 return f;
             }
+
+            /** The bound of queues that keep every entry (FIFOs, heaps): the cell's best queued
+                cost rounded up to a float. A relaxation below it is queued; one equal to the
+                cost queued already may be too (the float cannot tell), and pops as a stale
+                duplicate after it, which an exact queue order makes harmless. */
+            struct FloatBound
+            {
+                std::uint32_t *bound;
+                [[gnu::always_inline]] bool improves(std::uint32_t cell, double g) const
+                {
+                    float f;
+                    std::memcpy(&f, bound + cell, sizeof f);
+                    return g < static_cast<double>(f);
+                }
+                [[gnu::always_inline]] void set(std::uint32_t cell, double g) const
+                {
+                    const float f = roundUp(g);
+                    std::memcpy(bound + cell, &f, sizeof f);
+                }
+            };
         }  // namespace detail
     }      // namespace ompl_ext
 }  // namespace terraplan

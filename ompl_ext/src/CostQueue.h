@@ -2,6 +2,7 @@
 #define TERRAPLAN_OMPL_EXT_SRC_COST_QUEUE_H
 
 #include "ompl_ext/src/BucketQueue.h"
+#include "ompl_ext/src/CellFlags.h"
 #include "ompl_ext/src/RadixHeap.h"
 
 #include <algorithm>
@@ -114,14 +115,19 @@ namespace terraplan
 
                 CostQueue() { clear(); }
 
-                /** Before a search: its least edge cost bound (0: none known) and the cell state a
-                    BucketQueue de-duplicates with. Empties the queue. */
-                void setCells(double minEdgeCost, std::uint8_t *flags, float *gUpper)
+                /** Before a search: its least edge cost bound (0: none known) and the cells' flags
+                    and bounds (CellFlags.h), whose bounds this queue keeps. Empties the queue. */
+                void setCells(double minEdgeCost, std::uint8_t *flags, std::uint32_t *bound)
                 {
                     clear();
                     minEdge_ = minEdgeCost;
                     flags_ = flags;
-                    gUpper_ = gUpper;
+                    bound_ = FloatBound{bound};
+                }
+                /** Whether cost \e g improves on what is queued for \e cell (SEEN, open). */
+                [[gnu::always_inline]] bool improves(std::uint32_t cell, double g) const
+                {
+                    return mode_ == Mode::BUCKETS ? buckets_.improves(cell, g) : bound_.improves(cell, g);
                 }
                 /** Not const: the BucketQueue opens its next bucket here. */
                 [[gnu::always_inline]] bool empty()
@@ -149,7 +155,7 @@ namespace terraplan
                     buckets_.clear();
                 }
                 /** Queue \e item, whose key is the last key popped (0 before the first pop) plus
-                    \e cost, a non-negative edge cost. */
+                    \e cost, a non-negative edge cost; its cell's bound follows. */
                 [[gnu::always_inline]] void push(const Item &item, double cost)
                 {
                     if (mode_ == Mode::BUCKETS)
@@ -159,16 +165,17 @@ namespace terraplan
                     }
                     if (mode_ == Mode::RADIX)
                     {
+                        bound_.set(item.cell, item.g());
                         heap_.push(item);
                         return;
                     }
                     const int i = costs_.indexOf(cost);
                     if (i < 0)
                     {
-                        leaveFifos();
-                        push(item, cost);
+                        leaveFifos(item);
                         return;
                     }
+                    bound_.set(item.cell, item.g());
                     if (fifo_[i].empty())
                         front_[i] = item.f;
                     fifo_[i].push(item);
@@ -208,15 +215,16 @@ namespace terraplan
             private:
                 static constexpr double INF = std::numeric_limits<double>::infinity();
 
-                /** Move every queued item to the BucketQueue, or to the RadixHeap when no
-                    positive edge cost bound is known (once per search, at most). The BucketQueue
-                    serves keys from the last one popped on; the RadixHeap's last popped key starts
-                    at 0, below every key. */
-                [[gnu::noinline]] void leaveFifos()
+                /** Move every queued item, and then \e item, to the BucketQueue, or to the
+                    RadixHeap when no positive edge cost bound is known (once per search, at most).
+                    The BucketQueue serves keys from the last one popped on, keeping the least of
+                    each cell's entries (the float bounds could not tell equal costs apart); the
+                    RadixHeap's last popped key starts at 0, below every key. */
+                [[gnu::noinline]] void leaveFifos(const Item &item)
                 {
                     const bool buckets = minEdge_ > 0.0 && minEdge_ < INF;
                     if (buckets)
-                        buckets_.start(minEdge_, lastKey_, flags_, gUpper_);
+                        buckets_.start(minEdge_, lastKey_, flags_, bound_.bound);
                     else
                         heap_.clear();
                     mode_ = buckets ? Mode::BUCKETS : Mode::RADIX;
@@ -225,12 +233,22 @@ namespace terraplan
                         while (!fifo_[i].empty())
                         {
                             if (buckets)
-                                buckets_.push(fifo_[i].pop());
+                                buckets_.adopt(fifo_[i].pop());
                             else
                                 heap_.push(fifo_[i].pop());
                         }
                     }
                     size_ = 0;
+                    if (buckets)
+                    {
+                        buckets_.adopt(item);
+                        buckets_.adopted();
+                    }
+                    else
+                    {
+                        bound_.set(item.cell, item.g());
+                        heap_.push(item);
+                    }
                 }
 
                 enum class Mode
@@ -248,9 +266,9 @@ namespace terraplan
                 Mode mode_{Mode::FIFOS};
                 double minEdge_{0.0};  ///< lower bound of every edge cost (0: unknown)
                 std::uint8_t *flags_{nullptr};
-                float *gUpper_{nullptr};
+                FloatBound bound_{nullptr};  ///< the cells' bounds while FIFOs or the RadixHeap serve
                 RadixHeap<Item> heap_;
-                BucketQueue<Item> buckets_;
+                BucketQueue<Item, 32> buckets_;
             };
         }  // namespace detail
     }      // namespace ompl_ext

@@ -67,8 +67,8 @@ namespace terraplan
             struct Workspace
             {
                 std::size_t cells{0};
-                std::unique_ptr<std::uint8_t[]> flags;  ///< per cell, see CellFlags.h
-                std::unique_ptr<float[]> gUpper;        ///< per cell, >= the best g queued so far
+                std::unique_ptr<std::uint8_t[]> flags;   ///< per cell, see CellFlags.h
+                std::unique_ptr<std::uint32_t[]> bound;  ///< per cell, kept by the queue (CellFlags.h)
                 CostQueue<CostEntry> dijkstra;          ///< the queue of Dijkstra (FIFOs per edge cost)
                 AStarQueue<Entry> astar;                ///< the queue of A* (weight 1: keys are monotone)
                 std::vector<Entry> heap;                ///< the queue of weighted A* (keys not monotone)
@@ -78,7 +78,7 @@ namespace terraplan
                     if (cells != n)
                     {
                         flags.reset(new std::uint8_t[n]);
-                        gUpper.reset(new float[n]);  // read only where SEEN: never initialised
+                        bound.reset(new std::uint32_t[n]);  // read only where SEEN: never initialised
                         cells = n;
                     }
                     std::memset(flags.get(), 0, n);
@@ -89,7 +89,7 @@ namespace terraplan
                 void release()
                 {
                     flags.reset();
-                    gUpper.reset();
+                    bound.reset();
                     dijkstra = CostQueue<CostEntry>();
                     astar = AStarQueue<Entry>();
                     std::vector<Entry>().swap(heap);
@@ -97,7 +97,7 @@ namespace terraplan
                 }
                 std::size_t bytes() const
                 {
-                    return cells * (sizeof(std::uint8_t) + sizeof(float)) + dijkstra.bytes() + astar.bytes() +
+                    return cells * (sizeof(std::uint8_t) + sizeof(std::uint32_t)) + dijkstra.bytes() + astar.bytes() +
                            heap.capacity() * sizeof(Entry);
                 }
             };
@@ -139,14 +139,16 @@ namespace terraplan
                 }
             };
 
-            /** Binary heap with the RadixHeap interface, for keys that are not monotone. */
+            /** Binary heap for keys that are not monotone, with float bounds. */
             class BinaryQueue
             {
             public:
-                explicit BinaryQueue(std::vector<Entry> &v) : v_(v) {}
+                BinaryQueue(std::vector<Entry> &v, std::uint32_t *bound) : v_(v), bound_{bound} {}
                 bool empty() const { return v_.empty(); }
-                void push(const Entry &e)
+                bool improves(CellIndex cell, double g) const { return bound_.improves(cell, g); }
+                void push(const Entry &e, double)
                 {
+                    bound_.set(e.cell, e.cost);
                     v_.push_back(e);
                     std::push_heap(v_.begin(), v_.end(), Later());
                 }
@@ -160,25 +162,8 @@ namespace terraplan
 
             private:
                 std::vector<Entry> &v_;
+                FloatBound bound_;
             };
-
-            /** Queue \e e, reached over an edge of cost \e edgeCost (0 for a start): CostQueue and
-                AStarQueue track the edge costs, the other queues only need the entry. */
-            template <class Queue, class E>
-            [[gnu::always_inline]] inline void push(Queue &queue, const E &e, double)
-            {
-                queue.push(e);
-            }
-            template <class E>
-            [[gnu::always_inline]] inline void push(CostQueue<E> &queue, const E &e, double edgeCost)
-            {
-                queue.push(e, edgeCost);
-            }
-            template <class E>
-            [[gnu::always_inline]] inline void push(AStarQueue<E> &queue, const E &e, double edgeCost)
-            {
-                queue.push(e, edgeCost);
-            }
 
             /** Whether a kernel says its edges are costly to evaluate (member COSTLY_EDGES). */
             template <class Kernel, class = void>
@@ -210,7 +195,6 @@ namespace terraplan
                 Result result;
                 const int w = q.width;
                 std::uint8_t *const flags = ws.flags.get();
-                float *const gUpper = ws.gUpper.get();
 
                 // Neighbour offsets as linear index deltas, in the lattice's fixed order.
                 long delta[8];
@@ -243,8 +227,7 @@ namespace terraplan
                     if (flags[s] & SEEN)
                         continue;
                     flags[s] |= SEEN;
-                    gUpper[s] = 0.f;
-                    push(heap, makeEntry<E>(h(static_cast<int>(s % w), static_cast<int>(s / w)), 0.0, s, 8), 0.0);
+                    heap.push(makeEntry<E>(h(static_cast<int>(s % w), static_cast<int>(s / w)), 0.0, s, 8), 0.0);
                 }
 
                 unsigned untilCheck = q.checkInterval;
@@ -309,17 +292,13 @@ namespace terraplan
                             continue;
                         const double c = costlyEdges<Kernel>() ? cost[d] : k.edge(e.cell, n, d);
                         const double g = eg + c;
-                        if ((fn & SEEN) && !(g < static_cast<double>(gUpper[n])))
+                        if ((fn & SEEN) && !heap.improves(n, g))
                             continue;
-                        gUpper[n] = roundUp(g);
-                        // SEEN, and REQUEUED when it was SEEN already (SEEN >> 4 == REQUEUED).
-                        static_assert(SEEN >> 4 == REQUEUED, "flag layout");
-                        flags[n] = static_cast<std::uint8_t>(fn | SEEN | ((fn & SEEN) >> 4));
-                        push(heap,
-                             makeEntry<E>(
-                                 informed ? g + h(ex + objectives::LATTICE_DX[d], ey + objectives::LATTICE_DY[d]) : g,
-                                 g, n, static_cast<std::uint8_t>(d)),
-                             c);
+                        flags[n] = static_cast<std::uint8_t>(fn | SEEN);
+                        heap.push(makeEntry<E>(
+                                      informed ? g + h(ex + objectives::LATTICE_DX[d], ey + objectives::LATTICE_DY[d]) : g,
+                                      g, n, static_cast<std::uint8_t>(d)),
+                                  c);
                     }
                 }
                 result.outcome = Outcome::EXHAUSTED;
@@ -341,15 +320,15 @@ namespace terraplan
             {
                 if (!q.useHeuristic)
                 {
-                    ws.dijkstra.setCells(kernel.minEdgeCost(), ws.flags.get(), ws.gUpper.get());
+                    ws.dijkstra.setCells(kernel.minEdgeCost(), ws.flags.get(), ws.bound.get());
                     return search<CostEntry>(kernel, q, ws, ws.dijkstra, ptc);
                 }
                 if (q.heuristicWeight != 1.0)
                 {
-                    BinaryQueue queue(ws.heap);
+                    BinaryQueue queue(ws.heap, ws.bound.get());
                     return search<Entry>(kernel, q, ws, queue, ptc);
                 }
-                ws.astar.setCells(kernel.minEdgeCost(), ASTAR_SLACK, ws.flags.get(), ws.gUpper.get());
+                ws.astar.setCells(kernel.minEdgeCost(), ASTAR_SLACK, ws.flags.get(), ws.bound.get());
                 return search<Entry>(kernel, q, ws, ws.astar, ptc);
             }
 
