@@ -1,7 +1,8 @@
 // The search core's queues against a plain binary-heap Dijkstra, on synthetic lattices whose
 // edge costs come from a table: few costs (the per-cost FIFOs), continuous costs (Dinitz's
-// buckets after the switch), near ties a float cannot tell apart (the buckets' de-duplication)
-// and a cost range far beyond the bucket ring (its side vector).
+// buckets after the switch), near ties a float cannot tell apart (the hand-over to the buckets
+// and their exact bounds), buckets whose entries span many pool chunks, and a cost range far
+// beyond the bucket ring (its side chain).
 #include "ompl_ext/src/GridSearch.h"
 
 #include <gtest/gtest.h>
@@ -140,6 +141,47 @@ namespace
             }
         }
     }
+
+    /** Dijkstra's buckets alone, with \e CHUNK entries per pool chunk, as the search's queue. */
+    template <std::uint32_t CHUNK>
+    struct ChunkedBuckets
+    {
+        detail::BucketQueue<detail::CostEntry, CHUNK> buckets;
+        bool empty() { return buckets.empty(); }
+        detail::CostEntry pop() { return buckets.pop(); }
+        bool improves(CellIndex cell, double g) const { return buckets.improves(cell, g); }
+        void push(const detail::CostEntry &e, double) { buckets.push(e); }
+    };
+
+    /** Dijkstra on buckets of \e CHUNK-entry chunks from random starts to random goals matches
+        the reference exactly. */
+    template <std::uint32_t CHUNK>
+    void expectExactOnChunks(const Lattice &L, std::mt19937 &rng, double least, int searches)
+    {
+        const TableKernel kernel{L.neighbours.data(), L.cost.data(), least};
+        std::uniform_int_distribution<CellIndex> cell(0, static_cast<CellIndex>(L.neighbours.size() - 1));
+        detail::Workspace ws;
+        ChunkedBuckets<CHUNK> queue;
+        for (int i = 0; i < searches; ++i)
+        {
+            const CellIndex start = cell(rng), goal = cell(rng);
+            const auto dist = reference(L, start);
+            detail::Query q;
+            q.width = L.w;
+            q.height = L.h;
+            q.starts.push_back(start);
+            q.goals.push_back(goal);
+            ws.reserve(L.neighbours.size());
+            queue.buckets.start(least, 0.0, ws.flags.get(), ws.bound.get());
+            const auto r =
+                detail::search<detail::CostEntry>(kernel, q, ws, queue, ompl::base::plannerNonTerminatingCondition());
+            SCOPED_TRACE(::testing::Message() << "chunk " << CHUNK << " start " << start << " goal " << goal);
+            if (!std::isfinite(dist[goal]))
+                EXPECT_EQ(r.outcome, detail::Outcome::EXHAUSTED);
+            else
+                EXPECT_EQ(r.cost, dist[goal]);
+        }
+    }
 }  // namespace
 
 TEST(SearchQueues, FewDistinctCostsUseTheFifos)
@@ -191,7 +233,8 @@ TEST(SearchQueues, SwitchFromFewToManyCostsMidSearch)
 TEST(SearchQueues, NearTiesBelowFloatResolutionKeepTheCheaperEntry)
 {
     // Costs 1 + k 1e-13: many paths to a cell differ by less than a float's resolution, so the
-    // buckets' float bounds cannot tell their entries apart and the exact comparison must.
+    // FIFOs' float bounds cannot tell their entries apart; the hand-over to the buckets and the
+    // buckets' exact bounds must.
     std::mt19937 rng(13);
     std::uniform_int_distribution<int> k(0, 40);
     std::bernoulli_distribution diagonal(0.5);
@@ -203,10 +246,45 @@ TEST(SearchQueues, NearTiesBelowFloatResolutionKeepTheCheaperEntry)
     }
 }
 
+TEST(SearchQueues, BucketsSpanningManyPoolChunks)
+{
+    // Costs within 1e-4 of 1 and 1.4 under a bound of 1: a bucket of width ~1 holds a whole
+    // wavefront, hundreds of entries over many chunks, so chains of chunks, full last chunks
+    // and chunks reused by later buckets all occur many times.
+    std::mt19937 rng(16);
+    std::uniform_real_distribution<double> u(0.0, 1e-4);
+    std::bernoulli_distribution diagonal(0.5);
+    for (int trial = 0; trial < 4; ++trial)
+    {
+        const auto L =
+            randomLattice(120, 110, rng, [&](std::mt19937 &r) { return (diagonal(r) ? 1.4 : 1.0) + u(r); });
+        expectExact(L, rng, 1.0, 4);
+    }
+}
+
+TEST(SearchQueues, BucketsWithTinyChunks)
+{
+    // The buckets alone with chunks of 2 and 4 entries: every few entries a chain moves to its
+    // next chunk, last chunks are often full, and freed chunks come back in any order.
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(1.0, 2.0);
+    std::uniform_int_distribution<int> k(0, 40);
+    for (int trial = 0; trial < 10; ++trial)
+    {
+        const auto continuous = randomLattice(40, 30, rng, [&](std::mt19937 &r) { return u(r); });
+        const auto nearTies = randomLattice(40, 30, rng, [&](std::mt19937 &r) { return 1.0 + k(r) * 1e-13; });
+        for (const Lattice *L : {&continuous, &nearTies})
+        {
+            expectExactOnChunks<2>(*L, rng, 1.0, 4);
+            expectExactOnChunks<4>(*L, rng, 1.0, 4);
+        }
+    }
+}
+
 TEST(SearchQueues, CostRangeBeyondTheBucketRing)
 {
     // Costs 1e4 .. 1e7 (log-uniform) under a loose bound of 1: buckets of width 1, so keys reach
-    // far past the ring's 65536 buckets and wait in its side vector, in order.
+    // far past the ring's 65536 buckets and wait in its side chain, in order.
     std::mt19937 rng(14);
     std::uniform_real_distribution<double> e(4.0, 7.0);
     for (int trial = 0; trial < 15; ++trial)
