@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 namespace terraplan
@@ -77,9 +78,12 @@ namespace terraplan
                 }
                 void clear()
                 {
-                    std::fill(ring_.begin(), ring_.end(), Chain());
-                    std::fill(filled_.begin(), filled_.end(), 0);
-                    filledSlots_ = 0;
+                    if (filledSlots_ != 0)  // else every slot is empty already (up to MAX_RING of them)
+                    {
+                        std::fill(ring_.begin(), ring_.end(), Chain());
+                        std::fill(filled_.begin(), filled_.end(), 0);
+                        filledSlots_ = 0;
+                    }
                     far_ = Chain();
                     farMin_ = NONE;
                     pos_ = end_ = DONE;
@@ -194,6 +198,10 @@ namespace terraplan
                     }
                     else
                     {
+                        // Indices stay below DONE (no search queues 2^32 entries at once: that
+                        // would be 64 GiB and more).
+                        if (usedChunks_ >= DONE / CHUNK - 1)
+                            throw std::length_error("BucketQueue: more than 2^32 queued entries");
                         k = usedChunks_++;
                         if (pool_.size() < std::size_t(usedChunks_) * CHUNK)
                         {
