@@ -5,7 +5,57 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+
+namespace
+{
+    /** Top-left of the legend box (\e box, 4 px from the edges) at the corner or edge middle of
+        \e image where it hides the least: no start or goal marker (radius \e r) if any place
+        allows, then the fewest path samples (every few pixels along each polyline, widened by
+        \e thick), then a corner before an edge middle, then the place farthest from start and
+        goal. */
+    cv::Point legendOrigin(const cv::Size &image, const cv::Size &box, const std::vector<std::vector<cv::Point>> &paths,
+                           const cv::Point &start, const cv::Point &goal, int r, int thick)
+    {
+        const int left = 4, right = image.width - box.width - 4, top = 4, bottom = image.height - box.height - 4;
+        const int midX = (left + right) / 2, midY = (top + bottom) / 2;
+        const cv::Point places[8] = {{left, top},    {right, top},    {left, bottom}, {right, bottom},
+                                     {midX, top},    {midX, bottom},  {left, midY},   {right, midY}};
+        cv::Point best(left, top);
+        double bestScore = std::numeric_limits<double>::infinity();
+        double bestClearance = -1.0;
+        for (int place = 0; place < 8; ++place)
+        {
+            const cv::Point corner = places[place];
+            const cv::Rect area(corner, box);
+            auto hides = [&](const cv::Point &p, int margin)
+            {
+                return p.x >= area.x - margin && p.x < area.x + area.width + margin && p.y >= area.y - margin &&
+                       p.y < area.y + area.height + margin;
+            };
+            // Whole numbers, so that ties are exact: markers, then path samples, then corners first.
+            double score = 1e12 * (hides(start, r) + hides(goal, r)) + (place < 4 ? 0 : 1);
+            for (const auto &pts : paths)
+                for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+                {
+                    const cv::Point d = pts[i + 1] - pts[i];
+                    const int n = std::max(1, static_cast<int>(std::ceil(cv::norm(d) / 4.0)));
+                    for (int k = 0; k < n; ++k)
+                        score += 2 * hides(pts[i] + d * (static_cast<double>(k) / n), thick);
+                }
+            const cv::Point centre = corner + cv::Point(box.width / 2, box.height / 2);
+            const double clearance = std::min(cv::norm(centre - start), cv::norm(centre - goal));
+            if (score < bestScore || (score == bestScore && clearance > bestClearance))
+            {
+                best = corner;
+                bestScore = score;
+                bestClearance = clearance;
+            }
+        }
+        return best;
+    }
+}  // namespace
 
 void terraplan::apps::writePathImage(const std::string &path, const maps::RoadMap &map,
                                      const std::vector<DrawnPath> &paths, const std::array<double, 2> &start,
@@ -40,37 +90,26 @@ void terraplan::apps::writePathImage(const std::string &path, const maps::RoadMa
     const int thick = std::max(2, std::max(img.cols, img.rows) / 400);
     auto toPx = [&](const std::array<double, 2> &p)
     { return cv::Point(static_cast<int>(std::lround(p[0] * scale)), static_cast<int>(std::lround(p[1] * scale))); };
+    std::vector<std::vector<cv::Point>> drawn;
     for (const auto &p : paths)
     {
         std::vector<cv::Point> pts;
         for (const auto &q : p.points)
             pts.push_back(toPx(q));
         cv::polylines(img, pts, false, cv::Scalar(p.bgr[0], p.bgr[1], p.bgr[2]), thick, cv::LINE_AA);
+        drawn.push_back(std::move(pts));
     }
     const int r = std::max(4, thick * 3);
     cv::circle(img, toPx(start), r, cv::Scalar(255, 128, 0), cv::FILLED, cv::LINE_AA);
     cv::circle(img, toPx(goal), r, cv::Scalar(255, 0, 255), cv::FILLED, cv::LINE_AA);
 
-    // Legend: one line per path, then start and goal, on a white box in the corner farthest from
-    // the start and the goal (so that it never hides them).
+    // Legend: one line per path, then start and goal, on a white box in the corner where it
+    // hides the least of the paths and never the start or the goal if it can help it.
     const double fs = std::max(0.4, img.cols / 1600.0);
     const int lineH = static_cast<int>(24 * fs / 0.5);
     const int rows = static_cast<int>(paths.size()) + 2;
     const cv::Size box(static_cast<int>(220 * fs / 0.5), lineH * rows + 8);
-    cv::Point origin(4, 4);
-    double clearest = -1.0;
-    for (const cv::Point corner :
-         {cv::Point(4, 4), cv::Point(img.cols - box.width - 4, 4), cv::Point(4, img.rows - box.height - 4),
-          cv::Point(img.cols - box.width - 4, img.rows - box.height - 4)})
-    {
-        const cv::Point centre = corner + cv::Point(box.width / 2, box.height / 2);
-        const double d = std::min(cv::norm(centre - toPx(start)), cv::norm(centre - toPx(goal)));
-        if (d > clearest)
-        {
-            clearest = d;
-            origin = corner;
-        }
-    }
+    const cv::Point origin = legendOrigin(img.size(), box, drawn, toPx(start), toPx(goal), r, thick);
     cv::rectangle(img, cv::Rect(origin, box), cv::Scalar(255, 255, 255), cv::FILLED);
     int y = origin.y + lineH;
     const int x0 = origin.x;

@@ -446,6 +446,49 @@ TEST(PlanCli, ImageIsAPngGdalCanOpen)
     GDALClose(ds);
 }
 
+TEST(PlanCli, ImageLegendHidesNeitherPathNorEndpoints)
+{
+    // A road round three sides of the map, from the top middle (20, 2) left, down, right and up
+    // to (37, 15): only the top-right corner is clear of it. (The corner farthest from start and
+    // goal, the bottom left, is on the path.)
+    Rgb img(BLACK);
+    img.rect(2, 2, 20, 2, GREEN);
+    img.rect(2, 2, 2, 27, GREEN);
+    img.rect(2, 27, 37, 27, GREEN);
+    img.rect(37, 15, 37, 27, GREEN);
+    const std::string map = terraplan::test::writeImage("ring-road.png", W, H, 3, img.px);
+    const std::string dir = outDir();
+    const std::string png = dir + "/path.png";
+    const Result r =
+        plan({"--map", map, "--legend", "paper", "--start", "20,2", "--goal", "37,15", "--image", png});
+    ASSERT_EQ(r.code, 0) << describe(r);
+    GDALAllRegister();
+    GDALDatasetH ds = GDALOpen(png.c_str(), GA_ReadOnly);
+    ASSERT_NE(ds, nullptr) << "GDAL cannot open " << png;
+    const int w = GDALGetRasterXSize(ds), h = GDALGetRasterYSize(ds);
+    ASSERT_EQ(w, 800);  // 20 pixels per cell
+    std::vector<std::uint8_t> rgb(3 * std::size_t(w) * h);
+    int bands[3] = {1, 2, 3};
+    ASSERT_EQ(GDALDatasetRasterIO(ds, GF_Read, 0, 0, w, h, rgb.data(), w, h, GDT_Byte, 3, bands, 3, 3 * w, 1),
+              CE_None);
+    GDALClose(ds);
+    auto pixel = [&](int x, int y)
+    {
+        const std::size_t i = 3 * (std::size_t(y) * w + x);
+        return std::array<int, 3>{{rgb[i], rgb[i + 1], rgb[i + 2]}};
+    };
+    const std::array<int, 3> white{{255, 255, 255}};
+    // The legend box: the top-right corner, 4 pixels in from the edges.
+    EXPECT_EQ(pixel(w - 6, 6), white);
+    EXPECT_EQ(pixel(w - 200, 60), white);
+    // The other corners show the map and the path (drawn red over the cells of row 27).
+    for (const auto &xy : {std::array<int, 2>{{6, 6}}, {{6, h - 6}}, {{w - 6, h - 6}}})
+        EXPECT_NE(pixel(xy[0], xy[1]), white) << xy[0] << "," << xy[1];
+    const auto onPath = pixel(5 * 20 + 10, 27 * 20 + 10);
+    EXPECT_GT(onPath[0], 150) << "no path drawn at cell 5,27";
+    EXPECT_LT(onPath[1], 60);
+}
+
 TEST(PlanCli, BothOutputsTogether)
 {
     const std::string dir = outDir();
