@@ -75,6 +75,9 @@ namespace terraplan
                         radix_.push(item);
                     }
                 }
+                /** The cheapest goal entry: \e popped (just popped, its cell flagged GOAL), or one
+                    the buckets hold in the bucket served (see BucketQueue::cheapestGoal). */
+                Item cheapestGoal(const Item &popped) const { return many_ ? buckets_.cheapestGoal(popped) : popped; }
                 /** The item of smallest key (call only after empty() returned false). */
                 [[gnu::always_inline]] Item pop()
                 {

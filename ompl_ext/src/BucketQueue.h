@@ -100,7 +100,7 @@ namespace terraplan
                 {
                     return g < pool_[bound_[cell]].g();
                 }
-                /** Queue \e item, the least entry of its cell from now on. */
+                /** Queue \e item, the least entry of its cell from now on (after start()). */
                 [[gnu::always_inline]] void push(const Item &item) { file(item, bucketOf(item.f)); }
                 /** Queue \e item, handed over from another queue with the cell's other entries
                     there: the least of them is kept (the first of equal ones), entries of closed
@@ -140,6 +140,31 @@ namespace terraplan
                         advance();
                     }
                     return !openNonEmpty();
+                }
+                /** The cheapest of \e popped, just popped (its cell flagged GOAL), and the live
+                    entries of goal cells left in the bucket served. With several goal cells the
+                    first goal popped need not be the cheapest, as a bucket is served in arrival
+                    order; but none can be cheaper that is not in this bucket yet (it would reach
+                    a later bucket). Equal costs keep \e popped. */
+                Item cheapestGoal(const Item &popped) const
+                {
+                    Item best = popped;
+                    std::uint32_t i = pos_;
+                    while (i != end_)
+                    {
+                        const Item &e = pool_[i];
+                        if (bound_[e.cell] == i && (flags_[e.cell] & GOAL) && e.g() < best.g())
+                            best = e;
+                        ++i;
+                        if (!(i & (CHUNK - 1)))
+                        {
+                            const std::uint32_t k = i / CHUNK - 1;
+                            if (k == tail_)
+                                break;  // after a full last chunk (end_ is DONE)
+                            i = link_[k] * CHUNK;
+                        }
+                    }
+                    return best;
                 }
                 /** The next entry (call only after empty() returned false). */
                 [[gnu::always_inline]] Item pop()
@@ -315,10 +340,13 @@ namespace terraplan
                         prefetch(pos_ + i);
                 }
 
-                /** Fetch the cell state of the entry at pool index \e i early (its content may be
-                    stale: a prefetch of any cell is harmless). */
+                /** Fetch the cell state of the entry at pool index \e i, in a chunk of the served
+                    chain, early. Past the chain's last entry the chunk holds what an earlier search
+                    (of another lattice, perhaps) left: skipped. */
                 [[gnu::always_inline]] void prefetch(std::uint32_t i) const
                 {
+                    if (i >= end_ && i / CHUNK == tail_)
+                        return;
                     __builtin_prefetch(bound_ + pool_[i].cell);
                     __builtin_prefetch(flags_ + pool_[i].cell);
                 }

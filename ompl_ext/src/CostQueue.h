@@ -181,6 +181,12 @@ namespace terraplan
                     fifo_[i].push(item);
                     ++size_;
                 }
+                /** The cheapest goal entry: \e popped (just popped, its cell flagged GOAL), or one
+                    the buckets hold in the bucket served (see BucketQueue::cheapestGoal). */
+                Item cheapestGoal(const Item &popped) const
+                {
+                    return mode_ == Mode::BUCKETS ? buckets_.cheapestGoal(popped) : popped;
+                }
                 /** The item of smallest key (the queue must not be empty). */
                 [[gnu::always_inline]] Item pop()
                 {

@@ -146,6 +146,8 @@ namespace terraplan
                 BinaryQueue(std::vector<Entry> &v, std::uint32_t *bound) : v_(v), bound_{bound} {}
                 bool empty() const { return v_.empty(); }
                 bool improves(CellIndex cell, double g) const { return bound_.improves(cell, g); }
+                /** \e popped: a heap pops the cheapest goal first. */
+                const Entry &cheapestGoal(const Entry &popped) const { return popped; }
                 void push(const Entry &e, double)
                 {
                     bound_.set(e.cell, e.cost);
@@ -164,6 +166,14 @@ namespace terraplan
                 std::vector<Entry> &v_;
                 FloatBound bound_;
             };
+
+            /** Flags \e fl of a cell closing, reached by direction \e dir (8: a start). */
+            inline std::uint8_t closed(std::uint8_t fl, std::uint8_t dir)
+            {
+                fl = static_cast<std::uint8_t>(fl | CLOSED);
+                return dir == 8 ? static_cast<std::uint8_t>(fl | START)
+                                : static_cast<std::uint8_t>((fl & ~DIR_MASK) | dir);
+            }
 
             /** Whether a kernel says its edges are costly to evaluate (member COSTLY_EDGES). */
             template <class Kernel, class = void>
@@ -237,17 +247,20 @@ namespace terraplan
                     std::uint8_t fl = flags[e.cell];
                     if (fl & CLOSED)
                         continue;  // a stale duplicate: skipped on pop instead of decrease-key
-                    fl |= CLOSED;
-                    fl = e.dir == 8 ? static_cast<std::uint8_t>(fl | START)
-                                    : static_cast<std::uint8_t>((fl & ~DIR_MASK) | e.dir);
+                    fl = closed(fl, e.dir);
                     flags[e.cell] = fl;
                     ++result.expansions;
                     const double eg = e.g();
                     if (fl & GOAL)
                     {
+                        // With several goal cells a bucket queue may hold a cheaper one in the
+                        // bucket served (arrival order): the queue names the cheapest.
+                        const E best = heap.cheapestGoal(e);
+                        if (best.cell != e.cell)
+                            flags[best.cell] = closed(flags[best.cell], best.dir);
                         result.outcome = Outcome::FOUND;
-                        result.goal = e.cell;
-                        result.cost = eg;
+                        result.goal = best.cell;
+                        result.cost = best.g();
                         return result;
                     }
                     if (--untilCheck == 0)

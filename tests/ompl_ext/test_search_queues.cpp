@@ -142,6 +142,53 @@ namespace
         }
     }
 
+    /** Both searches from one start to a block of \e side x \e side goal cells find the cheapest
+        of them, and its path. */
+    void expectCheapestGoal(const Lattice &L, std::mt19937 &rng, double least, int side, int searches)
+    {
+        const TableKernel kernel{L.neighbours.data(), L.cost.data(), least};
+        std::uniform_int_distribution<int> x(0, L.w - side), y(0, L.h - side);
+        detail::Workspace ws;
+        for (int i = 0; i < searches; ++i)
+        {
+            const CellIndex start = static_cast<CellIndex>(y(rng) * L.w + x(rng));
+            const auto dist = reference(L, start);
+            const int gx = x(rng), gy = y(rng);
+            std::vector<CellIndex> goals;
+            double best = std::numeric_limits<double>::infinity();
+            for (int dy = 0; dy < side; ++dy)
+                for (int dx = 0; dx < side; ++dx)
+                {
+                    goals.push_back(static_cast<CellIndex>((gy + dy) * L.w + gx + dx));
+                    best = std::min(best, dist[goals.back()]);
+                }
+            for (bool informed : {false, true})
+            {
+                detail::Query q;
+                q.width = L.w;
+                q.height = L.h;
+                q.starts.push_back(start);
+                q.goals = goals;
+                q.useHeuristic = informed;
+                ws.reserve(L.neighbours.size());
+                const auto r = detail::search(kernel, q, ws, ompl::base::plannerNonTerminatingCondition());
+                SCOPED_TRACE(::testing::Message() << "start " << start << " goals at " << gx << "," << gy << " A* "
+                                                  << informed);
+                if (!std::isfinite(best))
+                {
+                    EXPECT_EQ(r.outcome, detail::Outcome::EXHAUSTED);
+                    continue;
+                }
+                ASSERT_EQ(r.outcome, detail::Outcome::FOUND);
+                EXPECT_EQ(r.cost, best);
+                EXPECT_EQ(dist[r.goal], best);
+                const auto path = detail::tracePath(ws, L.w, r.goal);
+                EXPECT_EQ(path.front(), start);
+                EXPECT_EQ(path.back(), r.goal);
+            }
+        }
+    }
+
     /** Dijkstra's buckets alone, with \e CHUNK entries per pool chunk, as the search's queue. */
     template <std::uint32_t CHUNK>
     struct ChunkedBuckets
@@ -150,6 +197,7 @@ namespace
         bool empty() { return buckets.empty(); }
         detail::CostEntry pop() { return buckets.pop(); }
         bool improves(CellIndex cell, double g) const { return buckets.improves(cell, g); }
+        detail::CostEntry cheapestGoal(const detail::CostEntry &popped) const { return buckets.cheapestGoal(popped); }
         void push(const detail::CostEntry &e, double) { buckets.push(e); }
     };
 
@@ -259,6 +307,56 @@ TEST(SearchQueues, BucketsSpanningManyPoolChunks)
         const auto L =
             randomLattice(120, 110, rng, [&](std::mt19937 &r) { return (diagonal(r) ? 1.4 : 1.0) + u(r); });
         expectExact(L, rng, 1.0, 4);
+    }
+}
+
+TEST(SearchQueues, CheapestOfSeveralGoalsInOneBucket)
+{
+    // A row: 17 starts with edges of distinct costs (the 17th moves Dijkstra and A* to the
+    // buckets), and one more start with two goal neighbours, 1.105 east (queued first) and 1.1
+    // west. Both lie in one bucket of width ~1, served in arrival order: the search must still
+    // return the cheaper goal.
+    const int w = 40;
+    Lattice L{w, 1, std::vector<std::uint8_t>(w, 0), std::vector<double>(8 * w, 1.0)};
+    detail::Query q;
+    q.width = w;
+    q.height = 1;
+    for (int i = 0; i < 17; ++i)
+    {
+        L.neighbours[2 * i] = 1u << 0;  // east
+        L.cost[8 * 2 * i] = 10.0 + 0.1 * i;
+        q.starts.push_back(static_cast<CellIndex>(2 * i));
+    }
+    L.neighbours[36] = (1u << 0) | (1u << 1);  // east to 37, west to 35
+    L.cost[8 * 36 + 0] = 1.105;
+    L.cost[8 * 36 + 1] = 1.1;
+    q.starts.push_back(36);
+    q.goals = {37, 35};
+    const TableKernel kernel{L.neighbours.data(), L.cost.data(), 1.0};
+    for (bool informed : {false, true})
+    {
+        detail::Workspace ws;
+        ws.reserve(w);
+        q.useHeuristic = informed;
+        const auto r = detail::search(kernel, q, ws, ompl::base::plannerNonTerminatingCondition());
+        ASSERT_EQ(r.outcome, detail::Outcome::FOUND) << "A* " << informed;
+        EXPECT_EQ(r.goal, 35u) << "A* " << informed;
+        EXPECT_EQ(r.cost, 1.1) << "A* " << informed;
+        EXPECT_EQ(detail::tracePath(ws, w, r.goal), (std::vector<CellIndex>{36, 35})) << "A* " << informed;
+    }
+}
+
+TEST(SearchQueues, CheapestOfAGoalRegion)
+{
+    // Continuous costs of small spread, so that a bucket holds many cells, and goal regions of
+    // 3 x 3 and 6 x 6 cells: the cheapest goal cell, against the reference.
+    std::mt19937 rng(18);
+    std::uniform_real_distribution<double> u(1.0, 1.05);
+    for (int trial = 0; trial < 10; ++trial)
+    {
+        const auto L = randomLattice(40, 30, rng, [&](std::mt19937 &r) { return u(r); });
+        expectCheapestGoal(L, rng, 1.0, 3, 4);
+        expectCheapestGoal(L, rng, 1.0, 6, 4);
     }
 }
 
