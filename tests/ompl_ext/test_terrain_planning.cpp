@@ -12,12 +12,15 @@
 #include "tests/support/TestRasters.h"
 
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 namespace ob = ompl::base;
@@ -260,4 +263,68 @@ TEST(TerrainPlanning, RandomDemsAgainstBruteForce)
     }
     EXPECT_GT(solved, 80);
     EXPECT_GT(failed, 3);
+}
+
+TEST(TerrainPlanning, GoalRegionOnRandomDemsAgainstBruteForce)
+{
+    // A goal region, every cell centre at x >= gx (a strip along the right edge), on gently
+    // rough terrain with road weights 1 - 1.3: the edge costs are all distinct, so the planners
+    // search on buckets, and the strip's near cells often cost nearly the same (within one
+    // bucket). The planners must return the cheapest goal cell, not the first out of its bucket.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    class RightOf : public ob::GoalRegion
+    {
+    public:
+        RightOf(const ob::SpaceInformationPtr &si, double gx) : ob::GoalRegion(si), gx_(gx) { setThreshold(0.25); }
+        double distanceGoal(const ob::State *s) const override
+        {
+            return std::max(0.0, gx_ - s->as<ob::RealVectorStateSpace::StateType>()->values[0]);
+        }
+
+    private:
+        double gx_;
+    };
+    const int w = 24, h = 18;
+    const double gx = w - 4.5;  // the strip's four columns of cell centres
+    int solved = 0;
+    for (int trial = 0; trial < 30; ++trial)
+    {
+        std::vector<float> z(std::size_t(w) * h), weight(std::size_t(w) * h);
+        for (auto &v : z)
+            v = static_cast<float>(0.02 * u(rng));
+        for (auto &v : weight)
+            v = static_cast<float>(1.0 + 0.3 * u(rng));
+        to::SlopeParams p;
+        p.kUp = 2.0;
+        p.kDown = 0.5;
+        const Terrain t(std::make_shared<mp::RoadMap>(w, h, weight, 1.0, "roads"),
+                        std::make_shared<mp::ElevationMap>(w, h, z, 1.0, "random"), p);
+        const int sx = std::uniform_int_distribution<int>(0, 4)(rng);
+        const int sy = std::uniform_int_distribution<int>(0, h - 1)(rng);
+        double expected = std::numeric_limits<double>::infinity();
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                if (t.roads->isFree(x, y) && x + 0.5 >= gx)
+                    expected = std::min(expected, terraplan::test::bellmanFordSlope(*t.roads, *t.dem, p, sx, sy, x, y));
+        if (std::isinf(expected))
+            continue;
+        for (bool astar : {false, true})
+        {
+            const auto pdef = terraplan::state_spaces::makeRasterProblem(t.si, sx + 0.5, sy + 0.5, gx, h / 2.0, t.opt);
+            pdef->setGoal(std::make_shared<RightOf>(t.si, gx));
+            ob::PlannerPtr planner;
+            if (astar)
+                planner = std::make_shared<te::GridAStar>(t.si);
+            else
+                planner = std::make_shared<te::GridDijkstra>(t.si);
+            planner->setProblemDefinition(pdef);
+            ASSERT_EQ(planner->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION) << "trial " << trial;
+            EXPECT_NEAR(pdef->getSolutionPath()->cost(t.opt).value(), expected, 1e-9 * expected)
+                << "trial " << trial << " A* " << astar;
+        }
+        ++solved;
+    }
+    EXPECT_GE(solved, 25);
 }
