@@ -20,8 +20,8 @@ namespace
     {
         const int left = 4, right = image.width - box.width - 4, top = 4, bottom = image.height - box.height - 4;
         const int midX = (left + right) / 2, midY = (top + bottom) / 2;
-        const cv::Point places[8] = {{left, top},    {right, top},    {left, bottom}, {right, bottom},
-                                     {midX, top},    {midX, bottom},  {left, midY},   {right, midY}};
+        const cv::Point places[8] = {{left, top}, {right, top},   {left, bottom}, {right, bottom},
+                                     {midX, top}, {midX, bottom}, {left, midY},   {right, midY}};
         cv::Point best(left, top);
         double bestScore = std::numeric_limits<double>::infinity();
         double bestClearance = -1.0;

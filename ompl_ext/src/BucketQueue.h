@@ -454,20 +454,20 @@ namespace terraplan
                     return NONE;  // not reached while filledSlots_ > 0
                 }
 
-                std::vector<Item> pool_;                     ///< chunks of CHUNK entries
-                std::vector<std::uint32_t> link_;            ///< per chunk: the next of its chain
-                std::vector<std::uint32_t> free_;            ///< chunks to reuse
-                std::uint32_t usedChunks_{0};                ///< chunks handed out at least once
-                std::vector<Chain> ring_;                    ///< bucket b in slot b mod size
-                std::vector<std::uint64_t> filled_;          ///< bit per ring slot: non-empty
-                std::size_t filledSlots_{0};                 ///< non-empty ring slots
-                std::uint32_t pos_{DONE};                    ///< next entry of the served bucket
-                std::uint32_t end_{DONE};                    ///< pos_ once it is done (see serve())
-                std::uint32_t tail_{NO_CHUNK};               ///< its last chunk (NO_CHUNK: none served)
-                Chain far_;                                  ///< buckets beyond the ring
-                std::uint64_t farMin_{NONE};                 ///< least bucket in far_
-                std::uint64_t current_{0};                   ///< the bucket served
-                double inverse_{1.0};                        ///< 1 / width
+                std::vector<Item> pool_;                      ///< chunks of CHUNK entries
+                std::vector<std::uint32_t> link_;             ///< per chunk: the next of its chain
+                std::vector<std::uint32_t> free_;             ///< chunks to reuse
+                std::uint32_t usedChunks_{0};                 ///< chunks handed out at least once
+                std::vector<Chain> ring_;                     ///< bucket b in slot b mod size
+                std::vector<std::uint64_t> filled_;           ///< bit per ring slot: non-empty
+                std::size_t filledSlots_{0};                  ///< non-empty ring slots
+                std::uint32_t pos_{DONE};                     ///< next entry of the served bucket
+                std::uint32_t end_{DONE};                     ///< pos_ once it is done (see serve())
+                std::uint32_t tail_{NO_CHUNK};                ///< its last chunk (NO_CHUNK: none served)
+                Chain far_;                                   ///< buckets beyond the ring
+                std::uint64_t farMin_{NONE};                  ///< least bucket in far_
+                std::uint64_t current_{0};                    ///< the bucket served
+                double inverse_{1.0};                         ///< 1 / width
                 std::vector<objectives::CellIndex> adopted_;  ///< cells MARKed by adopt()
                 std::uint8_t *flags_{nullptr};
                 std::uint32_t *bound_{nullptr};

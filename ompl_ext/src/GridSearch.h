@@ -69,9 +69,9 @@ namespace terraplan
                 std::size_t cells{0};
                 std::unique_ptr<std::uint8_t[]> flags;   ///< per cell, see CellFlags.h
                 std::unique_ptr<std::uint32_t[]> bound;  ///< per cell, kept by the queue (CellFlags.h)
-                CostQueue<CostEntry> dijkstra;          ///< the queue of Dijkstra (FIFOs per edge cost)
-                AStarQueue<Entry> astar;                ///< the queue of A* (weight 1: keys are monotone)
-                std::vector<Entry> heap;                ///< the queue of weighted A* (keys not monotone)
+                CostQueue<CostEntry> dijkstra;           ///< the queue of Dijkstra (FIFOs per edge cost)
+                AStarQueue<Entry> astar;                 ///< the queue of A* (weight 1: keys are monotone)
+                std::vector<Entry> heap;                 ///< the queue of weighted A* (keys not monotone)
 
                 void reserve(std::size_t n)
                 {
@@ -308,10 +308,11 @@ namespace terraplan
                         if ((fn & SEEN) && !heap.improves(n, g))
                             continue;
                         flags[n] = static_cast<std::uint8_t>(fn | SEEN);
-                        heap.push(makeEntry<E>(
-                                      informed ? g + h(ex + objectives::LATTICE_DX[d], ey + objectives::LATTICE_DY[d]) : g,
-                                      g, n, static_cast<std::uint8_t>(d)),
-                                  c);
+                        heap.push(
+                            makeEntry<E>(
+                                informed ? g + h(ex + objectives::LATTICE_DX[d], ey + objectives::LATTICE_DY[d]) : g, g,
+                                n, static_cast<std::uint8_t>(d)),
+                            c);
                     }
                 }
                 result.outcome = Outcome::EXHAUSTED;

@@ -459,8 +459,7 @@ TEST(PlanCli, ImageLegendHidesNeitherPathNorEndpoints)
     const std::string map = terraplan::test::writeImage("ring-road.png", W, H, 3, img.px);
     const std::string dir = outDir();
     const std::string png = dir + "/path.png";
-    const Result r =
-        plan({"--map", map, "--legend", "paper", "--start", "20,2", "--goal", "37,15", "--image", png});
+    const Result r = plan({"--map", map, "--legend", "paper", "--start", "20,2", "--goal", "37,15", "--image", png});
     ASSERT_EQ(r.code, 0) << describe(r);
     GDALAllRegister();
     GDALDatasetH ds = GDALOpen(png.c_str(), GA_ReadOnly);
@@ -469,8 +468,7 @@ TEST(PlanCli, ImageLegendHidesNeitherPathNorEndpoints)
     ASSERT_EQ(w, 800);  // 20 pixels per cell
     std::vector<std::uint8_t> rgb(3 * std::size_t(w) * h);
     int bands[3] = {1, 2, 3};
-    ASSERT_EQ(GDALDatasetRasterIO(ds, GF_Read, 0, 0, w, h, rgb.data(), w, h, GDT_Byte, 3, bands, 3, 3 * w, 1),
-              CE_None);
+    ASSERT_EQ(GDALDatasetRasterIO(ds, GF_Read, 0, 0, w, h, rgb.data(), w, h, GDT_Byte, 3, bands, 3, 3 * w, 1), CE_None);
     GDALClose(ds);
     auto pixel = [&](int x, int y)
     {

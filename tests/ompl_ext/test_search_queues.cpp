@@ -172,8 +172,8 @@ namespace
                 q.useHeuristic = informed;
                 ws.reserve(L.neighbours.size());
                 const auto r = detail::search(kernel, q, ws, ompl::base::plannerNonTerminatingCondition());
-                SCOPED_TRACE(::testing::Message() << "start " << start << " goals at " << gx << "," << gy << " A* "
-                                                  << informed);
+                SCOPED_TRACE(::testing::Message()
+                             << "start " << start << " goals at " << gx << "," << gy << " A* " << informed);
                 if (!std::isfinite(best))
                 {
                     EXPECT_EQ(r.outcome, detail::Outcome::EXHAUSTED);
@@ -304,8 +304,7 @@ TEST(SearchQueues, BucketsSpanningManyPoolChunks)
     std::bernoulli_distribution diagonal(0.5);
     for (int trial = 0; trial < 4; ++trial)
     {
-        const auto L =
-            randomLattice(120, 110, rng, [&](std::mt19937 &r) { return (diagonal(r) ? 1.4 : 1.0) + u(r); });
+        const auto L = randomLattice(120, 110, rng, [&](std::mt19937 &r) { return (diagonal(r) ? 1.4 : 1.0) + u(r); });
         expectExact(L, rng, 1.0, 4);
     }
 }
