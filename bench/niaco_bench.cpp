@@ -44,12 +44,6 @@ namespace
         return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
     }
 
-    ob::ProblemDefinitionPtr problem(const ob::SpaceInformationPtr &si, const ob::OptimizationObjectivePtr &opt,
-                                     const Query &q)
-    {
-        return terraplan::bench::paperProblem(si, opt, q);
-    }
-
     double solutionCost(const ob::ProblemDefinitionPtr &pdef, const ob::OptimizationObjectivePtr &opt)
     {
         return pdef->hasExactSolution() ? pdef->getSolutionPath()->cost(opt).value() : -1.0;
@@ -61,7 +55,7 @@ namespace
     {
         for (const auto &q : queries)
         {
-            auto pdef = problem(si, opt, q);
+            auto pdef = terraplan::bench::paperProblem(si, opt, q);
             tp::ompl_ext::GridDijkstra dijkstra(si);
             dijkstra.setProblemDefinition(pdef);
             dijkstra.setup();

@@ -133,12 +133,11 @@ namespace terraplan
                     the served one is done (so this is not const). */
                 [[gnu::always_inline]] bool empty()
                 {
-                    while (pos_ != end_)
-                    {
-                        if (bound_[pool_[pos_].cell] == pos_)
-                            return false;  // the live entry of its cell
-                        advance();
-                    }
+                    // The served bucket's stale entries are skipped here, inline; openNonEmpty()
+                    // does the same after each bucket it opens.
+                    for (; pos_ != end_; advance())
+                        if (live(pos_))
+                            return false;
                     return !openNonEmpty();
                 }
                 /** The cheapest of \e popped, just popped (its cell flagged GOAL), and the live
@@ -149,20 +148,13 @@ namespace terraplan
                 Item cheapestGoal(const Item &popped) const
                 {
                     Item best = popped;
-                    std::uint32_t i = pos_;
-                    while (i != end_)
+                    for (std::uint32_t i = pos_; i != end_;)
                     {
                         const Item &e = pool_[i];
-                        if (bound_[e.cell] == i && (flags_[e.cell] & GOAL) && e.g() < best.g())
+                        if (live(i) && (flags_[e.cell] & GOAL) && e.g() < best.g())
                             best = e;
-                        ++i;
-                        if (!(i & (CHUNK - 1)))
-                        {
-                            const std::uint32_t k = i / CHUNK - 1;
-                            if (k == tail_)
-                                break;  // after a full last chunk (end_ is DONE)
-                            i = link_[k] * CHUNK;
-                        }
+                        if (!(++i & (CHUNK - 1)))
+                            i = after(i / CHUNK - 1);
                     }
                     return best;
                 }
@@ -192,6 +184,13 @@ namespace terraplan
                     std::uint32_t head{0};
                     std::uint32_t end{0};
                 };
+
+                /** Whether the entry at pool index \e i is its cell's live one. */
+                [[gnu::always_inline]] bool live(std::uint32_t i) const { return bound_[pool_[i].cell] == i; }
+
+                /** Where the served chain goes on after its chunk \e k: the next chunk's first index,
+                    or DONE (end_ after a full last chunk) when \e k is the last. */
+                std::uint32_t after(std::uint32_t k) const { return k == tail_ ? DONE : link_[k] * CHUNK; }
 
                 /** Bucket index of a key, from 1 (0 is "before every key"); huge and infinite keys
                     share the last index below NONE. */
@@ -329,13 +328,16 @@ namespace terraplan
                 [[gnu::noinline]] void nextChunk()
                 {
                     const std::uint32_t k = pos_ / CHUNK - 1;
-                    if (k == tail_)
-                    {
-                        pos_ = DONE;
+                    pos_ = after(k);
+                    if (pos_ == DONE)
                         return;
-                    }
                     free_.push_back(k);
-                    pos_ = link_[k] * CHUNK;
+                    prefetchChunk();
+                }
+
+                /** Fetch the cell state of the first entries of the chunk that starts at pos_. */
+                void prefetchChunk() const
+                {
                     for (std::uint32_t i = 0; i < 8 && i < CHUNK; ++i)
                         prefetch(pos_ + i);
                 }
@@ -359,21 +361,18 @@ namespace terraplan
                     pos_ = chain.head * CHUNK;
                     tail_ = (chain.end - 1) / CHUNK;
                     end_ = chain.end & (CHUNK - 1) ? chain.end : DONE;
-                    for (std::uint32_t i = 0; i < 8 && ((pos_ + i) ^ pos_) < CHUNK; ++i)
-                        prefetch(pos_ + i);
+                    prefetchChunk();
                 }
 
-                /** Open buckets until one has a live entry at pos_; false when none is left. */
+                /** Skip stale entries, opening buckets until one has a live entry at pos_; false
+                    when none is left. */
                 [[gnu::noinline]] bool openNonEmpty()
                 {
                     for (;;)
                     {
-                        while (pos_ != end_)
-                        {
-                            if (bound_[pool_[pos_].cell] == pos_)
+                        for (; pos_ != end_; advance())
+                            if (live(pos_))
                                 return true;
-                            advance();
-                        }
                         if (tail_ != NO_CHUNK)
                         {
                             free_.push_back(tail_);  // the served chain's last chunk
@@ -407,29 +406,20 @@ namespace terraplan
                 }
 
                 /** Move the live side items that fit in the ring now (all lie above current_);
-                    the others start a new side chain. */
+                    the others start a new side chain. The side chain is read like a bucket (the
+                    served one is done), so its chunks are freed as they are read, its last one
+                    when the next bucket opens. */
                 [[gnu::noinline]] void refileFar()
                 {
-                    const Chain far = far_;
+                    serve(far_);
                     far_ = Chain();
                     farMin_ = NONE;
-                    std::uint32_t k = far.head;
-                    const std::uint32_t last = (far.end - 1) / CHUNK;
-                    for (;;)
-                    {
-                        const std::uint32_t stop = k == last ? far.end : (k + 1) * CHUNK;
-                        for (std::uint32_t i = k * CHUNK; i < stop; ++i)
+                    for (; pos_ != end_; advance())
+                        if (live(pos_))
                         {
-                            const Item it = pool_[i];
-                            if (bound_[it.cell] == i)
-                                file(it, bucketOf(it.f));
+                            const Item it = pool_[pos_];  // a copy: filing may grow the pool
+                            file(it, bucketOf(it.f));
                         }
-                        const std::uint32_t next = link_[k];
-                        free_.push_back(k);
-                        if (k == last)
-                            break;
-                        k = next;
-                    }
                 }
 
                 /** The bucket index of the first filled slot after current_ (the ring holds only
