@@ -16,8 +16,8 @@ build: setup
 	cmake --build $(BUILD) -j$(JOBS)
 
 demo: build
-	$(BUILD)/apps/terraplan bench maps/demo.cfg --output $(DEMO_OUT)/roads
-	$(BUILD)/apps/terraplan bench maps/demo_terrain.cfg --output $(DEMO_OUT)/terrain
+	$(BUILD)/apps/terraplan bench maps/demo.cfg --output $(DEMO_OUT)/roads --overwrite
+	$(BUILD)/apps/terraplan bench maps/demo_terrain.cfg --output $(DEMO_OUT)/terrain --overwrite
 
 test: test-plain test-asan
 
@@ -37,8 +37,8 @@ bench: build
 
 # The paper's Tables I and II (needs ../shared/paper).
 paper: build
-	$(BUILD)/apps/terraplan bench configs/paper_2d.cfg
-	$(BUILD)/apps/terraplan bench configs/paper_3d.cfg
+	$(BUILD)/apps/terraplan bench configs/paper_2d.cfg --overwrite
+	$(BUILD)/apps/terraplan bench configs/paper_3d.cfg --overwrite
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) results

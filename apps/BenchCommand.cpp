@@ -1,15 +1,21 @@
 #include "apps/BenchCommand.h"
 
 #include "apps/BenchConfig.h"
+#include "apps/BenchTable.h"
+#include "apps/Interrupt.h"
 #include "apps/PathImage.h"
+#include "apps/ResultsFolder.h"
+#include "apps/AtomicFile.h"
 #include "maps/ElevationMapIO.h"
 #include "ompl_ext/BenchmarkGlue.h"
+#include "ompl_ext/BenchmarkLog.h"
 #include "ompl_ext/PlannerRegistry.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <boost/program_options.hpp>
@@ -17,6 +23,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -31,6 +38,7 @@ namespace fs = std::filesystem;
 namespace
 {
     using Points = std::vector<std::array<double, 2>>;
+    using Experiments = std::map<std::string, std::vector<ompl::tools::Benchmark::CompleteExperiment>>;
 
     /** The paper's colours for its planners (B, G, R), distinct others for the rest. */
     std::array<int, 3> plannerColour(const std::string &type, std::size_t index)
@@ -49,55 +57,6 @@ namespace
                                                     {{120, 120, 0}}, {{60, 60, 60}}, {{200, 100, 255}}};
         return others[index % (sizeof(others) / sizeof(others[0]))];
     }
-
-    double median(std::vector<double> v)
-    {
-        v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
-        if (v.empty())
-            return std::numeric_limits<double>::quiet_NaN();
-        std::sort(v.begin(), v.end());
-        const std::size_t n = v.size();
-        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-    }
-
-    double value(const std::map<std::string, std::string> &run, const std::string &key)
-    {
-        const auto it = run.find(key);
-        if (it == run.end() || it->second.empty())
-            return std::numeric_limits<double>::quiet_NaN();
-        try
-        {
-            return std::stod(it->second);
-        }
-        catch (const std::exception &)
-        {
-            return std::numeric_limits<double>::quiet_NaN();
-        }
-    }
-
-    std::string num(double v, int precision = 6)
-    {
-        if (!std::isfinite(v))
-            return "";
-        std::ostringstream s;
-        s << std::setprecision(precision) << v;
-        return s.str();
-    }
-
-    /** Removes a folder unless released: no partial results folder is left behind. */
-    struct FolderGuard
-    {
-        std::string path;
-        bool keep{false};
-        ~FolderGuard()
-        {
-            if (!keep && !path.empty())
-            {
-                std::error_code ec;
-                fs::remove_all(path, ec);
-            }
-        }
-    };
 
     /** The summary plot: time, memory and cost per planner from the database (matplotlib). */
     const char *SUMMARY_SCRIPT = R"PY(
@@ -149,97 +108,64 @@ fig.savefig(out, dpi=110)
             out += c == '\'' ? std::string("'\\''") : std::string(1, c);
         return out + "'";
     }
-}  // namespace
 
-int terraplan::apps::benchCommand(const std::vector<std::string> &args)
-{
-    std::string configPath, output, shardText;
-    std::optional<unsigned> runs;
-    std::optional<double> timeLimit;
-    po::options_description desc("options");
-    desc.add_options()("config", po::value(&configPath), "experiment config (INI)")(
-        "output", po::value(&output), "results folder (default: [benchmark] output, else results/<config name>)")(
-        "shard", po::value(&shardText), "I/N: run only shard I of N (1 <= I <= N) of the runs")(
-        "runs", po::value<unsigned>(), "override [benchmark] run_count")(
-        "time", po::value<double>(), "override [benchmark] time_limit [s]")("help", "print this help");
-    po::positional_options_description pos;
-    pos.add("config", 1);
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(desc).positional(pos).run(), vm);
-    po::notify(vm);
-    if (vm.count("help") || configPath.empty())
+    /** FNV-1a of the file's bytes, in hex: shards of one experiment have the same config. */
+    std::string fileHash(const std::string &path)
     {
-        std::cout << "usage: terraplan bench CONFIG [--output DIR] [--shard I/N] [--runs N] [--time S]\n" << desc;
-        return configPath.empty() && !vm.count("help") ? 2 : 0;
+        std::ifstream in(path, std::ios::binary);
+        std::uint64_t h = 1469598103934665603ull;
+        char c;
+        while (in.get(c))
+            h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+        std::ostringstream s;
+        s << std::hex << std::setw(16) << std::setfill('0') << h;
+        return s.str();
     }
-    if (vm.count("runs"))
-        runs = vm["runs"].as<unsigned>();
-    if (vm.count("time"))
-        timeLimit = vm["time"].as<double>();
 
-    // Everything is checked before the first run.
-    BenchConfig config = readBenchConfig(configPath);
-    if (runs)
+    /** What the command line says. */
+    struct BenchOptions
     {
-        if (*runs == 0)
-            throw std::invalid_argument("--runs must be >= 1");
-        config.runCount = *runs;
-    }
-    if (timeLimit)
-    {
-        if (!(*timeLimit > 0))
-            throw std::invalid_argument("--time must be > 0");
-        config.timeLimit = *timeLimit;
-    }
-    unsigned shard = 1, shards = 1;
-    if (!shardText.empty())
-    {
-        char slash = 0;
-        std::istringstream in(shardText);
-        if (!(in >> shard >> slash >> shards) || slash != '/' || !in.eof() || shards == 0 || shard == 0 ||
-            shard > shards)
-            throw std::invalid_argument("--shard '" + shardText + "' is not I/N with 1 <= I <= N");
-    }
-    ompl::RNG::setSeed(config.seed + 7919u * (shard - 1));  // before any planner makes its RNG
-    const Problem problem = checkBenchConfig(config);
-    if (!problem.note.empty())
-        std::cerr << "terraplan: note: " << problem.note << std::endl;
-    // Runs r = 0 .. run_count-1 are dealt round-robin to shards.
-    const unsigned runsHere = config.runCount / shards + (shard - 1 < config.runCount % shards ? 1 : 0);
-    if (runsHere == 0)
-        throw std::invalid_argument("shard " + shardText + " has no runs (run_count " +
-                                    std::to_string(config.runCount) + ")");
-    if (output.empty())
-        output = config.output.empty() ? "results/" + fs::path(configPath).stem().string() : config.output;
-    if (system("command -v ompl_benchmark_statistics > /dev/null 2>&1") != 0)
-        throw std::runtime_error("ompl_benchmark_statistics not found (Debian package ompl-demos)");
-    const fs::path finalDir(output);
-    if (finalDir.has_parent_path() && !fs::exists(finalDir.parent_path()))
-        fs::create_directories(finalDir.parent_path());
-    FolderGuard tmp{output + ".tmp" + std::to_string(::getpid())};
-    fs::remove_all(tmp.path);
-    fs::create_directories(tmp.path + "/logs");
-
-    const std::string suffix = shards > 1 ? ".shard-" + std::to_string(shard) + "-of-" + std::to_string(shards) : "";
-    const std::size_t total = config.queries.size() * config.planners.size() * runsHere;
-    std::size_t done = 0;
-    const auto t0 = std::chrono::steady_clock::now();
-    const bool tty = ::isatty(2);
-    auto progress = [&]
-    {
-        ++done;
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const double remaining = elapsed / done * (total - done);
-        std::cerr << (tty ? "\r" : "") << "terraplan bench: runs " << done << "/" << total << ", elapsed " << std::fixed
-                  << std::setprecision(1) << elapsed << " s, remaining ~" << remaining << " s" << std::defaultfloat
-                  << (tty && done < total ? "" : "\n") << std::flush;
+        std::string config, output, shardText;
+        std::optional<unsigned> runs;
+        std::optional<double> time;
+        bool overwrite{false}, removeStale{false};
+        unsigned shard{1}, shards{1};
     };
 
-    std::ostringstream table;
-    table << "query,start,goal,planner,type,runs,solved,cost,paper_cost,time_s,memory_bytes,expansions,cost_ratio\n";
-    std::vector<std::string> summaryLines;
-    for (const auto &q : config.queries)
+    /** The run's progress on stderr: runs done of total, elapsed and remaining. */
+    class Progress
     {
+    public:
+        explicit Progress(std::size_t total) : total_(total), t0_(std::chrono::steady_clock::now()), tty_(::isatty(2))
+        {
+        }
+        void step()
+        {
+            ++done_;
+            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+            const double remaining = elapsed / done_ * (total_ - done_);
+            std::cerr << (tty_ ? "\r" : "") << "terraplan bench: runs " << done_ << "/" << total_ << ", elapsed "
+                      << std::fixed << std::setprecision(1) << elapsed << " s, remaining ~" << remaining << " s"
+                      << std::defaultfloat << (tty_ && done_ < total_ ? "" : "\n") << std::flush;
+        }
+        std::size_t done() const { return done_; }
+        std::size_t total() const { return total_; }
+
+    private:
+        std::size_t total_, done_{0};
+        std::chrono::steady_clock::time_point t0_;
+        bool tty_;
+    };
+
+    /** One query with every planner through ompl::tools::Benchmark: its log (only the runs that
+        finished, if interrupted: then Interrupted is rethrown) and its picture in \e dir. */
+    void runQuery(const terraplan::apps::BenchConfig &config, const terraplan::apps::Problem &problem,
+                  const terraplan::apps::BenchQuery &q, const BenchOptions &o, unsigned runsHere,
+                  const std::string &dir, Progress &progress)
+    {
+        using namespace terraplan;
+        const std::string suffix =
+            o.shards > 1 ? ".shard-" + std::to_string(o.shard) + "-of-" + std::to_string(o.shards) : "";
         ompl::geometric::SimpleSetup ss(problem.si);
         ompl::base::ScopedState<> s(problem.si), g(problem.si);
         s[0] = q.start[0];
@@ -254,14 +180,12 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
             bench.addExperimentParameter("dem", "VARCHAR", problem.dem->source());
         bench.addExperimentParameter("query", "VARCHAR", q.startText + " -> " + q.goalText);
         bench.addExperimentParameter("cost_model", "VARCHAR", problem.model);
-        bench.addExperimentParameter("shard", "VARCHAR", std::to_string(shard) + "/" + std::to_string(shards));
-        std::map<std::string, std::string> typeOf;
+        bench.addExperimentParameter("shard", "VARCHAR", std::to_string(o.shard) + "/" + std::to_string(o.shards));
         for (const auto &pc : config.planners)
         {
             auto planner = ompl_ext::PlannerRegistry::instance().allocate(pc.type, problem.si);
             ompl_ext::applySettings(*planner, pc.settings);
             planner->setName(pc.name);
-            typeOf[pc.name] = pc.type;
             bench.addPlanner(planner);
         }
         // Best path of each planner, for the picture.
@@ -281,71 +205,39 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
                     pts.push_back({v[0], v[1]});
                 }
                 const auto score = problem.score(pts);
-                run["path cost REAL"] = num(score.exact, 17);
-                run["paper cost REAL"] = num(score.paper, 17);
+                std::ostringstream exact, paper;
+                exact << std::setprecision(17) << score.exact;
+                paper << std::setprecision(17) << score.paper;
+                if (std::isfinite(score.exact))
+                    run["path cost REAL"] = exact.str();
+                if (std::isfinite(score.paper))
+                    run["paper cost REAL"] = paper.str();
                 auto &b = best[planner->getName()];
                 if (b.second.empty() || score.exact < b.first)
                     b = {score.exact, pts};
             },
-            progress);
+            [&] { progress.step(); }, apps::throwIfInterrupted);
         ompl::tools::Benchmark::Request request(config.timeLimit, config.memoryLimit, runsHere, 0.05, false, false,
                                                 false);
-        bench.benchmark(request);
-        ompl_ext::saveBenchmarkLog(bench, tmp.path + "/logs/" + q.name + suffix + ".log");
+        ompl::msg::OutputHandler *handler = ompl::msg::getOutputHandler();
+        try
+        {
+            bench.benchmark(request);
+        }
+        catch (const apps::Interrupted &)
+        {
+            // Benchmark left its quiet output handler in place; the runs that finished are kept.
+            ompl::msg::useOutputHandler(handler);
+            bool any = false;
+            for (const auto &pe : bench.getRecordedExperimentData().planners)
+                any = any || !pe.runs.empty();
+            if (any)
+                ompl_ext::saveBenchmarkLog(bench, dir + "/logs/" + q.name + suffix + ".log");
+            throw;
+        }
+        ompl_ext::saveBenchmarkLog(bench, dir + "/logs/" + q.name + suffix + ".log");
 
-        // Table rows (medians over runs) and the picture of every planner's best path.
-        const auto &data = bench.getRecordedExperimentData();
-        struct Row
-        {
-            std::string name;
-            std::size_t runs, solved;
-            double cost, paper, time, memory, expansions;
-        };
-        std::vector<Row> rows;
-        for (const auto &pe : data.planners)
-        {
-            std::string name = pe.name;
-            if (name.rfind("geometric_", 0) == 0)
-                name = name.substr(10);
-            std::vector<double> cost, paper, time, memory, expansions;
-            std::size_t solved = 0;
-            for (const auto &run : pe.runs)
-            {
-                const double c = value(run, "path cost REAL");
-                if (std::isfinite(c))
-                    ++solved;
-                cost.push_back(c);
-                paper.push_back(value(run, "paper cost REAL"));
-                time.push_back(value(run, "time REAL"));
-                memory.push_back(value(run, "planner memory bytes INTEGER"));
-                expansions.push_back(value(run, "expansions INTEGER"));
-            }
-            rows.push_back({name, pe.runs.size(), solved, median(cost), median(paper), median(time), median(memory),
-                            median(expansions)});
-        }
-        // The ratio is taken in the model the planners optimised (the paper model when cost =
-        // paper): another model's cost would rank optimal paths as if they were not.
-        const bool paperModel = problem.model == "paper";
-        auto optimised = [&](const Row &r) { return paperModel ? r.paper : r.cost; };
-        double bestCost = std::numeric_limits<double>::infinity();
-        for (const auto &r : rows)
-            if (std::isfinite(optimised(r)))
-                bestCost = std::min(bestCost, optimised(r));
-        for (const auto &r : rows)
-        {
-            const double ratio = std::isfinite(optimised(r)) ? optimised(r) / bestCost : NAN;
-            table << q.name << ",\"" << q.startText << "\",\"" << q.goalText << "\"," << r.name << "," << typeOf[r.name]
-                  << "," << r.runs << "," << r.solved << "," << num(r.cost, 10) << "," << num(r.paper, 10) << ","
-                  << num(r.time) << "," << num(r.memory, 12) << "," << num(r.expansions, 12) << "," << num(ratio, 6)
-                  << "\n";
-            std::ostringstream line;
-            line << std::left << std::setw(16) << q.name << " " << std::setw(18) << r.name << std::right << std::setw(8)
-                 << (std::to_string(r.solved) + "/" + std::to_string(r.runs)) << std::setw(14) << num(r.cost, 8)
-                 << std::setw(12) << num(r.paper, 8) << std::setw(12) << num(r.time, 4) << std::setw(14)
-                 << num(r.memory, 10) << std::setw(8) << num(ratio, 4);
-            summaryLines.push_back(line.str());
-        }
-        std::vector<DrawnPath> drawn;
+        std::vector<apps::DrawnPath> drawn;
         std::size_t index = 0;
         for (const auto &pc : config.planners)
         {
@@ -355,58 +247,172 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
             ++index;
         }
         const auto shade = problem.dem ? maps::hillshadeMap(*problem.dem) : std::vector<std::uint8_t>();
-        writePathImage(tmp.path + "/" + q.name + suffix + ".png", *problem.roads, drawn, q.start, q.goal,
-                       problem.dem ? &shade : nullptr);
+        const std::string picture = dir + "/" + q.name + suffix + ".png";
+        apps::writeFileBytes(picture, apps::encodePathImage(picture, *problem.roads, drawn, q.start, q.goal,
+                                                            problem.dem ? &shade : nullptr));
     }
+
+    /** The experiments of every log in \e logs, by query (the log's experiment name). */
+    Experiments readLogs(const std::vector<std::string> &logs)
     {
-        std::ofstream csv(tmp.path + "/table" + suffix + ".csv");
-        csv << table.str();
-        if (!csv)
-            throw std::runtime_error(tmp.path + "/table.csv: cannot write");
+        Experiments out;
+        for (const auto &log : logs)
+        {
+            auto exp = terraplan::ompl_ext::readBenchmarkLog(log);
+            out[exp.name].push_back(std::move(exp));
+        }
+        return out;
     }
 
-    // OMPL's own database and plots, then our summary picture from the database.
-    std::string logs;
-    for (const auto &q : config.queries)
-        logs += " " + quote(tmp.path + "/logs/" + q.name + suffix + ".log");
-    const std::string db = tmp.path + "/benchmark" + suffix + ".db";
-    if (runCommand("ompl_benchmark_statistics" + logs + " -d " + quote(db) + " > " +
-                   quote(tmp.path + "/statistics.txt") + " 2>&1") != 0)
-        throw std::runtime_error("ompl_benchmark_statistics could not read the logs (see its output in " + tmp.path +
-                                 "/statistics.txt)");
-    // -p writes <database name>.pdf
-    if (runCommand("ompl_benchmark_statistics -d " + quote(db) + " -p >> " + quote(tmp.path + "/statistics.txt") +
-                   " 2>&1") == 0 &&
-        fs::exists(tmp.path + "/benchmark" + suffix + ".pdf"))
-        fs::rename(tmp.path + "/benchmark" + suffix + ".pdf", tmp.path + "/plots" + suffix + ".pdf");
-    else
-        std::cerr << "terraplan: warning: ompl_benchmark_statistics could not make the PDF plots (see " << output
-                  << "/statistics.txt)" << std::endl;
+    /** OMPL's database and plots from every log in the folder, then our summary picture. */
+    void statistics(const std::string &dir, const std::vector<std::string> &logs)
     {
-        std::ofstream py(tmp.path + "/summary.py");
-        py << SUMMARY_SCRIPT;
+        std::string files;
+        for (const auto &l : logs)
+            files += " " + quote(l);
+        const std::string db = dir + "/benchmark.db", out = quote(dir + "/statistics.txt");
+        if (runCommand("ompl_benchmark_statistics" + files + " -d " + quote(db) + " > " + out + " 2>&1") != 0)
+            throw std::runtime_error("ompl_benchmark_statistics could not read the logs (see its output in " + dir +
+                                     "/statistics.txt)");
+        terraplan::apps::throwIfInterrupted();
+        // -p writes <database name>.pdf
+        if (runCommand("ompl_benchmark_statistics -d " + quote(db) + " -p >> " + out + " 2>&1") == 0 &&
+            fs::exists(dir + "/benchmark.pdf"))
+            fs::rename(dir + "/benchmark.pdf", dir + "/plots.pdf");
+        else
+            std::cerr << "terraplan: warning: ompl_benchmark_statistics could not make the PDF plots (see "
+                      << "statistics.txt in the results)" << std::endl;
+        terraplan::apps::throwIfInterrupted();
+        terraplan::apps::writeFileBytes(dir + "/summary.py", SUMMARY_SCRIPT);
+        if (runCommand("/usr/bin/python3 " + quote(dir + "/summary.py") + " " + quote(db) + " " +
+                       quote(dir + "/summary.png") + " >> " + out + " 2>&1") != 0)
+            std::cerr << "terraplan: warning: no summary plot (needs Debian's python3-matplotlib; see "
+                      << "statistics.txt in the results)" << std::endl;
+        fs::remove(dir + "/summary.py");
     }
-    if (runCommand("/usr/bin/python3 " + quote(tmp.path + "/summary.py") + " " + quote(db) + " " +
-                   quote(tmp.path + "/summary" + suffix + ".png") + " >> " + quote(tmp.path + "/statistics.txt") +
-                   " 2>&1") != 0)
-        std::cerr << "terraplan: warning: no summary plot (needs Debian's python3-matplotlib; see " << output
-                  << "/statistics.txt)" << std::endl;
-    fs::remove(tmp.path + "/summary.py");
 
-    // Everything is there: the folder takes its final name.
-    if (fs::exists(finalDir))
-        fs::remove_all(finalDir);
-    fs::rename(tmp.path, finalDir);
-    tmp.keep = true;
+    BenchOptions parseOptions(const std::vector<std::string> &args, bool &help)
+    {
+        BenchOptions o;
+        po::options_description desc("options");
+        desc.add_options()("config", po::value(&o.config), "experiment config (INI)")(
+            "output", po::value(&o.output),
+            "results folder (default: [benchmark] output, else results/<config name>); must not exist")(
+            "overwrite", po::bool_switch(&o.overwrite),
+            "replace the results folder if it is one terraplan wrote (and holds nothing else)")(
+            "remove-stale", po::bool_switch(&o.removeStale),
+            "remove the folders OUT.running-PID left by killed runs into the same output")(
+            "shard", po::value(&o.shardText), "I/N: run only shard I of N (1 <= I <= N) of the runs")(
+            "runs", po::value<unsigned>(), "override [benchmark] run_count")(
+            "time", po::value<double>(), "override [benchmark] time_limit [s]")("help", "print this help");
+        po::positional_options_description pos;
+        pos.add("config", 1);
+        po::variables_map vm;
+        po::store(po::command_line_parser(args).options(desc).positional(pos).run(), vm);
+        po::notify(vm);
+        help = vm.count("help") || o.config.empty();
+        if (help)
+        {
+            std::cout << "usage: terraplan bench CONFIG [--output DIR] [--overwrite] [--shard I/N] [--runs N] "
+                         "[--time S]\n"
+                      << desc;
+            if (!vm.count("help"))
+                throw std::invalid_argument("bench needs a CONFIG file");
+        }
+        if (vm.count("runs"))
+            o.runs = vm["runs"].as<unsigned>();
+        if (vm.count("time"))
+            o.time = vm["time"].as<double>();
+        if (!o.shardText.empty())
+        {
+            char slash = 0;
+            std::istringstream in(o.shardText);
+            if (!(in >> o.shard >> slash >> o.shards) || slash != '/' || !in.eof() || o.shards == 0 || o.shard == 0 ||
+                o.shard > o.shards)
+                throw std::invalid_argument("--shard '" + o.shardText + "' is not I/N with 1 <= I <= N");
+        }
+        return o;
+    }
+}  // namespace
 
-    std::cout << "results in " << output << "/ (logs/, benchmark" << suffix << ".db, plots" << suffix << ".pdf, table"
-              << suffix << ".csv, summary" << suffix << ".png, one picture per query)\n";
-    std::cout << std::left << std::setw(16) << "query"
-              << " " << std::setw(18) << "planner" << std::right << std::setw(8) << "solved" << std::setw(14) << "cost"
-              << std::setw(12) << "paper_cost" << std::setw(12) << "time_s" << std::setw(14) << "memory_B"
-              << std::setw(8) << "ratio"
-              << "\n";
-    for (const auto &l : summaryLines)
-        std::cout << l << "\n";
+int terraplan::apps::benchCommand(const std::vector<std::string> &args)
+{
+    bool help = false;
+    const BenchOptions o = parseOptions(args, help);
+    if (help)
+        return 0;
+
+    // Everything is checked before the first run.
+    BenchConfig config = readBenchConfig(o.config);
+    if (o.runs)
+    {
+        if (*o.runs == 0)
+            throw std::invalid_argument("--runs must be >= 1");
+        config.runCount = *o.runs;
+    }
+    if (o.time)
+    {
+        if (!(*o.time > 0))
+            throw std::invalid_argument("--time must be > 0");
+        config.timeLimit = *o.time;
+    }
+    ompl::RNG::setSeed(config.seed + 7919u * (o.shard - 1));  // before any planner makes its RNG
+    const Problem problem = checkBenchConfig(config);
+    if (!problem.note.empty())
+        std::cerr << "terraplan: note: " << problem.note << std::endl;
+    // Runs r = 0 .. run_count-1 are dealt round-robin to shards.
+    const unsigned runsHere = config.runCount / o.shards + (o.shard - 1 < config.runCount % o.shards ? 1 : 0);
+    if (runsHere == 0)
+        throw std::invalid_argument("shard " + o.shardText + " has no runs (run_count " +
+                                    std::to_string(config.runCount) + ")");
+    const std::string output =
+        !o.output.empty() ? o.output
+                          : (config.output.empty() ? "results/" + fs::path(o.config).stem().string() : config.output);
+    if (system("command -v ompl_benchmark_statistics > /dev/null 2>&1") != 0)
+        throw std::runtime_error("ompl_benchmark_statistics not found (Debian package ompl-demos)");
+
+    ResultsFolder folder(output, {o.config, fileHash(o.config), o.shards, o.shard}, o.overwrite, o.removeStale);
+    std::ostringstream limit;
+    limit << config.timeLimit;
+    catchInterrupts("terraplan bench: stopping after the current run (at most " + limit.str() +
+                    " s) and keeping the finished runs' logs; signal again to stop at once");
+    const std::string suffix =
+        o.shards > 1 ? ".shard-" + std::to_string(o.shard) + "-of-" + std::to_string(o.shards) : "";
+    Progress progress(config.queries.size() * config.planners.size() * runsHere);
+    std::vector<BenchRow> rows;
+    try
+    {
+        for (const auto &q : config.queries)
+            runQuery(config, problem, q, o, runsHere, folder.work(), progress);
+        throwIfInterrupted();
+        // A shard adds to the folder: the other shards' logs and pictures join ours, and the
+        // database, plots and table are made from all the logs.
+        std::vector<std::string> rebuilt{"benchmark.db", "plots.pdf", "table.csv", "summary.png", "statistics.txt"};
+        for (const auto &q : config.queries)
+        {
+            rebuilt.push_back("logs/" + q.name + suffix + ".log");
+            rebuilt.push_back(q.name + suffix + ".png");
+        }
+        folder.inherit(rebuilt);
+        const auto logs = folder.logs();
+        rows = benchRows(config, readLogs(logs), problem.model == "paper");
+        writeFileBytes(folder.work() + "/table.csv", benchTableCsv(rows));
+        statistics(folder.work(), logs);
+        throwIfInterrupted();
+        folder.commit();
+    }
+    catch (const Interrupted &)
+    {
+        const std::string partial = folder.keepPartial();
+        const int signal = interruptSignal();
+        std::cerr << "terraplan bench: interrupted by " << signalName(signal) << " after " << progress.done() << " of "
+                  << progress.total() << " runs; the finished runs' logs are in " << partial
+                  << "/logs/ (ompl_benchmark_statistics reads them; remove the folder if not wanted)" << std::endl;
+        return 128 + signal;
+    }
+
+    std::cout << "results in " << output << "/ (logs/, benchmark.db, plots.pdf, table.csv, summary.png, one "
+              << "picture per query" << (o.shards > 1 ? " and shard" : "") << ")\n"
+              << benchSummaryText(rows);
     return 0;
 }

@@ -1,6 +1,9 @@
 # The terraplan command line: thin, over the libraries.
 add_executable(terraplan_app
   AtomicFile.cpp
+  BenchTable.cpp
+  Interrupt.cpp
+  ResultsFolder.cpp
   BenchCommand.cpp
   BenchConfig.cpp
   MapInput.cpp

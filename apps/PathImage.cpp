@@ -57,9 +57,9 @@ namespace
     }
 }  // namespace
 
-void terraplan::apps::writePathImage(const std::string &path, const maps::RoadMap &map,
-                                     const std::vector<DrawnPath> &paths, const std::array<double, 2> &start,
-                                     const std::array<double, 2> &goal, const std::vector<std::uint8_t> *shade)
+std::string terraplan::apps::encodePathImage(const std::string &path, const maps::RoadMap &map,
+                                             const std::vector<DrawnPath> &paths, const std::array<double, 2> &start,
+                                             const std::array<double, 2> &goal, const std::vector<std::uint8_t> *shade)
 {
     const int w = map.width();
     const int h = map.height();
@@ -128,15 +128,19 @@ void terraplan::apps::writePathImage(const std::string &path, const maps::RoadMa
     entry(cv::Scalar(255, 128, 0), "start", true);
     entry(cv::Scalar(255, 0, 255), "goal", true);
 
+    const auto dot = path.find_last_of('.');
+    const std::string ext = dot == std::string::npos ? std::string() : path.substr(dot);
+    std::vector<uchar> bytes;
     bool ok = false;
     try
     {
-        ok = cv::imwrite(path, img);
+        ok = !ext.empty() && cv::imencode(ext, img, bytes);
     }
     catch (const cv::Exception &e)
     {
-        throw std::runtime_error(path + ": cannot write image: " + e.what());
+        throw std::runtime_error(path + ": cannot encode the image: " + e.what());
     }
     if (!ok)
-        throw std::runtime_error(path + ": cannot write image (unknown extension? use .png)");
+        throw std::runtime_error(path + ": no image writer for this file extension (use .png)");
+    return std::string(bytes.begin(), bytes.end());
 }

@@ -22,11 +22,13 @@ namespace terraplan
         /** \brief Draw paths over the map (blocked black; road from green = cheapest to light grey
             = dearest, log scale), start and goal marked, with a legend; small maps are scaled up
             so that the picture is readable. With \e shade (a hillshade, one byte per cell) the
-            terrain shows through: roads tinted, the rest darkened. Throws std::runtime_error if
-            the file cannot be written. */
-        void writePathImage(const std::string &path, const maps::RoadMap &map, const std::vector<DrawnPath> &paths,
-                            const std::array<double, 2> &start, const std::array<double, 2> &goal,
-                            const std::vector<std::uint8_t> *shade = nullptr);
+            terrain shows through: roads tinted, the rest darkened. Returns the encoded image in
+            the format \e path's extension names (write it with OutputSet::write); throws
+            std::runtime_error naming \e path if there is no encoder for it. */
+        std::string encodePathImage(const std::string &path, const maps::RoadMap &map,
+                                    const std::vector<DrawnPath> &paths, const std::array<double, 2> &start,
+                                    const std::array<double, 2> &goal,
+                                    const std::vector<std::uint8_t> *shade = nullptr);
     }  // namespace apps
 }  // namespace terraplan
 

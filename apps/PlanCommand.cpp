@@ -1,6 +1,7 @@
 #include "apps/PlanCommand.h"
 
 #include "apps/AtomicFile.h"
+#include "apps/Interrupt.h"
 #include "apps/MapInput.h"
 #include "apps/Problem.h"
 #include "apps/PathImage.h"
@@ -51,18 +52,6 @@ namespace
           << "       terraplan plan --roads MASK --dem DEM [--z-scale M] [--k-up K] [--k-down K] [--max-grade G] ...\n"
           << desc;
         return s.str();
-    }
-
-    /** Checks that an output file can be created where asked, before any planning. */
-    void checkWritable(const std::string &path, const std::string &what)
-    {
-        if (path.empty())
-            return;
-        const auto slash = path.find_last_of('/');
-        const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
-        if (::access(dir.c_str(), W_OK) != 0)
-            throw std::invalid_argument(what + " " + path + ": directory " + dir +
-                                        " does not exist or is not writable");
     }
 
     /** Checks that the image's extension names a format there is a writer for, before any planning
@@ -190,8 +179,13 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
         o.seed = vm["seed"].as<std::uint32_t>();
     if (!(o.time > 0.0) || !std::isfinite(o.time))
         throw std::invalid_argument("--time must be a positive number of seconds");
-    checkWritable(o.pathOut, "--path");
-    checkWritable(o.imageOut, "--image");
+    // Outputs that would lose something (a folder, one file for two outputs, an input) are
+    // refused before any work.
+    checkOutputs({{"--path", o.pathOut}, {"--image", o.imageOut}}, {{"--map", m.map},
+                                                                    {"--legend", m.legend == "paper" ? "" : m.legend},
+                                                                    {"--mask", m.mask},
+                                                                    {"--weights", m.weights},
+                                                                    {"--dem", o.problem.dem}});
     checkImageFormat(o.imageOut);
     if (o.seed)
         ompl::RNG::setSeed(*o.seed);  // before any planner makes its RNG
@@ -221,7 +215,10 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     const auto t0 = std::chrono::steady_clock::now();
     // A time-checking termination condition (solve(double) adds a watchdog thread whose sleep
     // steps would be timed too).
-    const ompl::base::PlannerStatus status = planner->solve(ompl::base::timedPlannerTerminationCondition(o.time));
+    // Ctrl-C (or SIGTERM) ends the search; nothing is written then.
+    catchInterrupts("");
+    const ompl::base::PlannerStatus status = planner->solve(ompl::base::plannerOrTerminationCondition(
+        ompl::base::timedPlannerTerminationCondition(o.time), interruptCondition()));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const std::size_t heapAfter = mallinfo2().uordblks;
 
@@ -234,6 +231,11 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
         expansions = grid->expansions();
     }
 
+    if (const int signal = interruptSignal())
+    {
+        std::cerr << "terraplan: interrupted by " << signalName(signal) << "; nothing written" << std::endl;
+        return 128 + signal;
+    }
     const bool solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
     std::vector<std::array<double, 2>> points;
     if (solved)
@@ -252,12 +254,12 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     {
         OutputSet outputs;
         if (!o.pathOut.empty())
-            writeText(outputs.add(o.pathOut), pathCsv(problem, points));
+            outputs.write(o.pathOut, pathCsv(problem, points));
         if (!o.imageOut.empty())
         {
             const auto shade = problem.dem ? maps::hillshadeMap(*problem.dem) : std::vector<std::uint8_t>();
-            writePathImage(outputs.add(o.imageOut), *map, {{points, {{0, 0, 230}}, o.planner}}, start, goal,
-                           problem.dem ? &shade : nullptr);
+            outputs.write(o.imageOut, encodePathImage(o.imageOut, *map, {{points, {{0, 0, 230}}, o.planner}}, start,
+                                                      goal, problem.dem ? &shade : nullptr));
         }
         outputs.commit();
     }

@@ -18,12 +18,14 @@ namespace terraplan
             - "expansions INTEGER" for grid planners;
             - whatever \e extra adds (e.g. "path cost REAL", "paper cost REAL"), called after each
               run with the planner (its problem definition holds the solution).
-            \e progress, if given, is called after each run. Replaces the Benchmark's pre- and
-            post-run events. */
+            \e progress, if given, is called after each run, \e beforeRun before each run (an
+            exception it throws that is not a std::runtime_error, which Benchmark's events catch,
+            leaves Benchmark::benchmark() with the finished runs recorded: a way to stop a
+            benchmark between runs). Replaces the Benchmark's pre- and post-run events. */
         void recordRunProperties(
             ompl::tools::Benchmark &benchmark,
             std::function<void(const ompl::base::PlannerPtr &, ompl::tools::Benchmark::RunProperties &)> extra,
-            std::function<void()> progress = nullptr);
+            std::function<void()> progress = nullptr, std::function<void()> beforeRun = nullptr);
 
         /** \brief Benchmark::saveResultsToFile, then the "OMPL version" line filled in (Debian's
             OMPL 1.5.2 defines OMPL_VERSION as an empty string) so that ompl_benchmark_statistics

@@ -2,6 +2,7 @@
 terraplan_library(ompl_ext
   SOURCES
     src/BenchmarkGlue.cpp
+    src/BenchmarkLog.cpp
     src/GridAStar.cpp
     src/GridDijkstra.cpp
     src/GridPlanner.cpp
@@ -10,6 +11,7 @@ terraplan_library(ompl_ext
     src/PlannerRegistry.cpp
   HEADERS
     BenchmarkGlue.h
+    BenchmarkLog.h
     GridAStar.h
     GridDijkstra.h
     GridPlanner.h

@@ -14,10 +14,16 @@
 void terraplan::ompl_ext::recordRunProperties(
     ompl::tools::Benchmark &benchmark,
     std::function<void(const ompl::base::PlannerPtr &, ompl::tools::Benchmark::RunProperties &)> extra,
-    std::function<void()> progress)
+    std::function<void()> progress, std::function<void()> beforeRun)
 {
     auto heapBefore = std::make_shared<std::size_t>(0);
-    benchmark.setPreRunEvent([heapBefore](const ompl::base::PlannerPtr &) { *heapBefore = mallinfo2().uordblks; });
+    benchmark.setPreRunEvent(
+        [heapBefore, beforeRun](const ompl::base::PlannerPtr &)
+        {
+            if (beforeRun)
+                beforeRun();
+            *heapBefore = mallinfo2().uordblks;
+        });
     benchmark.setPostRunEvent(
         [heapBefore, extra, progress](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
         {

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 namespace fs = std::filesystem;
 using terraplan::test::CliResult;
@@ -237,4 +239,207 @@ TEST(SynthCli, TheDemoConfigsRun)
         EXPECT_EQ(r.code, 0) << cfg << "\n" << r.out << r.err;
         EXPECT_TRUE(fs::exists(out + "/benchmark.db")) << cfg;
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Nothing of the user's is lost: the results folder
+
+namespace
+{
+    /** A folder with a file of the user's in it, made fresh. */
+    std::string userFolder(const std::string &name)
+    {
+        const std::string dir = tempDir() + "/" + name;
+        fs::remove_all(dir);
+        fs::create_directories(dir + "/sub");
+        std::ofstream(dir + "/mine.txt") << "MINE";
+        return dir;
+    }
+
+    CliResult benchIn(const std::string &dir, const std::vector<std::string> &args)
+    {
+        std::string cmd = "cd " + shellQuoted(dir) + " && " + shellQuoted(TERRAPLAN_BINARY) + " bench";
+        for (const auto &a : args)
+            cmd += " " + shellQuoted(a);
+        return runCli("sh", {"-c", cmd});
+    }
+
+    std::vector<std::string> entries(const std::string &dir)
+    {
+        std::vector<std::string> out;
+        for (const auto &e : fs::directory_iterator(dir))
+            out.push_back(e.path().filename().string());
+        std::sort(out.begin(), out.end());
+        return out;
+    }
+
+    const std::string QUICK_PLANNERS = "[planner.GridDijkstra]\n[planner.RRTConnect]\n";
+}  // namespace
+
+TEST(BenchCli, TheCurrentFolderItsParentsAndFilesAreNeverReplaced)
+{
+    const std::string cfg = config("safe.cfg", "", 1, QUICK_PLANNERS);
+    const std::string dir = userFolder("bench_user");
+    for (const std::string out : {".", "..", "./", "sub/..", "/", "mine.txt", "sub"})
+    {
+        SCOPED_TRACE(out);
+        const auto r = benchIn(dir, {cfg, "--output", out, "--overwrite"});
+        EXPECT_EQ(r.code, 2) << r.out << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_EQ(r.err.rfind("terraplan: error: results folder ", 0), 0u) << r.err;
+    }
+    EXPECT_EQ(readFile(dir + "/mine.txt"), "MINE");
+    EXPECT_EQ(entries(dir), (std::vector<std::string>{"mine.txt", "sub"}));
+    // `output = .` in the config.
+    std::string text = readFile(cfg);
+    text.replace(text.find("[benchmark]\n"), 12, "[benchmark]\noutput = .\n");
+    const std::string cfgDot = terraplan::test::writeTextFile("dot.cfg", text);
+    const auto r = benchIn(dir, {cfgDot});
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("is the current folder"), std::string::npos) << r.err;
+    EXPECT_EQ(entries(dir), (std::vector<std::string>{"mine.txt", "sub"}));
+}
+
+TEST(BenchCli, AnExistingResultsFolderIsReplacedOnlyWithOverwriteAndOnlyIfAllOurs)
+{
+    const std::string cfg = config("again.cfg", "", 1, QUICK_PLANNERS);
+    const std::string out = tempDir() + "/bench_again";
+    fs::remove_all(out);
+    ASSERT_EQ(bench({cfg, "--output", out}).code, 0);
+    EXPECT_TRUE(fs::exists(out + "/.terraplan-bench"));
+    const std::string firstLog = readFile(out + "/logs/first.log");
+
+    auto r = bench({cfg, "--output", out});
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("--overwrite"), std::string::npos) << r.err;
+    EXPECT_EQ(readFile(out + "/logs/first.log"), firstLog);
+
+    r = bench({cfg, "--output", out, "--overwrite"});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(readFile(out + "/logs/first.log"), firstLog);  // a new run (its start time differs)
+
+    // A file of the user's in the results folder: never removed, not even with --overwrite.
+    std::ofstream(out + "/logs/notes.txt") << "MINE";
+    r = bench({cfg, "--output", out, "--overwrite"});
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("logs/notes.txt"), std::string::npos) << r.err;
+    EXPECT_EQ(readFile(out + "/logs/notes.txt"), "MINE");
+
+    // A folder terraplan did not write.
+    const std::string user = userFolder("bench_not_ours");
+    r = bench({cfg, "--output", user, "--overwrite"});
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("no .terraplan-bench marker"), std::string::npos) << r.err;
+    EXPECT_EQ(entries(user), (std::vector<std::string>{"mine.txt", "sub"}));
+    for (const auto &e : entries(tempDir()))
+        EXPECT_EQ(e.find("bench_again.running-"), std::string::npos) << e << " left behind";
+}
+
+TEST(BenchCli, ASecondRunIntoALockedFolderIsRefused)
+{
+    const std::string cfg = config("locked.cfg", "", 1, QUICK_PLANNERS);
+    const std::string out = tempDir() + "/bench_locked";
+    fs::remove_all(out);
+    // Another process holds the folder's lock (flock, as terraplan takes it) for two seconds.
+    const auto r = runCli(
+        "sh", {"-c", "flock " + shellQuoted(out + ".lock") + " sleep 2 & sleep 0.5; " + shellQuoted(TERRAPLAN_BINARY) +
+                         " bench " + shellQuoted(cfg) + " --output " + shellQuoted(out) + "; echo rc=$?; wait"});
+    EXPECT_NE(r.out.find("rc=2"), std::string::npos) << r.out << r.err;
+    EXPECT_NE(r.err.find("is being written by another terraplan bench"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+    // Once the lock is free, the run goes ahead.
+    EXPECT_EQ(bench({cfg, "--output", out}).code, 0);
+    EXPECT_EQ(sql(out + "/benchmark.db", "SELECT count(*) FROM runs"), "4");
+}
+
+TEST(BenchCli, ShardsIntoOneFolderAddTheirLogsOneAfterTheOtherOrSideBySide)
+{
+    const std::string cfg = config("oneshards.cfg", "", 3, QUICK_PLANNERS);
+    const std::string whole = tempDir() + "/bench_one_whole", seq = tempDir() + "/bench_one_seq",
+                      par = tempDir() + "/bench_one_par";
+    for (const auto &d : {whole, seq, par})
+        fs::remove_all(d);
+    ASSERT_EQ(bench({cfg, "--output", whole}).code, 0);
+    ASSERT_EQ(bench({cfg, "--output", seq, "--shard", "1/2"}).code, 0);
+    const auto r2 = bench({cfg, "--output", seq, "--shard", "2/2"});
+    ASSERT_EQ(r2.code, 0) << r2.err;
+    const auto r = runCli(
+        "sh", {"-c", shellQuoted(TERRAPLAN_BINARY) + " bench " + shellQuoted(cfg) + " --output " + shellQuoted(par) +
+                         " --shard 1/2 >/dev/null & " + shellQuoted(TERRAPLAN_BINARY) + " bench " + shellQuoted(cfg) +
+                         " --output " + shellQuoted(par) + " --shard 2/2 >/dev/null; echo rc=$?; wait $!; echo rc=$?"});
+    EXPECT_EQ(r.out, "rc=0\nrc=0\n") << r.err;
+    const std::string perPlanner =
+        "SELECT group_concat(n, ',') FROM (SELECT plannerConfigs.name || ':' || count(*) AS n "
+        "FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
+        "GROUP BY plannerConfigs.name ORDER BY plannerConfigs.name)";
+    for (const auto &d : {seq, par})
+    {
+        SCOPED_TRACE(d);
+        EXPECT_EQ(sql(d + "/benchmark.db", "SELECT count(*) FROM runs"), "12");  // 2 queries x 2 planners x 3
+        EXPECT_EQ(sql(d + "/benchmark.db", perPlanner), sql(whole + "/benchmark.db", perPlanner));
+        for (const char *f : {"logs/first.shard-1-of-2.log", "logs/first.shard-2-of-2.log", "first.shard-1-of-2.png",
+                              "first.shard-2-of-2.png", "table.csv", "plots.pdf", "summary.png"})
+            EXPECT_TRUE(fs::exists(d + "/" + f)) << f;
+        // The table counts the runs of both shards.
+        EXPECT_NE(readFile(d + "/table.csv").find(",GridDijkstra,GridDijkstra,3,3,"), std::string::npos)
+            << readFile(d + "/table.csv");
+    }
+    // A shard of another experiment, or with another N, does not add to the folder.
+    const std::string other = config("othershards.cfg", "", 4, QUICK_PLANNERS);
+    EXPECT_EQ(bench({other, "--output", seq, "--shard", "1/2"}).code, 2);
+    EXPECT_EQ(bench({cfg, "--output", seq, "--shard", "1/3"}).code, 2);
+    EXPECT_EQ(sql(seq + "/benchmark.db", "SELECT count(*) FROM runs"), "12");
+}
+
+TEST(BenchCli, AnInterruptedRunKeepsTheFinishedRunsInAPartialFolder)
+{
+    const std::string cfg = config("interrupt.cfg", "", 20, "[planner.GridDijkstra]\n[planner.RRTstar]\n");
+    for (const auto &[signal, code] : {std::make_pair("INT", 130), std::make_pair("TERM", 143)})
+    {
+        SCOPED_TRACE(signal);
+        const std::string out = tempDir() + "/bench_interrupted_" + signal;
+        fs::remove_all(out);
+        const auto r = runCli("sh", {"-c", shellQuoted(TERRAPLAN_BINARY) + " bench " + shellQuoted(cfg) + " --output " +
+                                               shellQuoted(out) + " --time 0.5 & p=$!; sleep 3; kill -" + signal +
+                                               " $p; wait $p; echo rc=$?"});
+        EXPECT_NE(r.out.find("rc=" + std::to_string(code)), std::string::npos) << r.out << r.err;
+        EXPECT_FALSE(fs::exists(out));
+        std::string partial;
+        for (const auto &e : fs::directory_iterator(tempDir()))
+            if (e.path().filename().string().rfind("bench_interrupted_" + std::string(signal) + ".partial-", 0) == 0)
+                partial = e.path().string();
+        ASSERT_FALSE(partial.empty()) << r.err;
+        EXPECT_NE(r.err.find("interrupted by SIG" + std::string(signal)), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(partial + "/logs/"), std::string::npos) << r.err;
+        // The finished runs' log reads with OMPL's tool.
+        const std::string db = partial + "/check.db";
+        ASSERT_EQ(runCli("sh", {"-c", "ompl_benchmark_statistics " + shellQuoted(partial + "/logs/first.log") + " -d " +
+                                          shellQuoted(db)})
+                      .code,
+                  0);
+        EXPECT_GT(std::stoi(sql(db, "SELECT count(*) FROM runs")), 0);
+        EXPECT_LT(std::stoi(sql(db, "SELECT count(*) FROM runs")), 40);
+    }
+}
+
+TEST(BenchCli, AKilledRunsFolderIsReportedAndRemovedOnRequest)
+{
+    const std::string cfg = config("killed.cfg", "", 20, "[planner.RRTstar]\n");
+    const std::string out = tempDir() + "/bench_killed";
+    fs::remove_all(out);
+    const auto killed =
+        runCli("sh", {"-c", shellQuoted(TERRAPLAN_BINARY) + " bench " + shellQuoted(cfg) + " --output " +
+                                shellQuoted(out) + " --time 0.5 & p=$!; sleep 2; kill -KILL $p; wait $p; echo $p"});
+    const std::string pid = killed.out.substr(0, killed.out.find('\n'));
+    const std::string stale = out + ".running-" + pid;
+    ASSERT_TRUE(fs::exists(stale)) << killed.out;
+    const std::string quick = config("killed_quick.cfg", "", 1, QUICK_PLANNERS);
+    auto r = bench({quick, "--output", out});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("terraplan: note: " + stale + " was left by a bench run that was killed"), std::string::npos)
+        << r.err;
+    EXPECT_TRUE(fs::exists(stale));
+    r = bench({quick, "--output", out, "--overwrite", "--remove-stale"});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_FALSE(fs::exists(stale));
 }

@@ -802,3 +802,116 @@ TEST(PlanCli, UnreachableGoalExitsOneWithoutOutputs)
     EXPECT_EQ(jf.count("path_cells") ? jf.at("path_cells") : "", "null");
     EXPECT_TRUE(filesIn(dir).empty()) << ::testing::PrintToString(filesIn(dir));
 }
+
+// ---------------------------------------------------------------------------------------------
+// Nothing of the user's is lost
+
+using terraplan::test::runCli;
+using terraplan::test::shellQuoted;
+
+TEST(PlanCli, ExistingOutputSurvivesARefusedRun)
+{
+    // mkdir k k/dir.png; echo OLD > k/p.csv; plan --path k/p.csv --image k/dir.png
+    const std::string dir = outDir();
+    fs::create_directory(dir + "/dir.png");
+    {
+        std::ofstream(dir + "/p.csv") << "OLD\n";
+    }
+    const Result r =
+        plan(roadQuery() + std::vector<std::string>{"--path", dir + "/p.csv", "--image", dir + "/dir.png"});
+    EXPECT_EQ(r.code, 2) << describe(r);
+    EXPECT_EQ(lines(r.err).size(), 1u) << describe(r);
+    EXPECT_NE(r.err.find("is a folder"), std::string::npos) << r.err;
+    EXPECT_EQ(readFile(dir + "/p.csv"), "OLD\n");
+    EXPECT_EQ(filesIn(dir), (std::vector<std::string>{"dir.png", "p.csv"}));
+}
+
+TEST(PlanCli, OneFileForTwoOutputsIsRefused)
+{
+    const std::string dir = outDir();
+    {
+        std::ofstream(dir + "/x.png") << "MINE";
+    }
+    fs::create_symlink(dir + "/x.png", dir + "/link.png");
+    for (const auto &image : {dir + "/x.png", dir + "/link.png"})
+    {
+        SCOPED_TRACE(image);
+        const Result r = plan(roadQuery() + std::vector<std::string>{"--path", dir + "/x.png", "--image", image});
+        EXPECT_EQ(r.code, 2) << describe(r);
+        EXPECT_EQ(lines(r.err).size(), 1u) << describe(r);
+        EXPECT_NE(r.err.find("the same file"), std::string::npos) << r.err;
+        EXPECT_EQ(readFile(dir + "/x.png"), "MINE");
+    }
+    EXPECT_EQ(filesIn(dir), (std::vector<std::string>{"link.png", "x.png"}));
+}
+
+TEST(PlanCli, AnOutputNamingAnInputIsRefused)
+{
+    const std::string map = terraplan::test::writeTextFile("input_copy.png", readFile(roadPng()));
+    const std::string before = readFile(map);
+    const Result r = plan(
+        std::vector<std::string>{"--map", map, "--legend", "paper", "--start", "2,5", "--goal", "37,5", "--path", map});
+    EXPECT_EQ(r.code, 2) << describe(r);
+    EXPECT_NE(r.err.find("input --map"), std::string::npos) << r.err;
+    EXPECT_EQ(readFile(map), before);
+}
+
+TEST(PlanCli, ASuccessfulRunReplacesItsOwnOutputs)
+{
+    const std::string dir = outDir();
+    {
+        std::ofstream(dir + "/path.csv") << "OLD\n";
+    }
+    const Result r = plan(roadQuery() + outputs(dir));
+    ASSERT_EQ(r.code, 0) << describe(r);
+    EXPECT_EQ(readFile(dir + "/path.csv").rfind("x,y", 0), 0u);
+    EXPECT_EQ(filesIn(dir), (std::vector<std::string>{"path.csv", "path.png"}));
+}
+
+TEST(PlanCli, AFullDiskIsReportedWithTheFinalName)
+{
+    // A 64 KiB tmpfs in a private mount namespace, filled to 56 kB.
+    const std::string dir = outDir();
+    const std::string mnt = dir + "/small";
+    fs::create_directory(mnt);
+    const std::string probe =
+        "unshare -rm sh -c " + shellQuoted("mount -t tmpfs -o size=64k tmpfs " + shellQuoted(mnt) + " && echo ok");
+    if (runCli("sh", {"-c", probe}).out != "ok\n")
+        GTEST_SKIP() << "cannot mount a small tmpfs here (unshare -rm): the full-disk case is not run";
+    std::string args;
+    for (const auto &a : roadQuery())
+        args += " " + shellQuoted(a);
+    const std::string inside =
+        "mount -t tmpfs -o size=64k tmpfs " + shellQuoted(mnt) + " && echo OLD > " + shellQuoted(mnt + "/p.png") +
+        " && head -c 56000 /dev/zero > " + shellQuoted(mnt + "/fill") + " && " + shellQuoted(TERRAPLAN_BINARY) +
+        " plan" + args + " --path " + shellQuoted(mnt + "/p.csv") + " --image " + shellQuoted(mnt + "/p.png") +
+        " >/dev/null; echo rc=$?; cat " + shellQuoted(mnt + "/p.png") + "; ls -A " + shellQuoted(mnt);
+    // The disk is nearly full: the CSV may fit, the picture does not.
+    const auto r = runCli("sh", {"-c", "unshare -rm sh -c " + shellQuoted(inside)});
+    EXPECT_NE(r.out.find("rc=2"), std::string::npos) << r.out << r.err;
+    EXPECT_NE(r.err.find(mnt + "/p.png: cannot write (no space left on device)"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find(".tmp"), std::string::npos) << r.err;
+    // The old file is still there and nothing else is.
+    EXPECT_NE(r.out.find("OLD\nfill\np.png\n"), std::string::npos) << r.out;
+}
+
+TEST(PlanCli, InterruptedPlanWritesNothing)
+{
+    const std::string dir = outDir();
+    std::string args;
+    for (const auto &a : roadQuery())
+        args += " " + shellQuoted(a);
+    for (const auto &[signal, code] : {std::make_pair("INT", 130), std::make_pair("TERM", 143)})
+    {
+        SCOPED_TRACE(signal);
+        // RRT* with a long limit runs until the signal.
+        const auto r = runCli(
+            "sh", {"-c", shellQuoted(TERRAPLAN_BINARY) + " plan" + args + " --planner RRTstar --time 60 --path " +
+                             shellQuoted(dir + "/p.csv") + " --image " + shellQuoted(dir + "/p.png") +
+                             " & p=$!; sleep 1; kill -" + signal + " $p; wait $p; echo rc=$?"});
+        EXPECT_NE(r.out.find("rc=" + std::to_string(code)), std::string::npos) << r.out << r.err;
+        EXPECT_NE(r.err.find("interrupted by SIG" + std::string(signal) + "; nothing written"), std::string::npos)
+            << r.err;
+        EXPECT_TRUE(filesIn(dir).empty()) << ::testing::PrintToString(filesIn(dir));
+    }
+}
