@@ -31,6 +31,7 @@ terraplan_test(test_objectives
   objectives/test_road_cost_objective.cpp)
 terraplan_test(test_ompl_ext
   ompl_ext/BruteForce.cpp
+  ompl_ext/test_benchmark_log.cpp
   ompl_ext/test_grid_vs_brute_force.cpp
   ompl_ext/test_paper_queries.cpp
   ompl_ext/test_planner_contract.cpp
