@@ -30,6 +30,9 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <cerrno>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace po = boost::program_options;
@@ -95,10 +98,21 @@ fig.tight_layout()
 fig.savefig(out, dpi=110)
 )PY";
 
+    /** Runs \e cmd with /bin/sh; its exit code, or -1. Unlike std::system, which ignores SIGINT
+        while the child runs, a Ctrl-C meanwhile reaches our handler too: an interrupted
+        post-processing step is an interruption (Interrupted), not a failure. */
     int runCommand(const std::string &cmd)
     {
-        const int rc = std::system(cmd.c_str());
-        return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+        const char *argv[] = {"sh", "-c", cmd.c_str(), nullptr};
+        pid_t pid = 0;
+        if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char *const *>(argv), environ) != 0)
+            return -1;
+        int status = 0;
+        while (waitpid(pid, &status, 0) < 0)
+            if (errno != EINTR)
+                return -1;
+        terraplan::apps::throwIfInterrupted();
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     }
 
     std::string quote(const std::string &s)
@@ -274,7 +288,6 @@ fig.savefig(out, dpi=110)
         if (runCommand("ompl_benchmark_statistics" + files + " -d " + quote(db) + " > " + out + " 2>&1") != 0)
             throw std::runtime_error("ompl_benchmark_statistics could not read the logs (see its output in " + dir +
                                      "/statistics.txt)");
-        terraplan::apps::throwIfInterrupted();
         // -p writes <database name>.pdf
         if (runCommand("ompl_benchmark_statistics -d " + quote(db) + " -p >> " + out + " 2>&1") == 0 &&
             fs::exists(dir + "/benchmark.pdf"))
