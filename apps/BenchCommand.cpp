@@ -1,7 +1,10 @@
 #include "apps/BenchCommand.h"
 
 #include "apps/BenchConfig.h"
+#include "apps/CommandLine.h"
 #include "apps/PathImage.h"
+#include "apps/Phase.h"
+#include "apps/RunLimits.h"
 #include "maps/ElevationMapIO.h"
 #include "ompl_ext/BenchmarkGlue.h"
 #include "ompl_ext/PlannerRegistry.h"
@@ -153,15 +156,15 @@ fig.savefig(out, dpi=110)
 
 int terraplan::apps::benchCommand(const std::vector<std::string> &args)
 {
-    std::string configPath, output, shardText;
-    std::optional<unsigned> runs;
-    std::optional<double> timeLimit;
+    std::string configPath, output, shardText, runsText, timeText, maxCellsText;
     po::options_description desc("options");
     desc.add_options()("config", po::value(&configPath), "experiment config (INI)")(
         "output", po::value(&output), "results folder (default: [benchmark] output, else results/<config name>)")(
         "shard", po::value(&shardText), "I/N: run only shard I of N (1 <= I <= N) of the runs")(
-        "runs", po::value<unsigned>(), "override [benchmark] run_count")(
-        "time", po::value<double>(), "override [benchmark] time_limit [s]")("help", "print this help");
+        "runs", po::value(&runsText), "override [benchmark] run_count")(
+        "time", po::value(&timeText), "override [benchmark] time_limit [s] (inf or more than 1e9: no limit)")(
+        "max-cells", po::value(&maxCellsText), "override [problem] max_cells (largest raster accepted)")(
+        "help", "print this help");
     po::positional_options_description pos;
     pos.add("config", 1);
     po::variables_map vm;
@@ -169,37 +172,21 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
     po::notify(vm);
     if (vm.count("help") || configPath.empty())
     {
-        std::cout << "usage: terraplan bench CONFIG [--output DIR] [--shard I/N] [--runs N] [--time S]\n" << desc;
+        std::cout << "usage: terraplan bench CONFIG [--output DIR] [--shard I/N] [--runs N] [--time S] [--max-cells N]\n" << desc;
         return configPath.empty() && !vm.count("help") ? 2 : 0;
     }
-    if (vm.count("runs"))
-        runs = vm["runs"].as<unsigned>();
-    if (vm.count("time"))
-        timeLimit = vm["time"].as<double>();
 
     // Everything is checked before the first run.
+    const Phase benchmarking("benchmarking " + configPath);
     BenchConfig config = readBenchConfig(configPath);
-    if (runs)
-    {
-        if (*runs == 0)
-            throw std::invalid_argument("--runs must be >= 1");
-        config.runCount = *runs;
-    }
-    if (timeLimit)
-    {
-        if (!(*timeLimit > 0))
-            throw std::invalid_argument("--time must be > 0");
-        config.timeLimit = *timeLimit;
-    }
-    unsigned shard = 1, shards = 1;
-    if (!shardText.empty())
-    {
-        char slash = 0;
-        std::istringstream in(shardText);
-        if (!(in >> shard >> slash >> shards) || slash != '/' || !in.eof() || shards == 0 || shard == 0 ||
-            shard > shards)
-            throw std::invalid_argument("--shard '" + shardText + "' is not I/N with 1 <= I <= N");
-    }
+    if (vm.count("runs"))
+        config.runCount = static_cast<unsigned>(wholeArgument("--runs", runsText, 1, UINT32_MAX));
+    if (vm.count("time"))
+        config.timeLimit = timeLimitArgument("--time", timeText);
+    if (vm.count("max-cells"))
+        config.problem.map.limits.maxCells = wholeArgument("--max-cells", maxCellsText, 1, maps::MAX_INDEXABLE_CELLS);
+    const Shard shardArg = shardText.empty() ? Shard{} : shardArgument(shardText);
+    const unsigned shard = shardArg.index, shards = shardArg.count;
     ompl::RNG::setSeed(config.seed + 7919u * (shard - 1));  // before any planner makes its RNG
     const Problem problem = checkBenchConfig(config);
     if (!problem.note.empty())
@@ -288,7 +275,8 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
                     b = {score.exact, pts};
             },
             progress);
-        ompl::tools::Benchmark::Request request(config.timeLimit, config.memoryLimit, runsHere, 0.05, false, false,
+        ompl::tools::Benchmark::Request request(benchmarkMaxTime(config.timeLimit),
+                                                benchmarkMaxMemory(config.memoryLimit), runsHere, 0.05, false, false,
                                                 false);
         bench.benchmark(request);
         ompl_ext::saveBenchmarkLog(bench, tmp.path + "/logs/" + q.name + suffix + ".log");

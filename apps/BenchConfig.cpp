@@ -1,5 +1,6 @@
 #include "apps/BenchConfig.h"
 
+#include "apps/CommandLine.h"
 #include "apps/Query.h"
 #include "maps/TextNumber.h"
 #include "ompl_ext/PlannerRegistry.h"
@@ -120,6 +121,7 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
 {
     BenchConfig c;
     c.file = path;
+    c.problem.map.limits.overrideHint = "max_cells in [problem] or bench --max-cells N";
     const auto sections = readIni(path);
     const std::string base = std::filesystem::path(path).parent_path().string();
     std::set<std::string> plannerNames;
@@ -162,6 +164,13 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
                     p.slope.kDown = number(w, k, v);
                 else if (k == "max_grade")
                     p.slope.maxGrade = number(w, k, v);
+                else if (k == "max_cells")
+                {
+                    p.map.limits.maxCells = parseWhole(v, 1, terraplan::maps::MAX_INDEXABLE_CELLS);
+                    if (!p.map.limits.maxCells)
+                        w.fail(k, "'" + v + "' is not a whole number from 1 to " +
+                                      std::to_string(terraplan::maps::MAX_INDEXABLE_CELLS));
+                }
                 else if (k == "cost")
                 {
                     if (v != "exact" && v != "paper" && v != "slope")
@@ -171,7 +180,7 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
                 else
                     w.fail(k,
                            "unknown key (map, legend, mask, weights, weight, nodata, cell_size, dem, z_scale, "
-                           "z_offset, k_up, k_down, max_grade, cost)");
+                           "z_offset, k_up, k_down, max_grade, max_cells, cost)");
             }
             if (p.map.map.empty() && p.map.mask.empty())
                 w.fail("map", "missing: give map (and legend) or mask");
@@ -185,9 +194,10 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
                 const std::string &v = kv.second;
                 if (k == "time_limit")
                 {
-                    c.timeLimit = number(w, k, v);
-                    if (!(c.timeLimit > 0))
-                        w.fail(k, "must be > 0 [s]");
+                    const auto seconds = parseTimeLimit(v);
+                    if (!seconds)
+                        w.fail(k, "'" + v + "' is not " + TIME_LIMIT_RULE);
+                    c.timeLimit = *seconds;
                 }
                 else if (k == "memory_limit" || k == "mem_limit")
                 {

@@ -3,11 +3,14 @@ add_executable(terraplan_app
   AtomicFile.cpp
   BenchCommand.cpp
   BenchConfig.cpp
+  CommandLine.cpp
   MapInput.cpp
   PathImage.cpp
+  Phase.cpp
   Problem.cpp
   PlanCommand.cpp
   Query.cpp
+  RunLimits.cpp
   SynthCommand.cpp
   main.cpp)
 set_target_properties(terraplan_app PROPERTIES OUTPUT_NAME terraplan)

@@ -1,6 +1,7 @@
 #ifndef TERRAPLAN_APPS_MAP_INPUT_H
 #define TERRAPLAN_APPS_MAP_INPUT_H
 
+#include "maps/RasterLimits.h"
 #include "maps/RoadMap.h"
 
 #include <optional>
@@ -20,6 +21,7 @@ namespace terraplan
             std::string weights;             ///< --weights: weight raster on the mask
             std::optional<double> noData;    ///< --nodata: weight value meaning blocked
             std::optional<double> cellSize;  ///< --cell-size [m]
+            maps::RasterLimits limits;       ///< --max-cells; the largest raster loaded (DEM too)
         };
 
         /** \brief Load the map the input names; throws std::exception with a clear message. */

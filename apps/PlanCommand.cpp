@@ -1,10 +1,13 @@
 #include "apps/PlanCommand.h"
 
 #include "apps/AtomicFile.h"
+#include "apps/CommandLine.h"
 #include "apps/MapInput.h"
 #include "apps/Problem.h"
 #include "apps/PathImage.h"
+#include "apps/Phase.h"
 #include "apps/Query.h"
+#include "apps/RunLimits.h"
 #include "objectives/RoadCost.h"
 #include "objectives/LatticeView.h"
 #include "ompl_ext/GridPlanner.h"
@@ -156,10 +159,11 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
         "goal", po::value(&o.goal)->required(), "goal X,Y")("planner", po::value(&o.planner),
                                                             "planner name (default GridAStar; see --list-planners)")(
         "set", po::value(&o.settings)->composing(), "planner setting name.param=value (repeatable)")(
-        "time", po::value(&o.time), "time limit [s] (default 1)")(
+        "time", po::value<std::string>(), "time limit [s] (default 1; inf or more than 1e9: no limit)")(
         "cost", po::value(&o.problem.cost),
         "cost model optimised: exact (line integral, default) or paper (step model); slope with --dem")(
-        "seed", po::value<std::uint32_t>(), "random seed for sampling planners")("path", po::value(&o.pathOut),
+        "seed", po::value<std::string>(), "random seed for sampling planners (0 to 4294967295)")(
+        "max-cells", po::value<std::string>(), "largest raster accepted [cells] (default: what fits in memory)")("path", po::value(&o.pathOut),
                                                                                  "write the path as CSV")(
         "image", po::value(&o.imageOut), "write a PNG of the path over the map (over a hillshade with --dem)")(
         "json", po::bool_switch(&o.json), "print one JSON object instead of text")(
@@ -187,9 +191,12 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     if (vm.count("cell-size"))
         m.cellSize = vm["cell-size"].as<double>();
     if (vm.count("seed"))
-        o.seed = vm["seed"].as<std::uint32_t>();
-    if (!(o.time > 0.0) || !std::isfinite(o.time))
-        throw std::invalid_argument("--time must be a positive number of seconds");
+        o.seed = static_cast<std::uint32_t>(wholeArgument("--seed", vm["seed"].as<std::string>(), 0, UINT32_MAX));
+    if (vm.count("time"))
+        o.time = timeLimitArgument("--time", vm["time"].as<std::string>());
+    m.limits.overrideHint = "--max-cells N";
+    if (vm.count("max-cells"))
+        m.limits.maxCells = wholeArgument("--max-cells", vm["max-cells"].as<std::string>(), 1, maps::MAX_INDEXABLE_CELLS);
     checkWritable(o.pathOut, "--path");
     checkWritable(o.imageOut, "--image");
     checkImageFormat(o.imageOut);
@@ -206,6 +213,7 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     const auto goal = parsePoint(o.goal, "goal");
     checkPoint(*map, start, "start");
     checkPoint(*map, goal, "goal");
+    const Phase planning("planning with " + o.planner + " on " + map->source());
     auto planner = ompl_ext::PlannerRegistry::instance().allocate(o.planner, si);
     ompl_ext::applySettings(*planner, o.settings);
 
@@ -221,7 +229,7 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     const auto t0 = std::chrono::steady_clock::now();
     // A time-checking termination condition (solve(double) adds a watchdog thread whose sleep
     // steps would be timed too).
-    const ompl::base::PlannerStatus status = planner->solve(ompl::base::timedPlannerTerminationCondition(o.time));
+    const ompl::base::PlannerStatus status = planner->solve(timeLimitCondition(o.time));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const std::size_t heapAfter = mallinfo2().uordblks;
 

@@ -1,5 +1,6 @@
 #include "apps/Problem.h"
 
+#include "apps/Phase.h"
 #include "maps/TerrainRoads.h"
 #include "objectives/RoadCostObjective.h"
 #include "objectives/WeightedSlopeObjective.h"
@@ -8,9 +9,23 @@
 
 #include <stdexcept>
 
+namespace
+{
+    /** The files a map input names, for messages. */
+    std::string filesOf(const terraplan::apps::MapInput &in)
+    {
+        std::string files;
+        for (const auto *f : {&in.map, &in.mask, &in.weights})
+            if (!f->empty())
+                files += (files.empty() ? "" : " + ") + *f;
+        return files;
+    }
+}  // namespace
+
 terraplan::apps::Problem terraplan::apps::buildProblem(const ProblemSpec &spec)
 {
     Problem p;
+    const Phase loading("loading the road map " + filesOf(spec.map));
     auto roads = loadMap(spec.map);
     if (spec.dem.empty())
     {
@@ -30,6 +45,8 @@ terraplan::apps::Problem terraplan::apps::buildProblem(const ProblemSpec &spec)
     spec.slope.check();
     maps::DemOptions demOptions = spec.demOptions;
     demOptions.cellSize = spec.map.cellSize;
+    demOptions.limits = spec.map.limits;
+    const Phase loadingDem("loading the DEM " + spec.dem);
     const auto dem = maps::loadElevationMap(spec.dem, demOptions);
     auto aligned = std::make_shared<maps::ElevationMap>(maps::alignToRoads(dem, *roads, &p.note));
     p.dem = aligned;

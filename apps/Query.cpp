@@ -8,6 +8,10 @@
 
 namespace
 {
+    /** The largest pixel coordinate a raster can have: GDAL's sizes are int. Larger numbers
+        cannot name a cell of any map (and would overflow the integer text of pointText). */
+    constexpr double LARGEST_COORDINATE = 2147483647.0;
+
     bool parseNumber(const std::string &s, double &v, bool &integer)
     {
         const auto n = terraplan::maps::parseFiniteNumber(s);
@@ -27,6 +31,9 @@ std::array<double, 2> terraplan::apps::parsePoint(const std::string &text, const
     if (comma == std::string::npos || !parseNumber(text.substr(0, comma), x, ix) ||
         !parseNumber(text.substr(comma + 1), y, iy))
         throw std::invalid_argument(what + " '" + text + "' is not X,Y (pixel column, row)");
+    if (std::abs(x) > LARGEST_COORDINATE || std::abs(y) > LARGEST_COORDINATE)
+        throw std::invalid_argument(what + " " + text + ": number too large (pixel coordinates are at most " +
+                                    std::to_string(static_cast<long>(LARGEST_COORDINATE)) + ")");
     if (ix && iy)
         return {x + 0.5, y + 0.5};  // an integer pixel means that cell's centre
     return {x, y};

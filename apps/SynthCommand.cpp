@@ -1,6 +1,8 @@
 #include "apps/SynthCommand.h"
 
 #include "apps/AtomicFile.h"
+#include "apps/CommandLine.h"
+#include "maps/RasterLimits.h"
 
 #include <boost/program_options.hpp>
 #include <gdal_priv.h>
@@ -12,6 +14,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 
 namespace po = boost::program_options;
@@ -159,11 +162,13 @@ namespace
 int terraplan::apps::synthCommand(const std::vector<std::string> &args)
 {
     std::uint64_t seed = 1;
+    std::string seedText;
     std::string out = "maps/data";
     int width = 200, height = 150;
     double cell = 2.0, relief = 60.0;
     po::options_description desc("options");
-    desc.add_options()("seed", po::value(&seed), "random seed (default 1): the same seed gives the same bytes")(
+    desc.add_options()("seed", po::value(&seedText),
+                       "random seed (default 1; 0 to 2^64 - 1): the same seed gives the same bytes")(
         "out", po::value(&out), "output folder (default maps/data)")("width", po::value(&width), "columns (200)")(
         "height", po::value(&height), "rows (150)")("cell-size", po::value(&cell), "DEM cell size [m] (2)")(
         "relief", po::value(&relief), "DEM relief [m] (60)")("help", "print this help");
@@ -177,24 +182,40 @@ int terraplan::apps::synthCommand(const std::vector<std::string> &args)
     }
     if (width < 32 || height < 32 || width > 8192 || height > 8192)
         throw std::invalid_argument("--width and --height must be in [32, 8192]");
-    if (!(cell > 0) || !(relief >= 0))
-        throw std::invalid_argument("--cell-size must be > 0 and --relief >= 0");
+    if (vm.count("seed"))
+        seed = wholeArgument("--seed", seedText, 0, UINT64_MAX);
+    if (!(cell > 0) || !std::isfinite(cell) || !(relief >= 0) || !std::isfinite(relief))
+        throw std::invalid_argument("--cell-size must be finite and > 0 and --relief finite and >= 0 [m]");
+    // What synth holds at once: the fractal field (doubles on the covering (2^k + 1) square),
+    // the DEM and its copy for GDAL (floats), the road picture (3 bytes) and two masks.
+    int k = 1;
+    while ((1 << k) + 1 < std::max(width, height))
+        ++k;
+    const int n = (1 << k) + 1;
+    maps::RasterLimits limits;
+    limits.bytesPerCell = 8.0 * n * n / (double(width) * height) + 4.0 + 4.0 + 3.0 + 1.0 + 1.0;
+    maps::checkRasterSize("--width " + std::to_string(width) + " --height " + std::to_string(height), width,
+                          height, limits);
     if (!std::filesystem::is_directory(out))
         throw std::invalid_argument("--out " + out + ": not a folder");
 
     Rng rng(seed);
     const cv::Mat roads = roadNetwork(rng, width, height);
     // The terrain: fractal, cropped from the smallest (2^k + 1) square that covers the map.
-    int k = 1;
-    while ((1 << k) + 1 < std::max(width, height))
-        ++k;
     const auto field = diamondSquare(rng, k, relief, 0.55);
-    const int n = (1 << k) + 1;
     std::vector<float> dem(static_cast<std::size_t>(width) * height);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
-            dem[static_cast<std::size_t>(y) * width + x] =
-                static_cast<float>(field[static_cast<std::size_t>(y) * n + x]);
+        {
+            const float z = static_cast<float>(field[static_cast<std::size_t>(y) * n + x]);
+            if (!std::isfinite(z))
+            {
+                std::ostringstream msg;
+                msg << "--relief " << relief << " [m] gives elevations beyond the range of the DEM's floats";
+                throw std::invalid_argument(msg.str());
+            }
+            dem[static_cast<std::size_t>(y) * width + x] = z;
+        }
     // The terrain's road mask: every road of the network (white on black).
     cv::Mat mask;
     cv::inRange(roads, cv::Scalar(0, 150, 0), cv::Scalar(255, 255, 255), mask);

@@ -1,11 +1,13 @@
 // terraplan: plan paths over remote-sensing rasters with OMPL.
 #include "apps/BenchCommand.h"
+#include "apps/Phase.h"
 #include "apps/PlanCommand.h"
 #include "apps/SynthCommand.h"
 
 #include <ompl/util/Console.h>
 
 #include <exception>
+#include <new>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -39,6 +41,13 @@ int main(int argc, char **argv)
         if (command == "synth")
             return terraplan::apps::synthCommand(args);
         std::cerr << "terraplan: error: unknown command '" << command << "'\n" << USAGE;
+        return 2;
+    }
+    catch (const std::bad_alloc &)
+    {
+        // A size no check foresaw: say where, rather than "std::bad_alloc".
+        const std::string &phase = terraplan::apps::Phase::current();
+        std::cerr << "terraplan: error: out of memory" << (phase.empty() ? "" : " while " + phase) << std::endl;
         return 2;
     }
     catch (const std::exception &e)

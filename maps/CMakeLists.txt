@@ -6,6 +6,7 @@ terraplan_library(maps
     src/ElevationMapIO.cpp
     src/GdalRaster.cpp
     src/Legend.cpp
+    src/RasterLimits.cpp
     src/RoadMap.cpp
     src/RoadMapIO.cpp
     src/TerrainRoads.cpp
@@ -16,6 +17,7 @@ terraplan_library(maps
     GridTraversal.h
     Legend.h
     MapError.h
+    RasterLimits.h
     RoadMap.h
     RoadMapIO.h
     TerrainPieces.h

@@ -2,6 +2,7 @@
 #define TERRAPLAN_MAPS_ELEVATION_MAP_IO_H
 
 #include "maps/ElevationMap.h"
+#include "maps/RasterLimits.h"
 #include "maps/RoadMap.h"
 
 #include <cstdint>
@@ -20,6 +21,7 @@ namespace terraplan
             double zOffset{0.0};             ///< metres added after scaling
             std::optional<double> noData;    ///< raster value meaning no data (default: the band's own)
             std::optional<double> cellSize;  ///< [m]; default from the georeference
+            RasterLimits limits;             ///< the largest DEM read (checked before any pixel is)
         };
 
         /** \brief Read a one-band DEM through GDAL (float GeoTIFF, 8/16-bit grey PNG/JPEG/TIFF;

@@ -94,6 +94,7 @@ namespace
 terraplan::maps::ElevationMap terraplan::maps::loadElevationMap(const std::string &path, const DemOptions &options)
 {
     detail::GdalRaster raster(path);
+    checkRasterSize(path, raster.width(), raster.height(), options.limits);
     if (!(std::isfinite(options.zScale) && options.zScale > 0.0) || !std::isfinite(options.zOffset))
         throw MapError(path, "z scale must be finite and > 0 and z offset finite [m]");
     const auto geo = raster.geoReference();

@@ -14,6 +14,12 @@ namespace
     using terraplan::maps::MapError;
     using terraplan::maps::detail::GdalRaster;
 
+    /** Refuses a raster larger than \e limits allow, before its pixels are read. */
+    void checkSize(const GdalRaster &raster, const terraplan::maps::RasterLimits &limits)
+    {
+        terraplan::maps::checkRasterSize(raster.path(), raster.width(), raster.height(), limits);
+    }
+
     std::string sizeText(int w, int h)
     {
         return std::to_string(w) + " x " + std::to_string(h);
@@ -98,18 +104,21 @@ namespace
     }
 }  // namespace
 
-std::vector<bool> terraplan::maps::readMask(const std::string &maskPath, int &width, int &height)
+std::vector<bool> terraplan::maps::readMask(const std::string &maskPath, int &width, int &height,
+                                            const RasterLimits &limits)
 {
     GdalRaster raster(maskPath);
+    checkSize(raster, limits);
     width = raster.width();
     height = raster.height();
     return maskOf(raster);
 }
 
 terraplan::maps::RoadMap terraplan::maps::loadColourMap(const std::string &path, const Legend &legend,
-                                                        std::optional<double> cellSize)
+                                                        std::optional<double> cellSize, const RasterLimits &limits)
 {
     GdalRaster raster(path);
+    checkSize(raster, limits);
     std::vector<std::uint8_t> r, g, b;
     raster.readRgb(r, g, b);
     const std::size_t n = r.size();
@@ -151,19 +160,21 @@ terraplan::maps::RoadMap terraplan::maps::loadColourMap(const std::string &path,
 }
 
 terraplan::maps::RoadMap terraplan::maps::loadWeightRaster(const std::string &path, std::optional<double> noData,
-                                                           std::optional<double> cellSize)
+                                                           std::optional<double> cellSize, const RasterLimits &limits)
 {
     GdalRaster raster(path);
+    checkSize(raster, limits);
     auto weights = readWeights(raster, effectiveNoData(raster, noData));
     return finish(raster, raster.width(), raster.height(), std::move(weights), cellSize);
 }
 
 terraplan::maps::RoadMap terraplan::maps::loadMaskMap(const std::string &maskPath, float weight,
-                                                      std::optional<double> cellSize)
+                                                      std::optional<double> cellSize, const RasterLimits &limits)
 {
     if (!(weight > 0.f) || !std::isfinite(weight))
         throw MapError(maskPath, "uniform road weight must be finite and > 0");
     GdalRaster raster(maskPath);
+    checkSize(raster, limits);
     const auto road = maskOf(raster);
     std::vector<float> weights(road.size());
     for (std::size_t i = 0; i < road.size(); ++i)
@@ -172,11 +183,14 @@ terraplan::maps::RoadMap terraplan::maps::loadMaskMap(const std::string &maskPat
 }
 
 terraplan::maps::RoadMap terraplan::maps::loadMaskMap(const std::string &maskPath, const std::string &weightPath,
-                                                      std::optional<double> noData, std::optional<double> cellSize)
+                                                      std::optional<double> noData, std::optional<double> cellSize,
+                                                      const RasterLimits &limits)
 {
     GdalRaster maskRaster(maskPath);
+    checkSize(maskRaster, limits);
     const auto road = maskOf(maskRaster);
     GdalRaster weightRaster(weightPath);
+    checkSize(weightRaster, limits);
     if (weightRaster.width() != maskRaster.width() || weightRaster.height() != maskRaster.height())
         throw MapError(weightPath, "weight raster is " + sizeText(weightRaster.width(), weightRaster.height()) +
                                        " cells but mask " + maskPath + " is " +
@@ -185,9 +199,11 @@ terraplan::maps::RoadMap terraplan::maps::loadMaskMap(const std::string &maskPat
     return finish(maskRaster, maskRaster.width(), maskRaster.height(), std::move(weights), cellSize);
 }
 
-terraplan::maps::RoadMap terraplan::maps::applyMask(const RoadMap &weights, const std::string &maskPath)
+terraplan::maps::RoadMap terraplan::maps::applyMask(const RoadMap &weights, const std::string &maskPath,
+                                                    const RasterLimits &limits)
 {
     GdalRaster maskRaster(maskPath);
+    checkSize(maskRaster, limits);
     if (maskRaster.width() != weights.width() || maskRaster.height() != weights.height())
         throw MapError(maskPath, "mask is " + sizeText(maskRaster.width(), maskRaster.height()) + " cells but map " +
                                      weights.source() + " is " + sizeText(weights.width(), weights.height()));
