@@ -172,7 +172,9 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
     po::notify(vm);
     if (vm.count("help") || configPath.empty())
     {
-        std::cout << "usage: terraplan bench CONFIG [--output DIR] [--shard I/N] [--runs N] [--time S] [--max-cells N]\n" << desc;
+        std::cout
+            << "usage: terraplan bench CONFIG [--output DIR] [--shard I/N] [--runs N] [--time S] [--max-cells N]\n"
+            << desc;
         return configPath.empty() && !vm.count("help") ? 2 : 0;
     }
 

@@ -10,8 +10,7 @@
 
 const char *const terraplan::apps::TIME_LIMIT_RULE = "a number of seconds > 0 (inf, or more than 1e9, means no limit)";
 
-std::optional<std::uint64_t> terraplan::apps::parseWhole(const std::string &text, std::uint64_t min,
-                                                         std::uint64_t max)
+std::optional<std::uint64_t> terraplan::apps::parseWhole(const std::string &text, std::uint64_t min, std::uint64_t max)
 {
     if (text.empty() || text.size() > 20)
         return std::nullopt;
@@ -49,7 +48,7 @@ std::optional<double> terraplan::apps::parseTimeLimit(const std::string &text)
     const double v = std::strtod(text.c_str(), &end);
     if (end != text.c_str() + text.size() || std::isnan(v) || !(v > 0.0))
         return std::nullopt;  // malformed, NaN, zero, negative, or so small that it reads as 0
-    return v;  // an overflow reads as +inf: no limit, as the user meant
+    return v;                 // an overflow reads as +inf: no limit, as the user meant
 }
 
 double terraplan::apps::timeLimitArgument(const std::string &what, const std::string &text)

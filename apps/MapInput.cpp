@@ -25,6 +25,7 @@ terraplan::maps::RoadMapPtr terraplan::apps::loadMap(const MapInput &in)
     if (in.weight && !in.weights.empty())
         throw std::invalid_argument("give --weight W or --weights FILE with --mask, not both");
     if (!in.weights.empty())
-        return std::make_shared<maps::RoadMap>(maps::loadMaskMap(in.mask, in.weights, in.noData, in.cellSize, in.limits));
+        return std::make_shared<maps::RoadMap>(
+            maps::loadMaskMap(in.mask, in.weights, in.noData, in.cellSize, in.limits));
     return std::make_shared<maps::RoadMap>(maps::loadMaskMap(in.mask, in.weight.value_or(1.f), in.cellSize, in.limits));
 }

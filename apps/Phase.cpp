@@ -13,7 +13,7 @@ namespace
 }  // namespace
 
 terraplan::apps::Phase::Phase(std::string what)
-  : outer_(std::exchange(currentPhase(), std::move(what))), exceptions_(std::uncaught_exceptions())
+    : outer_(std::exchange(currentPhase(), std::move(what))), exceptions_(std::uncaught_exceptions())
 {
 }
 

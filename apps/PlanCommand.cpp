@@ -163,8 +163,8 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
         "cost", po::value(&o.problem.cost),
         "cost model optimised: exact (line integral, default) or paper (step model); slope with --dem")(
         "seed", po::value<std::string>(), "random seed for sampling planners (0 to 4294967295)")(
-        "max-cells", po::value<std::string>(), "largest raster accepted [cells] (default: what fits in memory)")("path", po::value(&o.pathOut),
-                                                                                 "write the path as CSV")(
+        "max-cells", po::value<std::string>(), "largest raster accepted [cells] (default: what fits in memory)")(
+        "path", po::value(&o.pathOut), "write the path as CSV")(
         "image", po::value(&o.imageOut), "write a PNG of the path over the map (over a hillshade with --dem)")(
         "json", po::bool_switch(&o.json), "print one JSON object instead of text")(
         "list-planners", "print the planner names and exit")("help", "print this help");
@@ -196,7 +196,8 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
         o.time = timeLimitArgument("--time", vm["time"].as<std::string>());
     m.limits.overrideHint = "--max-cells N";
     if (vm.count("max-cells"))
-        m.limits.maxCells = wholeArgument("--max-cells", vm["max-cells"].as<std::string>(), 1, maps::MAX_INDEXABLE_CELLS);
+        m.limits.maxCells =
+            wholeArgument("--max-cells", vm["max-cells"].as<std::string>(), 1, maps::MAX_INDEXABLE_CELLS);
     checkWritable(o.pathOut, "--path");
     checkWritable(o.imageOut, "--image");
     checkImageFormat(o.imageOut);

@@ -115,10 +115,9 @@ void terraplan::maps::checkRasterSize(const std::string &path, long long width, 
                                  " cells (both must be >= 1)");
     const std::uint64_t cells = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
     const double needed = static_cast<double>(cells) * limits.bytesPerCell;
-    const std::string size =
-        "raster claims " + std::to_string(width) + " x " + std::to_string(height) + " = " + std::to_string(cells) +
-        " cells; loading and planning need about " + bytesText(needed) + " (" + bytesText(limits.bytesPerCell) +
-        " per cell)";
+    const std::string size = "raster claims " + std::to_string(width) + " x " + std::to_string(height) + " = " +
+                             std::to_string(cells) + " cells; loading and planning need about " + bytesText(needed) +
+                             " (" + bytesText(limits.bytesPerCell) + " per cell)";
     const std::string hint = limits.overrideHint.empty() ? "" : "; " + limits.overrideHint + " allows more";
     if (cells > MAX_INDEXABLE_CELLS)
         throw MapError(path, size + ", and a map has at most " + std::to_string(MAX_INDEXABLE_CELLS) +
@@ -126,8 +125,8 @@ void terraplan::maps::checkRasterSize(const std::string &path, long long width, 
     if (limits.maxCells)
     {
         if (cells > *limits.maxCells)
-            throw MapError(path, size + ", more than the limit of " + std::to_string(*limits.maxCells) + " cells" +
-                                     hint);
+            throw MapError(path,
+                           size + ", more than the limit of " + std::to_string(*limits.maxCells) + " cells" + hint);
         return;
     }
     if (available && needed > static_cast<double>(available->bytes))

@@ -38,8 +38,8 @@ TEST(CommandLine, WholeNumbersAreDigitsInRange)
     EXPECT_EQ(parseWhole("0", 0, 10), 0u);
     EXPECT_EQ(parseWhole("10", 0, 10), 10u);
     EXPECT_EQ(parseWhole("18446744073709551615", 0, UINT64_MAX), UINT64_MAX);
-    for (const char *bad : {"", "-1", "+1", " 1", "1 ", "1.0", "1e3", "0x10", "11", "18446744073709551616",
-                            "99999999999999999999999"})
+    for (const char *bad :
+         {"", "-1", "+1", " 1", "1 ", "1.0", "1e3", "0x10", "11", "18446744073709551616", "99999999999999999999999"})
         EXPECT_FALSE(parseWhole(bad, 0, 10)) << bad;
     EXPECT_FALSE(parseWhole("0", 1, 10));
 }

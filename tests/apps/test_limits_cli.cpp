@@ -240,12 +240,12 @@ TEST(LimitsCli, EveryRasterOfPlanIsChecked)
 {
     const std::string big = bigGreyPng();
     const std::vector<std::vector<std::string>> inputs = {
-        {"--map", big},                                                       // weight raster
-        {"--mask", big},                                                      // mask, uniform weight
-        {"--mask", smallMask(), "--weights", big},                            // weight raster on a mask
-        {"--mask", big, "--weights", smallMask()},                            // the mask itself
-        {"--map", smallMap(), "--legend", "paper", "--mask", big},            // mask over a map
-        {"--roads", smallMask(), "--dem", big, "--cell-size", "1"},           // DEM
+        {"--map", big},                                              // weight raster
+        {"--mask", big},                                             // mask, uniform weight
+        {"--mask", smallMask(), "--weights", big},                   // weight raster on a mask
+        {"--mask", big, "--weights", smallMask()},                   // the mask itself
+        {"--map", smallMap(), "--legend", "paper", "--mask", big},   // mask over a map
+        {"--roads", smallMask(), "--dem", big, "--cell-size", "1"},  // DEM
     };
     for (const auto &in : inputs)
     {
@@ -259,25 +259,22 @@ TEST(LimitsCli, MaxCellsLowersAndRaisesTheLimit)
 {
     const auto low = run({"plan", "--map", smallMap(), "--legend", "paper", "--max-cells", "1000"}, query());
     expectOneLineError(low, {smallMap(), "40 x 30 = 1200 cells", "limit of 1000 cells"});
-    const auto enough =
-        run({"plan", "--map", smallMap(), "--legend", "paper", "--max-cells", "1200"}, query());
+    const auto enough = run({"plan", "--map", smallMap(), "--legend", "paper", "--max-cells", "1200"}, query());
     EXPECT_EQ(enough.code, 0) << describe(enough);
     for (const std::string bad : {"0", "-1", "1.5", "lots"})
-        expectOneLineError(
-            run({"plan", "--map", smallMap(), "--legend", "paper", "--max-cells", bad}, query()),
-            {"--max-cells must be a whole number", "'" + bad + "'"});
+        expectOneLineError(run({"plan", "--map", smallMap(), "--legend", "paper", "--max-cells", bad}, query()),
+                           {"--max-cells must be a whole number", "'" + bad + "'"});
 }
 
 TEST(LimitsCli, AnAllocationThatStillFailsNamesWhatWasLoading)
 {
     // The override says the raster fits; under the address-space limit it does not: the
     // allocation fails and the one line says where.
-    const auto r = runLimited(
-        {"plan", "--map", bigRgbPng(), "--legend", "paper", "--max-cells", "4000000000"}, query());
+    const auto r =
+        runLimited({"plan", "--map", bigRgbPng(), "--legend", "paper", "--max-cells", "4000000000"}, query());
     EXPECT_EQ(r.code, 2) << describe(r);
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << describe(r);
-    EXPECT_NE(r.err.find("out of memory while loading the road map " + bigRgbPng()), std::string::npos)
-        << describe(r);
+    EXPECT_NE(r.err.find("out of memory while loading the road map " + bigRgbPng()), std::string::npos) << describe(r);
 }
 
 TEST(LimitsCli, BenchChecksRasterSizesWithMaxCellsInTheConfigOrOnTheCommandLine)
@@ -310,8 +307,8 @@ TEST(LimitsCli, PlanWithHugeOrInfiniteTimeFindsTheSolution)
     // that overflowed into the past (OMPL 1.5.2 with 1e10 s) ends the search as a timeout.
     for (const std::string t : {"1e10", "9e9", "1e308", "inf", "1e400"})
     {
-        const auto r = run({"plan", "--map", smallMap(), "--legend", "paper", "--planner", "GridDijkstra",
-                                  "--set", "check_interval=1", "--time", t, "--json"},
+        const auto r = run({"plan", "--map", smallMap(), "--legend", "paper", "--planner", "GridDijkstra", "--set",
+                            "check_interval=1", "--time", t, "--json"},
                            query());
         EXPECT_EQ(r.code, 0) << "--time " << t << "\n" << describe(r);
         EXPECT_NE(r.out.find("\"status\": \"Exact solution\""), std::string::npos) << "--time " << t << "\n"
@@ -384,23 +381,21 @@ TEST(LimitsCli, BenchRefusesNegativeAndMalformedCountsAndShards)
 TEST(LimitsCli, PlanRefusesNegativeSeeds)
 {
     for (const std::string seed : {"-1", "4294967296", "1e3"})
-        expectOneLineError(
-            run({"plan", "--map", smallMap(), "--legend", "paper", "--seed", seed}, query()),
-            {"--seed must be a whole number from 0 to 4294967295", "'" + seed + "'"});
-    EXPECT_EQ(run({"plan", "--map", smallMap(), "--legend", "paper", "--seed", "4294967295"}, query()).code,
-              0);
+        expectOneLineError(run({"plan", "--map", smallMap(), "--legend", "paper", "--seed", seed}, query()),
+                           {"--seed must be a whole number from 0 to 4294967295", "'" + seed + "'"});
+    EXPECT_EQ(run({"plan", "--map", smallMap(), "--legend", "paper", "--seed", "4294967295"}, query()).code, 0);
 }
 
 TEST(LimitsCli, APointTooLargeForAnyMapIsSaidToBeSo)
 {
-    const auto r = run({"plan", "--map", smallMap(), "--legend", "paper", "--start", "99999999999999999999,5",
-                              "--goal", "30,25"});
+    const auto r =
+        run({"plan", "--map", smallMap(), "--legend", "paper", "--start", "99999999999999999999,5", "--goal", "30,25"});
     expectOneLineError(r, {"start 99999999999999999999,5: number too large"});
     EXPECT_EQ(r.err.find("-9223372036854775808"), std::string::npos) << r.err;
     // The largest coordinate is still a point, outside this map.
-    expectOneLineError(run({"plan", "--map", smallMap(), "--legend", "paper", "--start", "2147483647,5",
-                                  "--goal", "30,25"}),
-                       {"start (2147483647,5) is outside"});
+    expectOneLineError(
+        run({"plan", "--map", smallMap(), "--legend", "paper", "--start", "2147483647,5", "--goal", "30,25"}),
+        {"start (2147483647,5) is outside"});
 }
 
 // ---------------------------------------------------------------------------------------------
