@@ -151,6 +151,28 @@ namespace
         return path;
     }
 
+    /** 600 x 600, paper colours: white ground, green roads on every tenth row and column. A
+        GridDijkstra run on it takes milliseconds, long enough for OMPL's Benchmark, which checks
+        the termination condition from another thread every 0.1 s, to see a limit that expired at
+        once. */
+    const std::string &largeMap()
+    {
+        static const std::string path = []
+        {
+            const int n = 600;
+            std::vector<std::uint8_t> px;
+            px.reserve(3 * n * n);
+            for (int y = 0; y < n; ++y)
+                for (int x = 0; x < n; ++x)
+                {
+                    const std::uint8_t rb = (y % 10 == 0 || x % 10 == 0) ? 0 : 255;
+                    px.insert(px.end(), {rb, 255, rb});
+                }
+            return terraplan::test::writeImage("limits_large.png", n, n, 3, px);
+        }();
+        return path;
+    }
+
     /** W x H, all road (white on black would block nothing). */
     const std::string &smallMask()
     {
@@ -174,13 +196,17 @@ namespace
         return {"--start", "1,5", "--goal", "30,25"};
     }
 
-    /** A bench config on the small map: GridDijkstra checking its termination condition at every
-        expansion (so that a limit that expired at once would show), \e extra in [problem] and
-        \e benchmark in [benchmark]. */
-    std::string benchConfig(const std::string &name, const std::string &benchmark, const std::string &extra = "")
+    /** A bench config on the small (or large) map: GridDijkstra checking its termination
+        condition at every expansion (so that a limit that expired at once would show), \e extra
+        in [problem] and \e benchmark in [benchmark]. */
+    std::string benchConfig(const std::string &name, const std::string &benchmark, const std::string &extra = "",
+                            bool large = false)
     {
-        return terraplan::test::writeTextFile(name, "[problem]\nmap = " + smallMap() + "\nlegend = paper\n" + extra +
-                                                        "\n[query.q]\nstart = 1,5\ngoal = 30,25\n"
+        const std::string map = large ? largeMap() : smallMap();
+        const std::string goal = large ? "599,599" : "30,25";
+        return terraplan::test::writeTextFile(name, "[problem]\nmap = " + map + "\nlegend = paper\n" + extra +
+                                                        "\n[query.q]\nstart = 1,5\ngoal = " + goal +
+                                                        "\n"
                                                         "[benchmark]\nrun_count = 2\nseed = 3\n" +
                                                         benchmark + "\n[planner.GridDijkstra]\ncheck_interval = 1\n");
     }
@@ -334,7 +360,7 @@ TEST(LimitsCli, BenchWithHugeOrInfiniteTimeSolvesEveryRun)
                                      {"config_inf", "time_limit = inf", {}}};
     for (const auto &c : cases)
     {
-        const std::string cfg = benchConfig("limits_time_" + c.name + ".cfg", c.benchmark);
+        const std::string cfg = benchConfig("limits_time_" + c.name + ".cfg", c.benchmark, "", true);
         const std::string out = freshDir(c.name) + "/results";
         const auto r = run({"bench", cfg, "--output", out}, c.args);
         ASSERT_EQ(r.code, 0) << c.name << "\n" << describe(r);
