@@ -194,6 +194,7 @@ int terraplan::apps::synthCommand(const std::vector<std::string> &args)
     const int n = (1 << k) + 1;
     maps::RasterLimits limits;
     limits.bytesPerCell = 8.0 * n * n / (double(width) * height) + 4.0 + 4.0 + 3.0 + 1.0 + 1.0;
+    limits.purpose = "generating the maps";
     maps::checkRasterSize("--width " + std::to_string(width) + " --height " + std::to_string(height), width, height,
                           limits);
     if (!std::filesystem::is_directory(out))

@@ -30,6 +30,8 @@ namespace terraplan
             double bytesPerCell{BYTES_PER_CELL};
             /** \brief How the user raises the limit, for the message (e.g. "--max-cells N"). */
             std::string overrideHint;
+            /** \brief What the memory is for, for the message. */
+            std::string purpose{"loading and planning"};
         };
 
         /** \brief Memory this process may still allocate and what bounds it. */

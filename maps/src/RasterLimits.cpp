@@ -116,8 +116,8 @@ void terraplan::maps::checkRasterSize(const std::string &path, long long width, 
     const std::uint64_t cells = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
     const double needed = static_cast<double>(cells) * limits.bytesPerCell;
     const std::string size = "raster claims " + std::to_string(width) + " x " + std::to_string(height) + " = " +
-                             std::to_string(cells) + " cells; loading and planning need about " + bytesText(needed) +
-                             " (" + bytesText(limits.bytesPerCell) + " per cell)";
+                             std::to_string(cells) + " cells, needing about " + bytesText(needed) + " for " +
+                             limits.purpose + " (" + bytesText(limits.bytesPerCell) + " per cell)";
     const std::string hint = limits.overrideHint.empty() ? "" : "; " + limits.overrideHint + " allows more";
     if (cells > MAX_INDEXABLE_CELLS)
         throw MapError(path, size + ", and a map has at most " + std::to_string(MAX_INDEXABLE_CELLS) +
