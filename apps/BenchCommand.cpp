@@ -2,9 +2,12 @@
 
 #include "apps/BenchConfig.h"
 #include "apps/BenchTable.h"
+#include "apps/CommandLine.h"
 #include "apps/Interrupt.h"
 #include "apps/PathImage.h"
+#include "apps/Phase.h"
 #include "apps/ResultsFolder.h"
+#include "apps/RunLimits.h"
 #include "apps/AtomicFile.h"
 #include "maps/ElevationMapIO.h"
 #include "ompl_ext/BenchmarkGlue.h"
@@ -142,6 +145,7 @@ fig.savefig(out, dpi=110)
         std::string config, output, shardText;
         std::optional<unsigned> runs;
         std::optional<double> time;
+        std::optional<std::uint64_t> maxCells;
         bool overwrite{false}, removeStale{false};
         unsigned shard{1}, shards{1};
     };
@@ -231,8 +235,9 @@ fig.savefig(out, dpi=110)
                     b = {score.exact, pts};
             },
             [&] { progress.step(); }, apps::throwIfInterrupted);
-        ompl::tools::Benchmark::Request request(config.timeLimit, config.memoryLimit, runsHere, 0.05, false, false,
-                                                false);
+        ompl::tools::Benchmark::Request request(terraplan::apps::benchmarkMaxTime(config.timeLimit),
+                                                terraplan::apps::benchmarkMaxMemory(config.memoryLimit), runsHere, 0.05,
+                                                false, false, false);
         ompl::msg::OutputHandler *handler = ompl::msg::getOutputHandler();
         try
         {
@@ -316,8 +321,10 @@ fig.savefig(out, dpi=110)
             "remove-stale", po::bool_switch(&o.removeStale),
             "remove the folders OUT.running-PID left by killed runs into the same output")(
             "shard", po::value(&o.shardText), "I/N: run only shard I of N (1 <= I <= N) of the runs")(
-            "runs", po::value<unsigned>(), "override [benchmark] run_count")(
-            "time", po::value<double>(), "override [benchmark] time_limit [s]")("help", "print this help");
+            "runs", po::value<std::string>(), "override [benchmark] run_count")(
+            "time", po::value<std::string>(), "override [benchmark] time_limit [s] (inf or more than 1e9: no limit)")(
+            "max-cells", po::value<std::string>(), "override [problem] max_cells (largest raster accepted)")(
+            "help", "print this help");
         po::positional_options_description pos;
         pos.add("config", 1);
         po::variables_map vm;
@@ -327,22 +334,24 @@ fig.savefig(out, dpi=110)
         if (help)
         {
             std::cout << "usage: terraplan bench CONFIG [--output DIR] [--overwrite] [--shard I/N] [--runs N] "
-                         "[--time S]\n"
+                         "[--time S] [--max-cells N]\n"
                       << desc;
             if (!vm.count("help"))
                 throw std::invalid_argument("bench needs a CONFIG file");
         }
         if (vm.count("runs"))
-            o.runs = vm["runs"].as<unsigned>();
+            o.runs = static_cast<unsigned>(
+                terraplan::apps::wholeArgument("--runs", vm["runs"].as<std::string>(), 1, UINT32_MAX));
         if (vm.count("time"))
-            o.time = vm["time"].as<double>();
+            o.time = terraplan::apps::timeLimitArgument("--time", vm["time"].as<std::string>());
+        if (vm.count("max-cells"))
+            o.maxCells = terraplan::apps::wholeArgument("--max-cells", vm["max-cells"].as<std::string>(), 1,
+                                                        terraplan::maps::MAX_INDEXABLE_CELLS);
         if (!o.shardText.empty())
         {
-            char slash = 0;
-            std::istringstream in(o.shardText);
-            if (!(in >> o.shard >> slash >> o.shards) || slash != '/' || !in.eof() || o.shards == 0 || o.shard == 0 ||
-                o.shard > o.shards)
-                throw std::invalid_argument("--shard '" + o.shardText + "' is not I/N with 1 <= I <= N");
+            const auto shard = terraplan::apps::shardArgument(o.shardText);
+            o.shard = shard.index;
+            o.shards = shard.count;
         }
         return o;
     }
@@ -356,19 +365,14 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
         return 0;
 
     // Everything is checked before the first run.
+    const Phase benchmarking("benchmarking " + o.config);
     BenchConfig config = readBenchConfig(o.config);
     if (o.runs)
-    {
-        if (*o.runs == 0)
-            throw std::invalid_argument("--runs must be >= 1");
         config.runCount = *o.runs;
-    }
     if (o.time)
-    {
-        if (!(*o.time > 0))
-            throw std::invalid_argument("--time must be > 0");
         config.timeLimit = *o.time;
-    }
+    if (o.maxCells)
+        config.problem.map.limits.maxCells = *o.maxCells;
     ompl::RNG::setSeed(config.seed + 7919u * (o.shard - 1));  // before any planner makes its RNG
     const Problem problem = checkBenchConfig(config);
     if (!problem.note.empty())
