@@ -390,9 +390,10 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
 
     ResultsFolder folder(output, {o.config, fileHash(o.config), o.shards, o.shard}, o.overwrite, o.removeStale);
     std::ostringstream limit;
-    limit << config.timeLimit;
-    catchInterrupts("terraplan bench: stopping after the current run (at most " + limit.str() +
-                    " s) and keeping the finished runs' logs; signal again to stop at once");
+    limit << " (at most " << config.timeLimit << " s)";
+    catchInterrupts("terraplan bench: stopping after the current run" +
+                    (isUnlimitedTime(config.timeLimit) ? std::string() : limit.str()) +
+                    " and keeping the finished runs' logs; signal again to stop at once");
     const std::string suffix =
         o.shards > 1 ? ".shard-" + std::to_string(o.shard) + "-of-" + std::to_string(o.shards) : "";
     Progress progress(config.queries.size() * config.planners.size() * runsHere);
