@@ -3,6 +3,7 @@ terraplan_library(state_spaces
   SOURCES
     src/RasterMotionValidator.cpp
     src/RasterProblem.cpp
+    src/RasterProjection.cpp
     src/RasterStateSpace.cpp
     src/RoadSpace.cpp
     src/RoadValidityChecker.cpp
@@ -12,6 +13,7 @@ terraplan_library(state_spaces
   HEADERS
     RasterMotionValidator.h
     RasterProblem.h
+    RasterProjection.h
     RasterStateSpace.h
     RoadSpace.h
     RoadValidityChecker.h

@@ -50,6 +50,10 @@ namespace terraplan
                 s->values[1] = cell.y + 0.5;
             }
 
+            /** \brief Registers a RasterProjection, (x, y) in pixels, as the default projection
+                (KPIECE1, SBL, STRIDE, ProjEST, ... need one). */
+            void registerProjections() override;
+
         private:
             int width_;
             int height_;

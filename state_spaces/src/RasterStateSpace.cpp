@@ -1,5 +1,7 @@
 #include "state_spaces/RasterStateSpace.h"
 
+#include "state_spaces/RasterProjection.h"
+
 #include <ompl/util/Exception.h>
 
 terraplan::state_spaces::RasterStateSpace::RasterStateSpace(int width, int height)
@@ -16,4 +18,9 @@ terraplan::state_spaces::RasterStateSpace::RasterStateSpace(int width, int heigh
     setBounds(bounds);
     setDimensionName(0, "x");
     setDimensionName(1, "y");
+}
+
+void terraplan::state_spaces::RasterStateSpace::registerProjections()
+{
+    registerDefaultProjection(std::make_shared<RasterProjection>(this));
 }
