@@ -8,7 +8,9 @@
 #include "objectives/RoadCost.h"
 #include "objectives/LatticeView.h"
 #include "ompl_ext/GridPlanner.h"
+#include "ompl_ext/GuardedPlanner.h"
 #include "ompl_ext/PlannerRegistry.h"
+#include "ompl_ext/StatusReason.h"
 #include "state_spaces/RasterProblem.h"
 
 #include <ompl/base/ProblemDefinition.h>
@@ -228,7 +230,7 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     // The planner's own memory: what it reports, else its heap growth during solve().
     std::size_t memory = heapAfter > heapBefore ? heapAfter - heapBefore : 0;
     std::optional<std::uint64_t> expansions;
-    if (const auto *grid = dynamic_cast<const ompl_ext::GridPlanner *>(planner.get()))
+    if (const auto *grid = ompl_ext::plannerAs<ompl_ext::GridPlanner>(*planner))
     {
         memory = grid->memoryBytes();
         expansions = grid->expansions();
@@ -264,9 +266,11 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
 
     const double cost = solved ? score.exact : nan;
     const double paper = solved ? score.paper : nan;
+    // "Aborted: goal unreachable", "Crashed: <exception>" (OMPL 1.5.2 prints ABORT as "Unknown status").
+    const std::string statusText = ompl_ext::statusText(*planner, status);
     if (o.json)
     {
-        std::cout << "{\"planner\": " << jsonString(o.planner) << ", \"status\": " << jsonString(status.asString())
+        std::cout << "{\"planner\": " << jsonString(o.planner) << ", \"status\": " << jsonString(statusText)
                   << ", \"cost\": " << num(cost) << ", \"paper_cost\": " << num(paper)
                   << ", \"time_s\": " << num(seconds) << ", \"memory_bytes\": " << memory
                   << ", \"expansions\": " << (expansions ? std::to_string(*expansions) : "null")
@@ -275,7 +279,7 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     else
     {
         std::cout << std::setprecision(10) << "planner       " << o.planner << "\n"
-                  << "status        " << status.asString() << "\n"
+                  << "status        " << statusText << "\n"
                   << "cost          " << num(cost) << "  (" << problem.costDescription() << ")\n"
                   << "paper_cost    " << num(paper) << "  (paper step model; the paper prints it + w(start) = "
                   << num(solved ? paper + score.startWeight : nan) << ")\n"

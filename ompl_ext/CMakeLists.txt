@@ -5,14 +5,18 @@ terraplan_library(ompl_ext
     src/GridAStar.cpp
     src/GridDijkstra.cpp
     src/GridPlanner.cpp
+    src/GuardedPlanner.cpp
     src/LatticeQuery.cpp
     src/NIACO.cpp
     src/PlannerRegistry.cpp
+    src/StatusReason.cpp
   HEADERS
     BenchmarkGlue.h
     GridAStar.h
     GridDijkstra.h
     GridPlanner.h
+    GuardedPlanner.h
     NIACO.h
     PlannerRegistry.h
+    StatusReason.h
   PUBLIC_DEPS terraplan_objectives terraplan_ompl)

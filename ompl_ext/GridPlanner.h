@@ -2,11 +2,13 @@
 #define TERRAPLAN_OMPL_EXT_GRID_PLANNER_H
 
 #include "objectives/LatticeView.h"
+#include "ompl_ext/StatusReason.h"
 
 #include <ompl/base/Planner.h>
 
 #include <atomic>
 #include <memory>
+#include <string>
 
 namespace terraplan
 {
@@ -32,7 +34,7 @@ namespace terraplan
             Working memory: 5 bytes per cell (a flag byte with the parent direction, and a float
             upper bound of the best queued cost; exact costs stay doubles in the queue) plus the
             queue, kept between solves and reported by memoryBytes(). */
-        class GridPlanner : public ompl::base::Planner
+        class GridPlanner : public ompl::base::Planner, public StatusReason
         {
         public:
             ~GridPlanner() override;
@@ -54,6 +56,8 @@ namespace terraplan
             std::size_t memoryBytes() const { return memoryBytes_.load(); }
             /** \brief Whether setup() found a lattice view (false: OMPL-call fallback). */
             bool usesLatticeView() const { return static_cast<bool>(lattice_); }
+            /** \brief "goal unreachable" after a solve() that exhausted the search (status ABORT). */
+            std::string statusReason() const override { return reason_; }
 
         protected:
             /** \brief A grid planner called \e name; A* when \e useHeuristic. */
@@ -70,6 +74,7 @@ namespace terraplan
             std::unique_ptr<detail::Workspace> ws_;
             std::atomic<std::uint64_t> expansions_{0};
             std::atomic<std::size_t> memoryBytes_{0};
+            std::string reason_;  ///< why the last solve() aborted
         };
     }  // namespace ompl_ext
 }  // namespace terraplan

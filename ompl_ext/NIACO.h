@@ -2,6 +2,7 @@
 #define TERRAPLAN_OMPL_EXT_NIACO_H
 
 #include "objectives/LatticeView.h"
+#include "ompl_ext/StatusReason.h"
 
 #include <ompl/base/Planner.h>
 #include <ompl/util/RandomNumbers.h>
@@ -9,6 +10,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace terraplan
@@ -95,7 +97,7 @@ namespace terraplan
             Comparison of Path Planning Algorithms for Autonomous Vehicle Navigation Using
             Satellite and Airborne LiDAR Data (paper/, sections III.B and III.C), after its
             reference [8] (NIACO). */
-        class NIACO : public ompl::base::Planner
+        class NIACO : public ompl::base::Planner, public StatusReason
         {
         public:
             /** \brief A NIACO planner for \e si. */
@@ -182,6 +184,9 @@ namespace terraplan
             /** \brief The planner's own working memory in bytes (pheromone, hops, flags, queue, corridor, tabu, paths).
              */
             std::size_t memoryBytes() const { return memoryBytes_.load(); }
+            /** \brief Why the last solve() aborted: "goal unreachable" (the goal-side flood does not
+                reach the start), or the objective has no lattice view. */
+            std::string statusReason() const override { return reason_; }
 
         private:
             struct Workspace;
@@ -213,6 +218,7 @@ namespace terraplan
             std::atomic<std::uint64_t> antsDone_{0};
             std::atomic<double> bestCost_;
             std::atomic<std::size_t> memoryBytes_{0};
+            std::string reason_;  ///< why the last solve() aborted
         };
     }  // namespace ompl_ext
 }  // namespace terraplan

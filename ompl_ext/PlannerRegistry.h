@@ -34,7 +34,9 @@ namespace terraplan
             std::vector<std::string> names() const;
             /** \brief Whether \e name is registered. */
             bool has(const std::string &name) const { return allocators_.count(name) != 0; }
-            /** \brief A new planner; throws RegistryError naming the valid planners. */
+            /** \brief A new planner, wrapped in a GuardedPlanner (an exception out of solve() is
+                PlannerStatus::CRASH; plannerAs<T>() reaches the concrete planner); throws
+                RegistryError naming the valid planners. */
             ompl::base::PlannerPtr allocate(const std::string &name, const ompl::base::SpaceInformationPtr &si) const;
 
             /** \brief Add (or replace) a planner. */

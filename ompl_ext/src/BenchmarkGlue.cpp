@@ -1,6 +1,7 @@
 #include "ompl_ext/BenchmarkGlue.h"
 
 #include "ompl_ext/GridPlanner.h"
+#include "ompl_ext/GuardedPlanner.h"
 #include "ompl_ext/NIACO.h"
 
 #include <ompl/config.h>
@@ -23,12 +24,12 @@ void terraplan::ompl_ext::recordRunProperties(
         {
             const std::size_t heapAfter = mallinfo2().uordblks;
             std::size_t memory = heapAfter > *heapBefore ? heapAfter - *heapBefore : 0;
-            if (const auto *grid = dynamic_cast<const GridPlanner *>(planner.get()))
+            if (const auto *grid = plannerAs<GridPlanner>(*planner))
             {
                 memory = grid->memoryBytes();
                 run["expansions INTEGER"] = std::to_string(grid->expansions());
             }
-            else if (const auto *niaco = dynamic_cast<const NIACO *>(planner.get()))
+            else if (const auto *niaco = plannerAs<NIACO>(*planner))
             {
                 memory = niaco->memoryBytes();
                 run["iterations INTEGER"] = std::to_string(niaco->iterations());

@@ -73,6 +73,7 @@ void terraplan::ompl_ext::GridPlanner::clear()
 
 ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
 {
+    reason_.clear();
     checkValidity();
     const std::string &name = getName();
     if (!pdef_->hasOptimizationObjective())
@@ -129,6 +130,7 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::solve(const ompl::ba
     {
         OMPL_WARN("%s: goal unreachable: search exhausted after %llu expansions", name.c_str(),
                   static_cast<unsigned long long>(r.expansions));
+        reason_ = "goal unreachable";
         return ompl::base::PlannerStatus::ABORT;
     }
 

@@ -430,11 +430,13 @@ terraplan::ompl_ext::detail::LatticeCells terraplan::ompl_ext::NIACO::cells() co
 
 ompl::base::PlannerStatus terraplan::ompl_ext::NIACO::solve(const ompl::base::PlannerTerminationCondition &ptc)
 {
+    reason_.clear();
     checkValidity();
     const std::string &name = getName();
     if (!lattice_)
     {
         OMPL_ERROR("%s: not set up (the objective needs a lattice view)", name.c_str());
+        reason_ = "the objective has no lattice view";
         return ompl::base::PlannerStatus::ABORT;
     }
     const auto &opt = pdef_->getOptimizationObjective();
@@ -516,6 +518,7 @@ ompl::base::PlannerStatus terraplan::ompl_ext::NIACO::solve(const ompl::base::Pl
     {
         OMPL_WARN("%s: goal unreachable: %zu cells reach a goal, the start is not among them", name.c_str(), nReach);
         memoryBytes_ = ws.bytes();
+        reason_ = "goal unreachable";
         return ompl::base::PlannerStatus::ABORT;
     }
 

@@ -2,6 +2,7 @@
 
 #include "ompl_ext/GridAStar.h"
 #include "ompl_ext/GridDijkstra.h"
+#include "ompl_ext/GuardedPlanner.h"
 #include "ompl_ext/NIACO.h"
 
 #include <ompl/geometric/planners/est/BiEST.h>
@@ -112,9 +113,11 @@ ompl::base::PlannerPtr terraplan::ompl_ext::PlannerRegistry::allocate(const std:
     const auto it = allocators_.find(name);
     if (it == allocators_.end())
         throw RegistryError("unknown planner '" + name + "'; valid planners: " + joined(names()));
-    auto planner = it->second(si);
-    planner->setName(name);  // OMPL calls RRTsharp "RRT#": logs and settings use the registry name
-    return planner;
+    auto inner = it->second(si);
+    inner->setName(name);  // OMPL calls RRTsharp "RRT#": logs and settings use the registry name
+    // Every planner, ours too (a huge map's bad_alloc), runs guarded: an exception out of solve()
+    // is a CRASH status, never std::terminate in a Benchmark's run thread.
+    return std::make_shared<GuardedPlanner>(std::move(inner));
 }
 
 std::size_t terraplan::ompl_ext::applySettings(ompl::base::Planner &planner, const std::vector<std::string> &settings)
