@@ -27,7 +27,8 @@ namespace terraplan
 
         /** \brief Benchmark::saveResultsToFile, then the "OMPL version" line filled in (Debian's
             OMPL 1.5.2 defines OMPL_VERSION as an empty string) so that ompl_benchmark_statistics
-            and Planner Arena show it. Throws std::runtime_error naming the file on failure. */
+            and Planner Arena show it, and the status ABORT named "Aborted" (1.5.2 names it
+            "Unknown status"). Throws std::runtime_error naming the file on failure. */
         void saveBenchmarkLog(const ompl::tools::Benchmark &benchmark, const std::string &path);
 
         /** \brief "1.5.2", from the OMPL_*_VERSION numbers. */

@@ -51,9 +51,11 @@ namespace terraplan
         };
 
         /** \brief Apply settings "param=value" or "Planner.param=value" to a planner through its
-            ParamSet. A setting for another planner (prefix not the planner's name) is skipped;
-            an unknown parameter or rejected value throws RegistryError listing the planner's
-            parameters. Returns the number applied. */
+            ParamSet. Throws RegistryError for a setting meant for another planner (the prefix is
+            not the planner's name: it would leave this one at its defaults), naming both, for an
+            unknown parameter (listing the planner's parameters) and for a rejected value. A key
+            that is itself a parameter name (one with a dot) is that parameter. Returns the
+            number applied. */
         std::size_t applySettings(ompl::base::Planner &planner, const std::vector<std::string> &settings);
     }  // namespace ompl_ext
 }  // namespace terraplan

@@ -37,6 +37,8 @@ terraplan_test(test_ompl_ext
   ompl_ext/test_grid_planner.cpp
   ompl_ext/test_niaco.cpp
   ompl_ext/test_registry.cpp
+  ompl_ext/test_guarded_planner.cpp
+  ompl_ext/test_every_planner.cpp
   ompl_ext/test_terrain_planning.cpp
   ompl_ext/test_search_queues.cpp)
 

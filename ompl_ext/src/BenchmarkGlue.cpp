@@ -63,6 +63,12 @@ void terraplan::ompl_ext::saveBenchmarkLog(const ompl::tools::Benchmark &benchma
     const auto at = log.find(empty);
     if (at != std::string::npos)
         log.replace(at, empty.size(), "OMPL version " + omplVersion() + "\n");
+    // The status enum names each PlannerStatus by asString(), which in 1.5.2 calls ABORT (our grid
+    // planners' "goal unreachable") "Unknown status", like UNKNOWN: name it.
+    const std::string abort = "|Crash|Unknown status\n";
+    const auto enumAt = log.find(abort);
+    if (enumAt != std::string::npos)
+        log.replace(enumAt, abort.size(), "|Crash|Aborted\n");
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out << log;
     if (!out)

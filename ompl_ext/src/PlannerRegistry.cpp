@@ -132,10 +132,14 @@ std::size_t terraplan::ompl_ext::applySettings(ompl::base::Planner &planner, con
         std::string key = s.substr(0, eq);
         const std::string value = s.substr(eq + 1);
         const auto dot = key.find('.');
-        if (dot != std::string::npos)
+        if (dot != std::string::npos && !params.hasParam(key))
         {
-            if (key.substr(0, dot) != planner.getName())
-                continue;  // meant for another planner
+            // A setting for another planner would silently leave this one at its defaults.
+            const std::string target = key.substr(0, dot);
+            if (target != planner.getName())
+                throw RegistryError("setting '" + s + "' is for planner " + target +
+                                    (PlannerRegistry::instance().has(target) ? "" : " (no such planner)") +
+                                    ", but the planner in use is " + planner.getName());
             key = key.substr(dot + 1);
         }
         if (!params.hasParam(key))

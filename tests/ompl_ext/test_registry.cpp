@@ -40,7 +40,9 @@ TEST(PlannerRegistry, SettingsGoThroughTheParamSet)
     const auto map = terraplan::test::mapFromArt({"...."});
     const auto si = terraplan::state_spaces::makeRoadSpaceInformation(map);
     auto rrt = te::PlannerRegistry::instance().allocate("RRTstar", si);
-    EXPECT_EQ(te::applySettings(*rrt, {"RRTstar.range=5", "goal_bias=0.1", "GridAStar.heuristic_weight=3"}), 2u);
+    EXPECT_EQ(te::applySettings(*rrt, {"RRTstar.range=5", "goal_bias=0.1"}), 2u);
+    // A setting for another planner is refused, not skipped (see test_guarded_planner.cpp).
+    EXPECT_THROW(te::applySettings(*rrt, {"GridAStar.heuristic_weight=3"}), te::RegistryError);
     std::string v;
     rrt->params().getParam("range", v);
     EXPECT_EQ(std::stod(v), 5.0);
