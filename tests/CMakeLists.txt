@@ -43,7 +43,7 @@ terraplan_test(test_ompl_ext
   ompl_ext/test_search_queues.cpp)
 
 # The command line, run as a user runs it.
-terraplan_test(test_apps apps/test_plan_cli.cpp apps/test_bench_cli.cpp)
+terraplan_test(test_apps apps/test_plan_cli.cpp apps/test_bench_cli.cpp apps/test_planners_cli.cpp)
 target_compile_definitions(test_apps PRIVATE TERRAPLAN_BINARY="$<TARGET_FILE:terraplan_app>")
 target_link_libraries(test_apps PRIVATE GDAL::GDAL)
 add_dependencies(test_apps terraplan_app)

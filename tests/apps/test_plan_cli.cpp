@@ -597,9 +597,9 @@ TEST(PlanCli, PlannerSettingIsAccepted)
     // Weighted A* is at most twice the optimum.
     EXPECT_LE(number(f.at("cost")), 2.0 * 35.0 + 1e-9);
 
-    // A setting for another planner is skipped, not an error.
+    // A setting for another planner is an error (it would leave GridAStar at its defaults).
     const Result other = plan(roadQuery() + std::vector<std::string>{"--set", "RRTstar.range=5"});
-    EXPECT_EQ(other.code, 0) << describe(other);
+    EXPECT_EQ(other.code, 2) << describe(other);
 }
 
 // ---------------------------------------------------------------------------------------------
