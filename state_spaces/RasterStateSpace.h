@@ -51,7 +51,7 @@ namespace terraplan
             }
 
             /** \brief Registers a RasterProjection, (x, y) in pixels, as the default projection
-                (KPIECE1, SBL, STRIDE, ProjEST, ... need one). */
+                (KPIECE1, BKPIECE1, LBKPIECE1, SBL, ProjEST, PDST need one). */
             void registerProjections() override;
 
         private:

@@ -7,6 +7,7 @@
 
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/est/ProjEST.h>
 #include <ompl/geometric/planners/fmt/BFMT.h>
 #include <ompl/geometric/planners/fmt/FMT.h>
 #include <ompl/geometric/planners/informedtrees/ABITstar.h>
@@ -15,6 +16,7 @@
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/pdst/PDST.h>
 #include <ompl/geometric/planners/prm/LazyPRM.h>
 #include <ompl/geometric/planners/prm/LazyPRMstar.h>
 #include <ompl/geometric/planners/prm/PRM.h>
@@ -85,6 +87,8 @@ terraplan::ompl_ext::PlannerRegistry::PlannerRegistry()
     add("BFMT", alloc<og::BFMT>());
     add("EST", alloc<og::EST>());
     add("BiEST", alloc<og::BiEST>());
+    add("ProjEST", alloc<og::ProjEST>());  // projection planners: RasterProjection makes them work
+    add("PDST", alloc<og::PDST>());
     add("SBL", alloc<og::SBL>());
     add("KPIECE1", alloc<og::KPIECE1>());
     add("BKPIECE1", alloc<og::BKPIECE1>());
