@@ -1,13 +1,19 @@
 # The terraplan command line: thin, over the libraries.
 add_executable(terraplan_app
   AtomicFile.cpp
+  BenchTable.cpp
+  Interrupt.cpp
+  ResultsFolder.cpp
   BenchCommand.cpp
   BenchConfig.cpp
+  CommandLine.cpp
   MapInput.cpp
   PathImage.cpp
+  Phase.cpp
   Problem.cpp
   PlanCommand.cpp
   Query.cpp
+  RunLimits.cpp
   SynthCommand.cpp
   main.cpp)
 set_target_properties(terraplan_app PROPERTIES OUTPUT_NAME terraplan)
