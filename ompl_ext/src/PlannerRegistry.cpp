@@ -2,10 +2,12 @@
 
 #include "ompl_ext/GridAStar.h"
 #include "ompl_ext/GridDijkstra.h"
+#include "ompl_ext/GuardedPlanner.h"
 #include "ompl_ext/NIACO.h"
 
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/est/ProjEST.h>
 #include <ompl/geometric/planners/fmt/BFMT.h>
 #include <ompl/geometric/planners/fmt/FMT.h>
 #include <ompl/geometric/planners/informedtrees/ABITstar.h>
@@ -14,6 +16,7 @@
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/pdst/PDST.h>
 #include <ompl/geometric/planners/prm/LazyPRM.h>
 #include <ompl/geometric/planners/prm/LazyPRMstar.h>
 #include <ompl/geometric/planners/prm/PRM.h>
@@ -84,6 +87,8 @@ terraplan::ompl_ext::PlannerRegistry::PlannerRegistry()
     add("BFMT", alloc<og::BFMT>());
     add("EST", alloc<og::EST>());
     add("BiEST", alloc<og::BiEST>());
+    add("ProjEST", alloc<og::ProjEST>());  // projection planners: RasterProjection makes them work
+    add("PDST", alloc<og::PDST>());
     add("SBL", alloc<og::SBL>());
     add("KPIECE1", alloc<og::KPIECE1>());
     add("BKPIECE1", alloc<og::BKPIECE1>());
@@ -112,9 +117,11 @@ ompl::base::PlannerPtr terraplan::ompl_ext::PlannerRegistry::allocate(const std:
     const auto it = allocators_.find(name);
     if (it == allocators_.end())
         throw RegistryError("unknown planner '" + name + "'; valid planners: " + joined(names()));
-    auto planner = it->second(si);
-    planner->setName(name);  // OMPL calls RRTsharp "RRT#": logs and settings use the registry name
-    return planner;
+    auto inner = it->second(si);
+    inner->setName(name);  // OMPL calls RRTsharp "RRT#": logs and settings use the registry name
+    // Every planner, ours too (a huge map's bad_alloc), runs guarded: an exception out of solve()
+    // is a CRASH status, never std::terminate in a Benchmark's run thread.
+    return std::make_shared<GuardedPlanner>(std::move(inner));
 }
 
 std::size_t terraplan::ompl_ext::applySettings(ompl::base::Planner &planner, const std::vector<std::string> &settings)
@@ -129,10 +136,14 @@ std::size_t terraplan::ompl_ext::applySettings(ompl::base::Planner &planner, con
         std::string key = s.substr(0, eq);
         const std::string value = s.substr(eq + 1);
         const auto dot = key.find('.');
-        if (dot != std::string::npos)
+        if (dot != std::string::npos && !params.hasParam(key))
         {
-            if (key.substr(0, dot) != planner.getName())
-                continue;  // meant for another planner
+            // A setting for another planner would silently leave this one at its defaults.
+            const std::string target = key.substr(0, dot);
+            if (target != planner.getName())
+                throw RegistryError("setting '" + s + "' is for planner " + target +
+                                    (PlannerRegistry::instance().has(target) ? "" : " (no such planner)") +
+                                    ", but the planner in use is " + planner.getName());
             key = key.substr(dot + 1);
         }
         if (!params.hasParam(key))
