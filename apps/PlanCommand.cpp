@@ -125,6 +125,8 @@ namespace
 
 int terraplan::apps::planCommand(const std::vector<std::string> &args)
 {
+    // Ctrl-C (or SIGTERM) ends the search; nothing is written then.
+    catchInterrupts("");
     PlanOptions o;
     po::options_description desc("options");
     std::optional<double> cellSize, noData;
@@ -226,8 +228,6 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     const auto t0 = std::chrono::steady_clock::now();
     // A time-checking termination condition (solve(double) adds a watchdog thread whose sleep
     // steps would be timed too).
-    // Ctrl-C (or SIGTERM) ends the search; nothing is written then.
-    catchInterrupts("");
     const ompl::base::PlannerStatus status =
         planner->solve(ompl::base::plannerOrTerminationCondition(timeLimitCondition(o.time), interruptCondition()));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

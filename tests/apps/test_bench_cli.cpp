@@ -273,6 +273,12 @@ namespace
         return out;
     }
 
+    /** Shell lines that wait (up to 10 s) until process $p catches SIGINT: a signal sent before
+        would meet the shell's SIG_IGN for background jobs. */
+    const char *const WAIT_UNTIL_CATCHING =
+        "for i in $(seq 1 200); do grep -qE '^SigCgt:[[:space:]]*[0-9a-f]*[2367abef]$' /proc/$p/status && break; "
+        "sleep 0.05; done; ";
+
     const std::string QUICK_PLANNERS = "[planner.GridDijkstra]\n[planner.RRTConnect]\n";
 }  // namespace
 
@@ -338,12 +344,14 @@ TEST(BenchCli, AnExistingResultsFolderIsReplacedOnlyWithOverwriteAndOnlyIfAllOur
 TEST(BenchCli, ASecondRunIntoALockedFolderIsRefused)
 {
     const std::string cfg = config("locked.cfg", "", 1, QUICK_PLANNERS);
-    const std::string out = tempDir() + "/bench_locked";
+    const std::string out = tempDir() + "/bench_locked";  // no quote or space in it: used in 'sh -c'
     fs::remove_all(out);
+    fs::remove(out + ".held");
     // Another process holds the folder's lock (flock, as terraplan takes it) for two seconds.
-    const auto r = runCli(
-        "sh", {"-c", "flock " + shellQuoted(out + ".lock") + " sleep 2 & sleep 0.5; " + shellQuoted(TERRAPLAN_BINARY) +
-                         " bench " + shellQuoted(cfg) + " --output " + shellQuoted(out) + "; echo rc=$?; wait"});
+    const auto r = runCli("sh", {"-c", "flock " + shellQuoted(out + ".lock") + " sh -c 'touch " + out + ".held" +
+                                           "; sleep 3' & while [ ! -e " + shellQuoted(out + ".held") +
+                                           " ]; do sleep 0.05; done; " + shellQuoted(TERRAPLAN_BINARY) + " bench " +
+                                           shellQuoted(cfg) + " --output " + shellQuoted(out) + "; echo rc=$?; wait"});
     EXPECT_NE(r.out.find("rc=2"), std::string::npos) << r.out << r.err;
     EXPECT_NE(r.err.find("is being written by another terraplan bench"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out));
@@ -400,8 +408,8 @@ TEST(BenchCli, AnInterruptedRunKeepsTheFinishedRunsInAPartialFolder)
         const std::string out = tempDir() + "/bench_interrupted_" + signal;
         fs::remove_all(out);
         const auto r = runCli("sh", {"-c", shellQuoted(TERRAPLAN_BINARY) + " bench " + shellQuoted(cfg) + " --output " +
-                                               shellQuoted(out) + " --time 0.5 & p=$!; sleep 3; kill -" + signal +
-                                               " $p; wait $p; echo rc=$?"});
+                                               shellQuoted(out) + " --time 0.5 & p=$!; " + WAIT_UNTIL_CATCHING +
+                                               "sleep 1.5; kill -" + signal + " $p; wait $p; echo rc=$?"});
         EXPECT_NE(r.out.find("rc=" + std::to_string(code)), std::string::npos) << r.out << r.err;
         EXPECT_FALSE(fs::exists(out));
         std::string partial;
@@ -427,9 +435,9 @@ TEST(BenchCli, AKilledRunsFolderIsReportedAndRemovedOnRequest)
     const std::string cfg = config("killed.cfg", "", 20, "[planner.RRTstar]\n");
     const std::string out = tempDir() + "/bench_killed";
     fs::remove_all(out);
-    const auto killed =
-        runCli("sh", {"-c", shellQuoted(TERRAPLAN_BINARY) + " bench " + shellQuoted(cfg) + " --output " +
-                                shellQuoted(out) + " --time 0.5 & p=$!; sleep 2; kill -KILL $p; wait $p; echo $p"});
+    const auto killed = runCli(
+        "sh", {"-c", shellQuoted(TERRAPLAN_BINARY) + " bench " + shellQuoted(cfg) + " --output " + shellQuoted(out) +
+                         " --time 0.5 & p=$!; " + WAIT_UNTIL_CATCHING + "kill -KILL $p; wait $p; echo $p"});
     const std::string pid = killed.out.substr(0, killed.out.find('\n'));
     const std::string stale = out + ".running-" + pid;
     ASSERT_TRUE(fs::exists(stale)) << killed.out;

@@ -809,6 +809,15 @@ TEST(PlanCli, UnreachableGoalExitsOneWithoutOutputs)
 using terraplan::test::runCli;
 using terraplan::test::shellQuoted;
 
+namespace
+{
+    /** Shell lines that wait (up to 10 s) until process $p catches SIGINT: a signal sent before
+        would meet the shell's SIG_IGN for background jobs. */
+    const char *const WAIT_UNTIL_CATCHING =
+        "for i in $(seq 1 200); do grep -qE '^SigCgt:[[:space:]]*[0-9a-f]*[2367abef]$' /proc/$p/status && break; "
+        "sleep 0.05; done; ";
+}  // namespace
+
 TEST(PlanCli, ExistingOutputSurvivesARefusedRun)
 {
     // mkdir k k/dir.png; echo OLD > k/p.csv; plan --path k/p.csv --image k/dir.png
@@ -907,8 +916,8 @@ TEST(PlanCli, InterruptedPlanWritesNothing)
         // RRT* with a long limit runs until the signal.
         const auto r = runCli(
             "sh", {"-c", shellQuoted(TERRAPLAN_BINARY) + " plan" + args + " --planner RRTstar --time 60 --path " +
-                             shellQuoted(dir + "/p.csv") + " --image " + shellQuoted(dir + "/p.png") +
-                             " & p=$!; sleep 1; kill -" + signal + " $p; wait $p; echo rc=$?"});
+                             shellQuoted(dir + "/p.csv") + " --image " + shellQuoted(dir + "/p.png") + " & p=$!; " +
+                             WAIT_UNTIL_CATCHING + "sleep 0.3; kill -" + signal + " $p; wait $p; echo rc=$?"});
         EXPECT_NE(r.out.find("rc=" + std::to_string(code)), std::string::npos) << r.out << r.err;
         EXPECT_NE(r.err.find("interrupted by SIG" + std::string(signal) + "; nothing written"), std::string::npos)
             << r.err;
