@@ -12,6 +12,7 @@
 #include "maps/ElevationMapIO.h"
 #include "ompl_ext/BenchmarkGlue.h"
 #include "ompl_ext/BenchmarkLog.h"
+#include "ompl_ext/GuardedPlanner.h"
 #include "ompl_ext/PlannerRegistry.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -203,6 +204,9 @@ fig.savefig(out, dpi=110)
         {
             auto planner = ompl_ext::PlannerRegistry::instance().allocate(pc.type, problem.si);
             ompl_ext::applySettings(*planner, pc.settings);
+            // A Ctrl-C ends the run in progress too (Benchmark makes the runs' own conditions).
+            if (auto *guarded = dynamic_cast<ompl_ext::GuardedPlanner *>(planner.get()))
+                guarded->setStopCondition([] { return apps::interruptSignal() != 0; });
             planner->setName(pc.name);
             bench.addPlanner(planner);
         }
@@ -234,7 +238,13 @@ fig.savefig(out, dpi=110)
                 if (b.second.empty() || score.exact < b.first)
                     b = {score.exact, pts};
             },
-            [&] { progress.step(); }, apps::throwIfInterrupted);
+            [&]
+            {
+                // A run cut short by a signal is no run: it leaves before Benchmark records it.
+                apps::throwIfInterrupted();
+                progress.step();
+            },
+            apps::throwIfInterrupted);
         ompl::tools::Benchmark::Request request(terraplan::apps::benchmarkMaxTime(config.timeLimit),
                                                 terraplan::apps::benchmarkMaxMemory(config.memoryLimit), runsHere, 0.05,
                                                 false, false, false);
@@ -389,11 +399,9 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
         throw std::runtime_error("ompl_benchmark_statistics not found (Debian package ompl-demos)");
 
     ResultsFolder folder(output, {o.config, fileHash(o.config), o.shards, o.shard}, o.overwrite, o.removeStale);
-    std::ostringstream limit;
-    limit << " (at most " << config.timeLimit << " s)";
-    catchInterrupts("terraplan bench: stopping after the current run" +
-                    (isUnlimitedTime(config.timeLimit) ? std::string() : limit.str()) +
-                    " and keeping the finished runs' logs; signal again to stop at once");
+    catchInterrupts(
+        "terraplan bench: stopping (the run in progress ends now) and keeping the finished runs' logs; "
+        "signal again to stop at once");
     const std::string suffix =
         o.shards > 1 ? ".shard-" + std::to_string(o.shard) + "-of-" + std::to_string(o.shards) : "";
     Progress progress(config.queries.size() * config.planners.size() * runsHere);

@@ -5,6 +5,8 @@
 
 #include <ompl/base/Planner.h>
 
+#include <functional>
+
 #include <string>
 
 namespace terraplan
@@ -54,6 +56,10 @@ namespace terraplan
             void printSettings(std::ostream &out) const override;
             /** \brief The exception's message after a CRASH, else the inner planner's reason. */
             std::string statusReason() const override;
+            /** \brief A condition that ends every solve() too, besides the caller's (e.g. a
+                Ctrl-C flag, for planners run by a Benchmark, which makes its own condition);
+                null: none. */
+            void setStopCondition(std::function<bool()> stop) { stop_ = std::move(stop); }
 
         private:
             /** \brief Copies the inner planner's name, specs, parameters and progress properties. */
@@ -61,6 +67,7 @@ namespace terraplan
 
             ompl::base::PlannerPtr inner_;
             std::string crash_;
+            std::function<bool()> stop_;
         };
 
         /** \brief The planner inside a GuardedPlanner (recursively), else \e planner itself. */

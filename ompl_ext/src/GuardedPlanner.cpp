@@ -31,6 +31,9 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GuardedPlanner::solve(const ompl:
     inner_->setName(getName());
     try
     {
+        if (stop_)
+            return inner_->solve(
+                ompl::base::plannerOrTerminationCondition(ptc, ompl::base::PlannerTerminationCondition(stop_)));
         return inner_->solve(ptc);
     }
     catch (const std::bad_alloc &)
