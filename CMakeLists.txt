@@ -7,6 +7,7 @@ option(BUILD_TESTING "Build the GoogleTest suite" ON)
 option(TERRAPLAN_BUILD_BENCH "Build the benchmark programs in bench/" ON)
 option(TERRAPLAN_WERROR "Treat warnings as errors in terraplan's own targets" ON)
 option(TERRAPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TERRAPLAN_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -19,6 +20,20 @@ include(TerraplanTarget)
 
 if(TERRAPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# libFuzzer: every library is instrumented for coverage and built with ASan + UBSan; only the
+# fuzz targets (tests/fuzz) link the fuzzer's main.
+if(TERRAPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TERRAPLAN_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  if(TERRAPLAN_SANITIZE)
+    message(FATAL_ERROR "TERRAPLAN_FUZZ already builds with ASan + UBSan: leave TERRAPLAN_SANITIZE off")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -43,7 +58,9 @@ add_subdirectory(apps)
 
 if(BUILD_TESTING)
   enable_testing()
-  add_subdirectory(tests)
+  add_subdirectory(tests)  # includes tests/fuzz (the corpus replay test, and the fuzz targets if TERRAPLAN_FUZZ)
+elseif(TERRAPLAN_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(TERRAPLAN_BUILD_BENCH)
   add_subdirectory(bench)

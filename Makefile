@@ -1,12 +1,15 @@
 # terraplan: the two commands of the README, from a fresh Debian 12 machine.
 #   make demo   installs what is missing, builds, benchmarks every planner on the bundled demo map
 #   make test   installs what is missing, builds, runs the tests (plain and ASan+UBSan builds)
+#   make fuzz   builds the libFuzzer targets with clang and runs each for FUZZ_TIME seconds
 JOBS ?= $(shell nproc)
 BUILD ?= build
 ASAN_BUILD ?= build-asan
 DEMO_OUT ?= results/demo
+FUZZ_BUILD ?= build-fuzz
+FUZZ_TIME ?= 30
 
-.PHONY: setup build demo test test-plain test-asan bench paper clean
+.PHONY: setup build demo test test-plain test-asan fuzz bench paper clean
 
 setup:
 	bash scripts/setup.sh
@@ -32,6 +35,15 @@ test-asan: setup
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j$(JOBS) -E '^install\.'
 
+# libFuzzer (clang, ASan + UBSan) on every input reader, FUZZ_TIME seconds each, starting from the
+# seeds and regressions in tests/fuzz/<target>/ (copied: the checked-in corpus is not changed).
+# Fails if any target finds a crash; the crashing input is left in $(FUZZ_BUILD)/artifacts/.
+fuzz: setup
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+	  -DTERRAPLAN_FUZZ=ON -DBUILD_TESTING=OFF -DTERRAPLAN_BUILD_BENCH=OFF -DTERRAPLAN_WERROR=OFF
+	cmake --build $(FUZZ_BUILD) -j$(JOBS) --target terraplan_fuzz_targets
+	bash scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_TIME)
+
 bench: build
 	$(BUILD)/bench/grid_bench ../shared/paper 25
 
@@ -41,4 +53,4 @@ paper: build
 	$(BUILD)/apps/terraplan bench configs/paper_3d.cfg
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) results
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) results

@@ -46,6 +46,12 @@ target_compile_definitions(test_apps PRIVATE TERRAPLAN_BINARY="$<TARGET_FILE:ter
 target_link_libraries(test_apps PRIVATE GDAL::GDAL)
 add_dependencies(test_apps terraplan_app)
 
+# The fuzz targets' seed corpus and regressions, replayed through the same entry functions
+# (tests/fuzz; the libFuzzer targets themselves need TERRAPLAN_FUZZ=ON and clang).
+add_subdirectory(fuzz)
+terraplan_test(test_fuzz_replay fuzz/test_fuzz_replay.cpp)
+target_link_libraries(test_fuzz_replay PRIVATE terraplan_fuzz_entries)
+
 # Another OMPL program builds against the installed package.
 add_test(NAME install.consumer
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
