@@ -3,6 +3,7 @@
 #include "maps/TextNumber.h"
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -16,6 +17,18 @@ namespace
         v = *n;
         integer = s.find_first_of(".eE") == std::string::npos;
         return true;
+    }
+
+    /** A continuous coordinate as parsePoint reads it back: 15 significant digits, and never
+        without a '.' or an exponent, which would make it a cell index (3.0 is not cell 3). */
+    std::string decimal(double v)
+    {
+        std::ostringstream s;
+        s << std::setprecision(15) << v;
+        std::string t = s.str();
+        if (std::isfinite(v) && t.find_first_of(".eE") == std::string::npos)
+            t += ".0";
+        return t;
     }
 }  // namespace
 
@@ -47,9 +60,12 @@ std::string terraplan::apps::pointText(const std::array<double, 2> &p)
 {
     std::ostringstream s;
     const double cx = p[0] - 0.5, cy = p[1] - 0.5;
-    if (cx == std::floor(cx) && cy == std::floor(cy))
+    // Cell centres as integers, but only where a long holds them (parsePoint takes any finite
+    // number, and converting one beyond long's range is undefined behaviour).
+    constexpr double LONG_SAFE = 9.0e15;
+    if (cx == std::floor(cx) && cy == std::floor(cy) && std::abs(cx) < LONG_SAFE && std::abs(cy) < LONG_SAFE)
         s << static_cast<long>(cx) << "," << static_cast<long>(cy);
     else
-        s << p[0] << "," << p[1];
+        s << decimal(p[0]) << "," << decimal(p[1]);
     return s.str();
 }

@@ -13,13 +13,15 @@
 #include <cpl_vsi.h>
 #include <gdal_priv.h>
 
+#include <sys/mman.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <mutex>
 #include <set>
+#include <system_error>
 
 namespace
 {
@@ -156,33 +158,30 @@ namespace
         return 0;
     }
 
-    /** readBenchConfig reads a file: the input goes to a temporary file of this process. */
+    /** readBenchConfig reads a file: the input goes to an in-memory file of this process
+        (memfd: nothing on disk, nothing left behind), read through its /proc/self/fd path. */
     class ConfigFile
     {
     public:
-        ConfigFile()
-            : path_((std::filesystem::temp_directory_path() /
-                     ("terraplan_fuzz_" + std::to_string(::getpid()) + ".cfg"))
-                        .string())
+        ConfigFile() : fd_(::memfd_create("terraplan_fuzz.cfg", 0))
         {
+            if (fd_ < 0)
+                throw std::system_error(errno, std::generic_category(), "memfd_create");
+            path_ = "/proc/self/fd/" + std::to_string(fd_);
         }
-        ~ConfigFile()
-        {
-            std::error_code ignored;
-            std::filesystem::remove(path_, ignored);
-        }
+        ~ConfigFile() { ::close(fd_); }
         ConfigFile(const ConfigFile &) = delete;
         ConfigFile &operator=(const ConfigFile &) = delete;
         const std::string &write(const std::uint8_t *data, std::size_t size)
         {
-            std::ofstream out(path_, std::ios::binary | std::ios::trunc);
-            out.write(reinterpret_cast<const char *>(data), static_cast<std::streamsize>(size));
-            if (!out)
-                throw std::runtime_error(path_ + ": cannot write the fuzz input");
+            if (::ftruncate(fd_, 0) != 0 ||
+                (size > 0 && ::pwrite(fd_, data, size, 0) != static_cast<ssize_t>(size)))
+                throw std::system_error(errno, std::generic_category(), "cannot write the fuzz input");
             return path_;
         }
 
     private:
+        int fd_;
         std::string path_;
     };
 
@@ -219,7 +218,12 @@ namespace
             {
                 const auto p = terraplan::apps::parsePoint(text(data, size), "start");
                 require(std::isfinite(p[0]) && std::isfinite(p[1]), "parsePoint: non-finite point accepted");
-                (void)terraplan::apps::pointText(p);  // messages print the point back
+                // Messages print the point back: it must read back as the same point.
+                const std::string back = terraplan::apps::pointText(p);
+                const auto q = terraplan::apps::parsePoint(back, "start");
+                for (int i = 0; i < 2; ++i)
+                    require(std::abs(q[i] - p[i]) <= 1e-12 * std::max(1.0, std::abs(p[i])),
+                            "pointText: '" + back + "' does not read back as the point parsed");
             });
         return 0;
     }

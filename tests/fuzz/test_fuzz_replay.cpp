@@ -60,5 +60,5 @@ namespace
     }
 
     INSTANTIATE_TEST_SUITE_P(Fuzz, FuzzReplay, ::testing::ValuesIn(terraplan::fuzz::entries()),
-                             [](const ::testing::TestParamInfo<NamedEntry> &info) { return std::string(info.param.name); });
+                             [](const ::testing::TestParamInfo<NamedEntry> &p) { return std::string(p.param.name); });
 }  // namespace
