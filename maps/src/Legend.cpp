@@ -50,7 +50,8 @@ namespace
         if (tok == "blocked")
             return terraplan::maps::BLOCKED;
         const auto w = terraplan::maps::parseFiniteNumber(tok);
-        if (!w || !(*w > 0.0))
+        // As a float, the weight's type: 1e-50 would become 0, and 1e39 infinity (= BLOCKED).
+        if (!w || !(static_cast<float>(*w) > 0.f) || !std::isfinite(static_cast<float>(*w)))
             throw MapError(where, "weight '" + tok + "' is not a finite number > 0 nor 'blocked'");
         return static_cast<float>(*w);
     }

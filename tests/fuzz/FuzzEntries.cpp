@@ -145,6 +145,14 @@ namespace
             {
                 const auto l = terraplan::maps::Legend::parse(text(data, size), "fuzz.legend");
                 require(!l.rules().empty(), "legend: no rules accepted");
+                // A blocked rule needs the word: a number must never turn into BLOCKED (+inf).
+                const std::string t = text(data, size);
+                std::size_t words = 0, blocked = 0;
+                for (auto at = t.find("blocked"); at != std::string::npos; at = t.find("blocked", at + 1))
+                    ++words;
+                for (const auto &rule : l.rules())
+                    blocked += rule.weight == terraplan::maps::BLOCKED ? 1 : 0;
+                require(blocked <= words, "legend: a number read as blocked");
                 for (const auto &rule : l.rules())
                 {
                     require(weightOk(rule.weight), "legend: weight " + std::to_string(rule.weight) + " accepted");

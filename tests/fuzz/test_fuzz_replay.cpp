@@ -9,7 +9,20 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <ostream>
 #include <vector>
+
+namespace terraplan
+{
+    namespace fuzz
+    {
+        /** \brief GoogleTest prints a parameter by its name. */
+        void PrintTo(const NamedEntry &e, std::ostream *os)
+        {
+            *os << e.name;
+        }
+    }  // namespace fuzz
+}  // namespace terraplan
 
 namespace
 {
