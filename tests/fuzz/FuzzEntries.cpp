@@ -122,7 +122,8 @@ namespace
     void checkRoadMap(const terraplan::maps::RoadMap &map, const std::string &who)
     {
         require(map.width() > 0 && map.height() > 0, who + ": empty map accepted");
-        require(map.weights().size() == static_cast<std::size_t>(map.width()) * map.height(), who + ": weight count is not width x height");
+        require(map.weights().size() == static_cast<std::size_t>(map.width()) * map.height(),
+                who + ": weight count is not width x height");
         for (float w : map.weights())
             require(weightOk(w), who + ": weight " + std::to_string(w) + " accepted");
     }
@@ -130,11 +131,12 @@ namespace
     /** A legend that covers every colour, so that loading reaches the end. */
     const terraplan::maps::Legend &everyColour()
     {
-        static const auto legend = terraplan::maps::Legend::parse("0-9 221-255 0-9 1\n"
-                                                                  "0-9 0-9 0-9 blocked\n"
-                                                                  "grey 200-255 100\n"
-                                                                  "0-255 0-255 0-255 5\n",
-                                                                  "every colour");
+        static const auto legend = terraplan::maps::Legend::parse(
+            "0-9 221-255 0-9 1\n"
+            "0-9 0-9 0-9 blocked\n"
+            "grey 200-255 100\n"
+            "0-255 0-255 0-255 5\n",
+            "every colour");
         return legend;
     }
 
@@ -182,8 +184,7 @@ namespace
         ConfigFile &operator=(const ConfigFile &) = delete;
         const std::string &write(const std::uint8_t *data, std::size_t size)
         {
-            if (::ftruncate(fd_, 0) != 0 ||
-                (size > 0 && ::pwrite(fd_, data, size, 0) != static_cast<ssize_t>(size)))
+            if (::ftruncate(fd_, 0) != 0 || (size > 0 && ::pwrite(fd_, data, size, 0) != static_cast<ssize_t>(size)))
                 throw std::system_error(errno, std::generic_category(), "cannot write the fuzz input");
             return path_;
         }
@@ -242,8 +243,11 @@ namespace
         const MemFile file(data, size);
         if (!file.smallEnough())
             return -1;
-        expected([&] { checkRoadMap(terraplan::maps::loadColourMap(file.path(), terraplan::maps::Legend::paper()),
-                                    "loadColourMap"); });
+        expected(
+            [&] {
+                checkRoadMap(terraplan::maps::loadColourMap(file.path(), terraplan::maps::Legend::paper()),
+                             "loadColourMap");
+            });
         expected([&] { checkRoadMap(terraplan::maps::loadColourMap(file.path(), everyColour()), "loadColourMap"); });
         return 0;
     }
@@ -290,7 +294,8 @@ namespace
                 options.cellSize = 1.0;
                 options.zScale = 0.5;
                 const auto dem = terraplan::maps::loadElevationMap(file.path(), options);
-                require(dem.values().size() == static_cast<std::size_t>(dem.width()) * dem.height(), "loadElevationMap: value count is not width x height");
+                require(dem.values().size() == static_cast<std::size_t>(dem.width()) * dem.height(),
+                        "loadElevationMap: value count is not width x height");
                 require(std::isfinite(dem.minZ()) && std::isfinite(dem.maxZ()) && dem.minZ() <= dem.maxZ(),
                         "loadElevationMap: bad z range");
                 if (dem.size() <= 4096)  // GDAL's DEMProcessing on the loaded DEM, as the terrain code runs it
@@ -305,10 +310,9 @@ namespace
 
 const std::vector<terraplan::fuzz::NamedEntry> &terraplan::fuzz::entries()
 {
-    static const std::vector<NamedEntry> all{{"legend", &legend},         {"bench_config", &benchConfig},
-                                             {"number", &number},         {"point", &point},
-                                             {"colour_map", &colourMap},  {"weight_raster", &weightRaster},
-                                             {"mask_map", &maskMap},      {"dem", &dem}};
+    static const std::vector<NamedEntry> all{
+        {"legend", &legend},        {"bench_config", &benchConfig},   {"number", &number},    {"point", &point},
+        {"colour_map", &colourMap}, {"weight_raster", &weightRaster}, {"mask_map", &maskMap}, {"dem", &dem}};
     return all;
 }
 

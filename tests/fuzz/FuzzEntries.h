@@ -38,8 +38,9 @@ namespace terraplan
         /** \brief The entry called \e name; throws std::out_of_range if there is none. */
         Entry entry(const std::string &name);
 
-        /** \brief Raster inputs larger than this many cells are skipped: huge claimed sizes are
-            the loaders' memory check's business, and slow the fuzzer down. */
+        /** \brief Raster inputs of more values (cells x bands) than this are skipped: a huge
+            claimed size is the business of the loaders' size-vs-memory check (not there yet: the
+            loaders would allocate it and hit the fuzzer's malloc limit), and slows the fuzzer. */
         constexpr std::size_t MAX_RASTER_CELLS = std::size_t(1) << 20;
     }  // namespace fuzz
 }  // namespace terraplan
