@@ -1,10 +1,14 @@
 #include "apps/PlanCommand.h"
 
 #include "apps/AtomicFile.h"
+#include "apps/CommandLine.h"
+#include "apps/Interrupt.h"
 #include "apps/MapInput.h"
 #include "apps/Problem.h"
 #include "apps/PathImage.h"
+#include "apps/Phase.h"
 #include "apps/Query.h"
+#include "apps/RunLimits.h"
 #include "objectives/RoadCost.h"
 #include "objectives/LatticeView.h"
 #include "ompl_ext/GridPlanner.h"
@@ -51,18 +55,6 @@ namespace
           << "       terraplan plan --roads MASK --dem DEM [--z-scale M] [--k-up K] [--k-down K] [--max-grade G] ...\n"
           << desc;
         return s.str();
-    }
-
-    /** Checks that an output file can be created where asked, before any planning. */
-    void checkWritable(const std::string &path, const std::string &what)
-    {
-        if (path.empty())
-            return;
-        const auto slash = path.find_last_of('/');
-        const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
-        if (::access(dir.c_str(), W_OK) != 0)
-            throw std::invalid_argument(what + " " + path + ": directory " + dir +
-                                        " does not exist or is not writable");
     }
 
     /** Checks that the image's extension names a format there is a writer for, before any planning
@@ -156,11 +148,12 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
         "goal", po::value(&o.goal)->required(), "goal X,Y")("planner", po::value(&o.planner),
                                                             "planner name (default GridAStar; see --list-planners)")(
         "set", po::value(&o.settings)->composing(), "planner setting name.param=value (repeatable)")(
-        "time", po::value(&o.time), "time limit [s] (default 1)")(
+        "time", po::value<std::string>(), "time limit [s] (default 1; inf or more than 1e9: no limit)")(
         "cost", po::value(&o.problem.cost),
         "cost model optimised: exact (line integral, default) or paper (step model); slope with --dem")(
-        "seed", po::value<std::uint32_t>(), "random seed for sampling planners")("path", po::value(&o.pathOut),
-                                                                                 "write the path as CSV")(
+        "seed", po::value<std::string>(), "random seed for sampling planners (0 to 4294967295)")(
+        "max-cells", po::value<std::string>(), "largest raster accepted [cells] (default: what fits in memory)")(
+        "path", po::value(&o.pathOut), "write the path as CSV")(
         "image", po::value(&o.imageOut), "write a PNG of the path over the map (over a hillshade with --dem)")(
         "json", po::bool_switch(&o.json), "print one JSON object instead of text")(
         "list-planners", "print the planner names and exit")("help", "print this help");
@@ -187,11 +180,20 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     if (vm.count("cell-size"))
         m.cellSize = vm["cell-size"].as<double>();
     if (vm.count("seed"))
-        o.seed = vm["seed"].as<std::uint32_t>();
-    if (!(o.time > 0.0) || !std::isfinite(o.time))
-        throw std::invalid_argument("--time must be a positive number of seconds");
-    checkWritable(o.pathOut, "--path");
-    checkWritable(o.imageOut, "--image");
+        o.seed = static_cast<std::uint32_t>(wholeArgument("--seed", vm["seed"].as<std::string>(), 0, UINT32_MAX));
+    if (vm.count("time"))
+        o.time = timeLimitArgument("--time", vm["time"].as<std::string>());
+    m.limits.overrideHint = "--max-cells N";
+    if (vm.count("max-cells"))
+        m.limits.maxCells =
+            wholeArgument("--max-cells", vm["max-cells"].as<std::string>(), 1, maps::MAX_INDEXABLE_CELLS);
+    // Outputs that would lose something (a folder, one file for two outputs, an input) are
+    // refused before any work.
+    checkOutputs({{"--path", o.pathOut}, {"--image", o.imageOut}}, {{"--map", m.map},
+                                                                    {"--legend", m.legend == "paper" ? "" : m.legend},
+                                                                    {"--mask", m.mask},
+                                                                    {"--weights", m.weights},
+                                                                    {"--dem", o.problem.dem}});
     checkImageFormat(o.imageOut);
     if (o.seed)
         ompl::RNG::setSeed(*o.seed);  // before any planner makes its RNG
@@ -206,6 +208,7 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     const auto goal = parsePoint(o.goal, "goal");
     checkPoint(*map, start, "start");
     checkPoint(*map, goal, "goal");
+    const Phase planning("planning with " + o.planner + " on " + map->source());
     auto planner = ompl_ext::PlannerRegistry::instance().allocate(o.planner, si);
     ompl_ext::applySettings(*planner, o.settings);
 
@@ -221,7 +224,10 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     const auto t0 = std::chrono::steady_clock::now();
     // A time-checking termination condition (solve(double) adds a watchdog thread whose sleep
     // steps would be timed too).
-    const ompl::base::PlannerStatus status = planner->solve(ompl::base::timedPlannerTerminationCondition(o.time));
+    // Ctrl-C (or SIGTERM) ends the search; nothing is written then.
+    catchInterrupts("");
+    const ompl::base::PlannerStatus status =
+        planner->solve(ompl::base::plannerOrTerminationCondition(timeLimitCondition(o.time), interruptCondition()));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const std::size_t heapAfter = mallinfo2().uordblks;
 
@@ -234,6 +240,11 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
         expansions = grid->expansions();
     }
 
+    if (const int signal = interruptSignal())
+    {
+        std::cerr << "terraplan: interrupted by " << signalName(signal) << "; nothing written" << std::endl;
+        return 128 + signal;
+    }
     const bool solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
     std::vector<std::array<double, 2>> points;
     if (solved)
@@ -252,12 +263,12 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     {
         OutputSet outputs;
         if (!o.pathOut.empty())
-            writeText(outputs.add(o.pathOut), pathCsv(problem, points));
+            outputs.write(o.pathOut, pathCsv(problem, points));
         if (!o.imageOut.empty())
         {
             const auto shade = problem.dem ? maps::hillshadeMap(*problem.dem) : std::vector<std::uint8_t>();
-            writePathImage(outputs.add(o.imageOut), *map, {{points, {{0, 0, 230}}, o.planner}}, start, goal,
-                           problem.dem ? &shade : nullptr);
+            outputs.write(o.imageOut, encodePathImage(o.imageOut, *map, {{points, {{0, 0, 230}}, o.planner}}, start,
+                                                      goal, problem.dem ? &shade : nullptr));
         }
         outputs.commit();
     }
