@@ -5,7 +5,9 @@
 add_library(terraplan_fuzz_entries STATIC
   FuzzEntries.cpp
   ${PROJECT_SOURCE_DIR}/apps/BenchConfig.cpp
+  ${PROJECT_SOURCE_DIR}/apps/CommandLine.cpp
   ${PROJECT_SOURCE_DIR}/apps/MapInput.cpp
+  ${PROJECT_SOURCE_DIR}/apps/Phase.cpp
   ${PROJECT_SOURCE_DIR}/apps/Problem.cpp
   ${PROJECT_SOURCE_DIR}/apps/Query.cpp)
 target_include_directories(terraplan_fuzz_entries PUBLIC ${PROJECT_SOURCE_DIR})
