@@ -16,8 +16,8 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <mutex>
 #include <set>
@@ -76,19 +76,6 @@ namespace
         MemFile &operator=(const MemFile &) = delete;
         const std::string &path() const { return path_; }
 
-        /** False when GDAL reads the file as a raster of more than MAX_RASTER_CELLS cells. */
-        bool smallEnough() const
-        {
-            GDALDatasetH ds = GDALOpenEx(path_.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr);
-            if (!ds)
-                return true;  // the loader's error path is fuzzed too
-            const std::size_t cells = static_cast<std::size_t>(GDALGetRasterXSize(ds)) *
-                                      static_cast<std::size_t>(GDALGetRasterYSize(ds)) *
-                                      static_cast<std::size_t>(std::max(1, GDALGetRasterCount(ds)));
-            GDALClose(ds);
-            return cells <= terraplan::fuzz::MAX_RASTER_CELLS;
-        }
-
     private:
         std::string path_;
     };
@@ -126,6 +113,18 @@ namespace
                 who + ": weight count is not width x height");
         for (float w : map.weights())
             require(weightOk(w), who + ": weight " + std::to_string(w) + " accepted");
+    }
+
+    /** The loaders' own size check, at the fuzzer's cap (their default is the memory available). */
+    const terraplan::maps::RasterLimits &limits()
+    {
+        static const auto cap = []
+        {
+            terraplan::maps::RasterLimits l;
+            l.maxCells = terraplan::fuzz::MAX_RASTER_CELLS;
+            return l;
+        }();
+        return cap;
     }
 
     /** A legend that covers every colour, so that loading reaches the end. */
@@ -241,14 +240,18 @@ namespace
     {
         initGdal();
         const MemFile file(data, size);
-        if (!file.smallEnough())
-            return -1;
         expected(
-            [&] {
-                checkRoadMap(terraplan::maps::loadColourMap(file.path(), terraplan::maps::Legend::paper()),
+            [&]
+            {
+                checkRoadMap(terraplan::maps::loadColourMap(file.path(), terraplan::maps::Legend::paper(), std::nullopt,
+                                                            limits()),
                              "loadColourMap");
             });
-        expected([&] { checkRoadMap(terraplan::maps::loadColourMap(file.path(), everyColour()), "loadColourMap"); });
+        expected(
+            [&] {
+                checkRoadMap(terraplan::maps::loadColourMap(file.path(), everyColour(), std::nullopt, limits()),
+                             "loadColourMap");
+            });
         return 0;
     }
 
@@ -256,10 +259,17 @@ namespace
     {
         initGdal();
         const MemFile file(data, size);
-        if (!file.smallEnough())
-            return -1;
-        expected([&] { checkRoadMap(terraplan::maps::loadWeightRaster(file.path()), "loadWeightRaster"); });
-        expected([&] { checkRoadMap(terraplan::maps::loadWeightRaster(file.path(), 0.0), "loadWeightRaster"); });
+        expected(
+            [&]
+            {
+                checkRoadMap(terraplan::maps::loadWeightRaster(file.path(), std::nullopt, std::nullopt, limits()),
+                             "loadWeightRaster");
+            });
+        expected(
+            [&] {
+                checkRoadMap(terraplan::maps::loadWeightRaster(file.path(), 0.0, std::nullopt, limits()),
+                             "loadWeightRaster");
+            });
         return 0;
     }
 
@@ -267,16 +277,18 @@ namespace
     {
         initGdal();
         const MemFile file(data, size);
-        if (!file.smallEnough())
-            return -1;
         expected(
             [&]
             {
-                const auto map = terraplan::maps::loadMaskMap(file.path(), 2.f);
+                const auto map = terraplan::maps::loadMaskMap(file.path(), 2.f, std::nullopt, limits());
                 checkRoadMap(map, "loadMaskMap");
-                checkRoadMap(terraplan::maps::applyMask(map, file.path()), "applyMask");
+                checkRoadMap(terraplan::maps::applyMask(map, file.path(), limits()), "applyMask");
             });
-        expected([&] { checkRoadMap(terraplan::maps::loadMaskMap(file.path(), file.path(), 0.0), "loadMaskMap"); });
+        expected(
+            [&] {
+                checkRoadMap(terraplan::maps::loadMaskMap(file.path(), file.path(), 0.0, std::nullopt, limits()),
+                             "loadMaskMap");
+            });
         return 0;
     }
 
@@ -284,13 +296,18 @@ namespace
     {
         initGdal();
         const MemFile file(data, size);
-        if (!file.smallEnough())
-            return -1;
-        expected([&] { (void)terraplan::maps::loadElevationMap(file.path()); });
         expected(
             [&]
             {
                 terraplan::maps::DemOptions options;
+                options.limits = limits();
+                (void)terraplan::maps::loadElevationMap(file.path(), options);
+            });
+        expected(
+            [&]
+            {
+                terraplan::maps::DemOptions options;
+                options.limits = limits();
                 options.cellSize = 1.0;
                 options.zScale = 0.5;
                 const auto dem = terraplan::maps::loadElevationMap(file.path(), options);

@@ -13,8 +13,7 @@ namespace terraplan
     {
         /** \brief Feeds one input to a reader. A terraplan error (MapError, std::invalid_argument,
             std::runtime_error) is an expected outcome and is caught; everything else (a crash, a
-            sanitizer report, another exception, a broken invariant) is a bug. Returns 0 (or -1:
-            input skipped, not to be added to the fuzzer's corpus). */
+            sanitizer report, another exception, a broken invariant) is a bug. Returns 0. */
         using Entry = int (*)(const std::uint8_t *data, std::size_t size);
 
         /** \brief An entry and the name of its fuzz target and corpus folder (tests/fuzz/NAME). */
@@ -38,10 +37,10 @@ namespace terraplan
         /** \brief The entry called \e name; throws std::out_of_range if there is none. */
         Entry entry(const std::string &name);
 
-        /** \brief Raster inputs of more values (cells x bands) than this are skipped: a huge
-            claimed size is the business of the loaders' size-vs-memory check (not there yet: the
-            loaders would allocate it and hit the fuzzer's malloc limit), and slows the fuzzer. */
-        constexpr std::size_t MAX_RASTER_CELLS = std::size_t(1) << 20;
+        /** \brief The loaders' size limit in the fuzz targets [cells]: their default, the memory
+            available, lets a header claim more than the fuzzer's malloc limit; small rasters also
+            keep the fuzzer fast. */
+        constexpr std::uint64_t MAX_RASTER_CELLS = std::uint64_t(1) << 20;
     }  // namespace fuzz
 }  // namespace terraplan
 
