@@ -13,7 +13,8 @@ namespace terraplan
     {
         /** \brief Feeds one input to a reader. A terraplan error (MapError, std::invalid_argument,
             std::runtime_error) is an expected outcome and is caught; everything else (a crash, a
-            sanitizer report, another exception, a broken invariant) is a bug. Returns 0. */
+            sanitizer report, another exception, a broken invariant) is a bug. Returns 0, or -1 for an input skipped
+           (not to be added to the fuzzer's corpus). */
         using Entry = int (*)(const std::uint8_t *data, std::size_t size);
 
         /** \brief An entry and the name of its fuzz target and corpus folder (tests/fuzz/NAME). */
