@@ -1,6 +1,7 @@
 #include "apps/BenchConfig.h"
 
 #include "apps/Query.h"
+#include "maps/TextEscape.h"
 #include "maps/TextNumber.h"
 #include "ompl_ext/PlannerRegistry.h"
 
@@ -18,6 +19,14 @@ namespace
         std::string name;
         std::vector<std::pair<std::string, std::string>> keys;
     };
+
+    using terraplan::maps::escapeText;
+
+    /** Config text as echoed in a message: quoted, control bytes escaped. */
+    std::string echoed(const std::string &s)
+    {
+        return "'" + escapeText(s) + "'";
+    }
 
     std::string trim(const std::string &s)
     {
@@ -39,6 +48,13 @@ namespace
         std::string line;
         for (int lineNo = 1; std::getline(in, line); ++lineNo)
         {
+            // A config is text: a control byte (a NUL, an ESC) is refused before it can reach a
+            // key, a value or a planner parameter, and shown escaped.
+            for (char ch : line)
+                if ((static_cast<unsigned char>(ch) < 0x20 && ch != '\t' && ch != '\r') || ch == 0x7f)
+                    throw std::invalid_argument(path + ":" + std::to_string(lineNo) + ": control byte " +
+                                                escapeText(std::string(1, ch)) + " in " + echoed(line) +
+                                                " (a config is text)");
             const auto comment = line.find_first_of("#;");
             line = trim(comment == std::string::npos ? line : line.substr(0, comment));
             if (line.empty())
@@ -47,26 +63,26 @@ namespace
             if (line.front() == '[')
             {
                 if (line.back() != ']' || line.size() < 3)
-                    throw std::invalid_argument(where + "'" + line + "' is not a [section]");
+                    throw std::invalid_argument(where + echoed(line) + " is not a [section]");
                 const std::string name = trim(line.substr(1, line.size() - 2));
                 for (const auto &s : sections)
                     if (s.name == name)
-                        throw std::invalid_argument(where + "section [" + name + "] appears twice");
+                        throw std::invalid_argument(where + "section [" + escapeText(name) + "] appears twice");
                 sections.push_back({name, {}});
                 continue;
             }
             const auto eq = line.find('=');
             if (eq == std::string::npos)
-                throw std::invalid_argument(where + "'" + line + "' is not key = value");
+                throw std::invalid_argument(where + echoed(line) + " is not key = value");
             if (sections.empty())
-                throw std::invalid_argument(where + "'" + line + "' is outside any [section]");
+                throw std::invalid_argument(where + echoed(line) + " is outside any [section]");
             const std::string key = trim(line.substr(0, eq));
             if (key.empty())
                 throw std::invalid_argument(where + "empty key");
             for (const auto &kv : sections.back().keys)
                 if (kv.first == key)
-                    throw std::invalid_argument(where + "key '" + key + "' appears twice in [" + sections.back().name +
-                                                "]");
+                    throw std::invalid_argument(where + "key " + echoed(key) + " appears twice in [" +
+                                                escapeText(sections.back().name) + "]");
             sections.back().keys.emplace_back(key, trim(line.substr(eq + 1)));
         }
         return sections;
@@ -76,9 +92,10 @@ namespace
     {
         const std::string &file;
         std::string section;
+        /** Throws "FILE: [SECTION] KEY: PROBLEM"; \e problem escapes what it echoes itself. */
         [[noreturn]] void fail(const std::string &key, const std::string &problem) const
         {
-            throw std::invalid_argument(file + ": [" + section + "] " + key + ": " + problem);
+            throw std::invalid_argument(file + ": [" + escapeText(section) + "] " + escapeText(key) + ": " + problem);
         }
     };
 
@@ -86,16 +103,17 @@ namespace
     {
         const auto v = terraplan::maps::parseFiniteNumber(text);
         if (!v)
-            w.fail(key, "'" + text + "' is not a number");
+            w.fail(key, echoed(text) + " is not a number");
         return *v;
     }
 
-    unsigned long whole(const Where &w, const std::string &key, const std::string &text)
+    /** A whole number from \e lo to 2^32 - 1 (the range of the unsigned 32-bit fields it fills). */
+    std::uint32_t whole(const Where &w, const std::string &key, const std::string &text, std::uint32_t lo)
     {
-        const double v = number(w, key, text);
-        if (v < 0 || v != std::floor(v) || v > 4294967295.0)
-            w.fail(key, "'" + text + "' is not a whole number >= 0");
-        return static_cast<unsigned long>(v);
+        const auto v = terraplan::maps::parseFiniteNumber(text);
+        if (!v || *v < lo || *v != std::floor(*v) || *v > 4294967295.0)
+            w.fail(key, echoed(text) + " is not a whole number from " + std::to_string(lo) + " to 4294967295");
+        return static_cast<std::uint32_t>(*v);
     }
 
     bool safeName(const std::string &s)
@@ -165,7 +183,7 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
                 else if (k == "cost")
                 {
                     if (v != "exact" && v != "paper" && v != "slope")
-                        w.fail(k, "'" + v + "' is not exact, paper or slope");
+                        w.fail(k, echoed(v) + " is not exact, paper or slope");
                     p.cost = v;
                 }
                 else
@@ -185,24 +203,24 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
                 const std::string &v = kv.second;
                 if (k == "time_limit")
                 {
-                    c.timeLimit = number(w, k, v);
-                    if (!(c.timeLimit > 0))
-                        w.fail(k, "must be > 0 [s]");
+                    const auto t = terraplan::maps::parseFiniteNumber(v);
+                    if (!t || !(*t > 0))
+                        w.fail(k, echoed(v) + " is not a number of seconds > 0");
+                    c.timeLimit = *t;
                 }
                 else if (k == "memory_limit" || k == "mem_limit")
                 {
-                    c.memoryLimit = number(w, k, v);
-                    if (!(c.memoryLimit > 0))
-                        w.fail(k, "must be > 0 [MB]");
+                    const auto m = terraplan::maps::parseFiniteNumber(v);
+                    if (!m || !(*m > 0))
+                        w.fail(k, echoed(v) + " is not a number of megabytes > 0");
+                    c.memoryLimit = *m;
                 }
                 else if (k == "run_count")
                 {
-                    c.runCount = static_cast<unsigned>(whole(w, k, v));
-                    if (c.runCount == 0)
-                        w.fail(k, "must be >= 1");
+                    c.runCount = whole(w, k, v, 1);
                 }
                 else if (k == "seed")
-                    c.seed = static_cast<std::uint32_t>(whole(w, k, v));
+                    c.seed = whole(w, k, v, 0);
                 else if (k == "output")
                     c.output = v;
                 else
@@ -214,7 +232,8 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
             BenchQuery q;
             q.name = name.substr(6);
             if (!safeName(q.name))
-                throw std::invalid_argument(path + ": [" + name + "]: query names use letters, digits, _ and -");
+                throw std::invalid_argument(path + ": [" + escapeText(name) +
+                                            "]: query names use letters, digits, _ and -");
             for (const auto &kv : section.keys)
             {
                 const std::string &k = kv.first;
@@ -253,9 +272,10 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
             p.name = name.substr(8);
             p.type = p.name;
             if (!safeName(p.name))
-                throw std::invalid_argument(path + ": [" + name + "]: planner names use letters, digits, _ and -");
+                throw std::invalid_argument(path + ": [" + escapeText(name) +
+                                            "]: planner names use letters, digits, _ and -");
             if (!plannerNames.insert(p.name).second)
-                throw std::invalid_argument(path + ": [" + name + "]: planner named twice");
+                throw std::invalid_argument(path + ": [" + escapeText(name) + "]: planner named twice");
             for (const auto &kv : section.keys)
             {
                 if (kv.first == "type")
@@ -268,12 +288,12 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
                 std::string names;
                 for (const auto &n : ompl_ext::PlannerRegistry::instance().names())
                     names += (names.empty() ? "" : ", ") + n;
-                w.fail("type", "unknown planner '" + p.type + "'; valid planners: " + names);
+                w.fail("type", "unknown planner " + echoed(p.type) + "; valid planners: " + names);
             }
             c.planners.push_back(p);
         }
         else
-            throw std::invalid_argument(path + ": unknown section [" + name +
+            throw std::invalid_argument(path + ": unknown section [" + escapeText(name) +
                                         "] (problem, benchmark, query.NAME, planner.NAME)");
     }
     if (!sawProblem)
@@ -302,7 +322,7 @@ terraplan::apps::Problem terraplan::apps::checkBenchConfig(const BenchConfig &co
         const Where w{config.file, "query." + q.name};
         try
         {
-            checkPoint(*problem.roads, q.start, "start");
+            checkPoint(problem, q.start, "start");
         }
         catch (const std::invalid_argument &e)
         {
@@ -310,7 +330,7 @@ terraplan::apps::Problem terraplan::apps::checkBenchConfig(const BenchConfig &co
         }
         try
         {
-            checkPoint(*problem.roads, q.goal, "goal");
+            checkPoint(problem, q.goal, "goal");
         }
         catch (const std::invalid_argument &e)
         {

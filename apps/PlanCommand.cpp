@@ -198,8 +198,8 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     const auto &si = problem.si;
     const auto start = parsePoint(o.start, "start");
     const auto goal = parsePoint(o.goal, "goal");
-    checkPoint(*map, start, "start");
-    checkPoint(*map, goal, "goal");
+    checkPoint(problem, start, "start");
+    checkPoint(problem, goal, "goal");
     auto planner = ompl_ext::PlannerRegistry::instance().allocate(o.planner, si);
     ompl_ext::applySettings(*planner, o.settings);
 

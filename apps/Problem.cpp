@@ -1,42 +1,96 @@
 #include "apps/Problem.h"
 
+#include "apps/Query.h"
+#include "maps/GdalMessages.h"
 #include "maps/TerrainRoads.h"
 #include "objectives/RoadCostObjective.h"
 #include "objectives/WeightedSlopeObjective.h"
 #include "state_spaces/RoadSpace.h"
 #include "state_spaces/TerrainSpace.h"
 
+#include <cmath>
 #include <stdexcept>
+
+namespace
+{
+    /** The GDAL messages kept while the maps loaded (see maps::routeGdalMessages), as one text. */
+    std::string gdalNotes()
+    {
+        std::string text;
+        for (const auto &m : terraplan::maps::takeGdalMessages())
+            text += (text.empty() ? "" : "; ") + m;
+        return text;
+    }
+
+    terraplan::apps::Problem loadProblem(const terraplan::apps::ProblemSpec &spec)
+    {
+        using namespace terraplan;
+        using apps::Problem;
+        Problem p;
+        auto roads = apps::loadMap(spec.map);
+        if (spec.dem.empty())
+        {
+            p.model = spec.cost.empty() ? "exact" : spec.cost;
+            if (p.model == "slope")
+                throw std::invalid_argument("--cost slope needs a DEM (--dem FILE)");
+            p.roads = roads;
+            p.si = state_spaces::makeRoadSpaceInformation(p.roads);
+            p.objective = std::make_shared<objectives::RoadCostObjective>(p.si, p.roads,
+                                                                          objectives::costModelFromString(p.model));
+            return p;
+        }
+        p.model = spec.cost.empty() ? "slope" : spec.cost;
+        if (p.model != "slope")
+            throw std::invalid_argument("with --dem the cost is 'slope' (got --cost " + p.model +
+                                        "); the paper's '3D' cost is a legend on its grey raster: see the README");
+        spec.slope.check();
+        maps::DemOptions demOptions = spec.demOptions;
+        demOptions.cellSize = spec.map.cellSize;
+        const auto dem = maps::loadElevationMap(spec.dem, demOptions);
+        auto aligned = std::make_shared<maps::ElevationMap>(maps::alignToRoads(dem, *roads, &p.note));
+        p.dem = aligned;
+        p.givenRoads = roads;
+        p.roads = std::make_shared<maps::RoadMap>(maps::roadsWithElevation(*roads, *aligned));
+        p.si = state_spaces::makeTerrainSpaceInformation(p.roads, p.dem, spec.slope.maxGrade);
+        p.objective = std::make_shared<objectives::WeightedSlopeObjective>(p.si, p.roads, p.dem, spec.slope);
+        return p;
+    }
+}  // namespace
 
 terraplan::apps::Problem terraplan::apps::buildProblem(const ProblemSpec &spec)
 {
+    // GDAL's complaints while the maps load (say, corrupt GeoTIFF tags it ignores) go with our
+    // one line: into the error when loading fails, else into the note.
+    maps::takeGdalMessages();  // not ours
     Problem p;
-    auto roads = loadMap(spec.map);
-    if (spec.dem.empty())
+    try
     {
-        p.model = spec.cost.empty() ? "exact" : spec.cost;
-        if (p.model == "slope")
-            throw std::invalid_argument("--cost slope needs a DEM (--dem FILE)");
-        p.roads = roads;
-        p.si = state_spaces::makeRoadSpaceInformation(p.roads);
-        p.objective =
-            std::make_shared<objectives::RoadCostObjective>(p.si, p.roads, objectives::costModelFromString(p.model));
-        return p;
+        p = loadProblem(spec);
     }
-    p.model = spec.cost.empty() ? "slope" : spec.cost;
-    if (p.model != "slope")
-        throw std::invalid_argument("with --dem the cost is 'slope' (got --cost " + p.model +
-                                    "); the paper's '3D' cost is a legend on its grey raster: see the README");
-    spec.slope.check();
-    maps::DemOptions demOptions = spec.demOptions;
-    demOptions.cellSize = spec.map.cellSize;
-    const auto dem = maps::loadElevationMap(spec.dem, demOptions);
-    auto aligned = std::make_shared<maps::ElevationMap>(maps::alignToRoads(dem, *roads, &p.note));
-    p.dem = aligned;
-    p.roads = std::make_shared<maps::RoadMap>(maps::roadsWithElevation(*roads, *aligned));
-    p.si = state_spaces::makeTerrainSpaceInformation(p.roads, p.dem, spec.slope.maxGrade);
-    p.objective = std::make_shared<objectives::WeightedSlopeObjective>(p.si, p.roads, p.dem, spec.slope);
+    catch (const std::exception &e)
+    {
+        // The first of GDAL's messages is the one that says what went wrong first.
+        const auto gdal = maps::takeGdalMessages(1);
+        if (gdal.empty())
+            throw;
+        throw std::runtime_error(std::string(e.what()) + " (" + gdal.front() + ")");
+    }
+    const std::string notes = gdalNotes();
+    if (!notes.empty())
+        p.note += (p.note.empty() ? "" : "; ") + notes;
     return p;
+}
+
+void terraplan::apps::checkPoint(const Problem &problem, const std::array<double, 2> &p, const std::string &what)
+{
+    // Outside the map or on a blocked road cell: the road map is to blame.
+    checkPoint(problem.givenRoads ? *problem.givenRoads : *problem.roads, p, what);
+    if (!problem.dem)
+        return;
+    const int c = static_cast<int>(p[0]), r = static_cast<int>(p[1]);
+    if (std::isnan(problem.dem->z(c, r)))
+        throw std::invalid_argument(what + " (" + pointText(p) + "): the DEM " + problem.dem->source() +
+                                    " has no elevation there (nodata)");
 }
 
 terraplan::objectives::PathScore terraplan::apps::Problem::score(const std::vector<std::array<double, 2>> &points) const

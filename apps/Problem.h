@@ -32,8 +32,9 @@ namespace terraplan
         /** \brief A planning problem wired for OMPL: map(s), space information and objective. */
         struct Problem
         {
-            maps::RoadMapPtr roads;     ///< planned on (terrain: road cells with DEM data)
-            maps::ElevationMapPtr dem;  ///< null on a 2D road map
+            maps::RoadMapPtr roads;       ///< planned on (terrain: road cells with DEM data)
+            maps::ElevationMapPtr dem;    ///< null on a 2D road map
+            maps::RoadMapPtr givenRoads;  ///< terrain: the roads as given, before cells without DEM data were blocked
             ompl::base::SpaceInformationPtr si;
             ompl::base::OptimizationObjectivePtr objective;
             std::string model;  ///< "exact", "paper" or "slope"
@@ -48,6 +49,11 @@ namespace terraplan
 
         /** \brief Load and wire everything; throws std::exception with a clear message. */
         Problem buildProblem(const ProblemSpec &spec);
+
+        /** \brief Throws std::invalid_argument when \e p is outside the map, on a blocked road
+            cell, or (terrain) on a cell the DEM has no elevation for, naming \e what (e.g.
+            "start") and the file to blame. */
+        void checkPoint(const Problem &problem, const std::array<double, 2> &p, const std::string &what);
     }  // namespace apps
 }  // namespace terraplan
 

@@ -1,5 +1,6 @@
 #include "apps/Query.h"
 
+#include "maps/TextEscape.h"
 #include "maps/TextNumber.h"
 
 #include <cmath>
@@ -26,7 +27,7 @@ std::array<double, 2> terraplan::apps::parsePoint(const std::string &text, const
     bool ix = false, iy = false;
     if (comma == std::string::npos || !parseNumber(text.substr(0, comma), x, ix) ||
         !parseNumber(text.substr(comma + 1), y, iy))
-        throw std::invalid_argument(what + " '" + text + "' is not X,Y (pixel column, row)");
+        throw std::invalid_argument(what + " '" + maps::escapeText(text) + "' is not X,Y (pixel column, row)");
     if (ix && iy)
         return {x + 0.5, y + 0.5};  // an integer pixel means that cell's centre
     return {x, y};

@@ -3,7 +3,10 @@
 #include "apps/PlanCommand.h"
 #include "apps/SynthCommand.h"
 
+#include "maps/GdalMessages.h"
+
 #include <ompl/util/Console.h>
+#include <opencv2/core/utils/logger.hpp>
 
 #include <exception>
 #include <iostream>
@@ -30,6 +33,10 @@ int main(int argc, char **argv)
     const std::string command = argv[1];
     const std::vector<std::string> args(argv + 2, argv + argc);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    // One line per problem on stderr, ours: GDAL's messages join our error or note lines
+    // (buildProblem), OpenCV's own log (imencode warnings) is dropped.
+    terraplan::maps::routeGdalMessages();
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
     try
     {
         if (command == "plan")

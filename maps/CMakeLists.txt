@@ -4,6 +4,7 @@ terraplan_library(maps
     src/Clearance.cpp
     src/ElevationMap.cpp
     src/ElevationMapIO.cpp
+    src/GdalMessages.cpp
     src/GdalRaster.cpp
     src/Legend.cpp
     src/RoadMap.cpp
@@ -13,6 +14,7 @@ terraplan_library(maps
     Clearance.h
     ElevationMap.h
     ElevationMapIO.h
+    GdalMessages.h
     GridTraversal.h
     Legend.h
     MapError.h
@@ -20,6 +22,7 @@ terraplan_library(maps
     RoadMapIO.h
     TerrainPieces.h
     TerrainRoads.h
+    TextEscape.h
     TextNumber.h
     Types.h
   PRIVATE_DEPS GDAL::GDAL opencv_core opencv_imgproc)

@@ -9,6 +9,9 @@
 #include <gdalwarper.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <iomanip>
+#include <sstream>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -17,6 +20,22 @@ namespace
 {
     using terraplan::maps::ElevationMap;
     using terraplan::maps::MapError;
+
+    /** A number as a person reads it back (shortest round trip, e.g. 1e+308, 0.5, nan). */
+    std::string numberText(double v)
+    {
+        std::ostringstream s;
+        s << std::setprecision(17) << v;
+        std::string longest = s.str();
+        for (int p = 1; p < 17; ++p)
+        {
+            std::ostringstream t;
+            t << std::setprecision(p) << v;
+            if (std::strtod(t.str().c_str(), nullptr) == v || std::isnan(v))
+                return t.str();
+        }
+        return longest;
+    }
 
     std::string sizeText(int w, int h)
     {
@@ -94,8 +113,13 @@ namespace
 terraplan::maps::ElevationMap terraplan::maps::loadElevationMap(const std::string &path, const DemOptions &options)
 {
     detail::GdalRaster raster(path);
-    if (!(std::isfinite(options.zScale) && options.zScale > 0.0) || !std::isfinite(options.zOffset))
-        throw MapError(path, "z scale must be finite and > 0 and z offset finite [m]");
+    // A negative scale is valid: depth data (bathymetry, depth below a datum) is z = -depth.
+    // A zero scale would flatten every grade to 0, which is the road map without --dem.
+    if (!std::isfinite(options.zScale) || options.zScale == 0.0)
+        throw MapError(path, "z scale " + numberText(options.zScale) +
+                                 " is not a finite, non-zero number of metres per raster unit (negative for depths)");
+    if (!std::isfinite(options.zOffset))
+        throw MapError(path, "z offset " + numberText(options.zOffset) + " is not a finite number of metres");
     const auto geo = raster.geoReference();
     if (!options.cellSize && !geo)
         throw MapError(path, "DEM has no georeference: give its cell size [m] (grades depend on it)");
@@ -107,8 +131,18 @@ terraplan::maps::ElevationMap terraplan::maps::loadElevationMap(const std::strin
     {
         const double v = values[i];
         const bool missing = std::isnan(v) || (noData && (v == *noData || (std::isnan(*noData) && std::isnan(v))));
-        z[i] = missing ? std::numeric_limits<float>::quiet_NaN()
-                       : static_cast<float>(options.zScale * v + options.zOffset);
+        if (missing)
+        {
+            z[i] = std::numeric_limits<float>::quiet_NaN();
+            continue;
+        }
+        const double scaled = options.zScale * v + options.zOffset;
+        if (!(std::abs(scaled) <= std::numeric_limits<float>::max()))
+            throw MapError(path, "scaled elevation overflows at cell (" + std::to_string(i % raster.width()) + ", " +
+                                     std::to_string(i / raster.width()) + "): z scale " + numberText(options.zScale) +
+                                     " x value " + numberText(v) + " + z offset " + numberText(options.zOffset) +
+                                     " is beyond +-3.4e38 [m] (float)");
+        z[i] = static_cast<float>(scaled);
     }
     ElevationMap dem(raster.width(), raster.height(), std::move(z), cellSize, path);
     dem.setGeoReference(geo);

@@ -1,12 +1,16 @@
 #include "maps/src/GdalRaster.h"
 
+#include "maps/GdalMessages.h"
 #include "maps/MapError.h"
 
 #include <cpl_error.h>
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <mutex>
 
 namespace
@@ -17,10 +21,11 @@ namespace
         std::call_once(once, [] { GDALAllRegister(); });
     }
 
-    std::string lastGdalError(const std::string &fallback)
+    /** GDAL's last error about \e path as " (GDAL: why)", or "" if it gave none. */
+    std::string lastGdalError(const std::string &path)
     {
         const char *msg = CPLGetLastErrorMsg();
-        return (msg && *msg) ? std::string(msg) : fallback;
+        return (msg && *msg) ? " (GDAL: " + terraplan::maps::gdalMessageText(msg, path) + ")" : "";
     }
 }  // namespace
 
@@ -30,15 +35,18 @@ terraplan::maps::detail::GdalRaster::GdalRaster(const std::string &path) : path_
     CPLPushErrorHandler(CPLQuietErrorHandler);
     CPLErrorReset();
     ds_ = static_cast<GDALDataset *>(GDALOpen(path.c_str(), GA_ReadOnly));
-    const std::string why = lastGdalError("not a raster GDAL can read");
+    const std::string why = lastGdalError(path);
     CPLPopErrorHandler();
     if (!ds_)
     {
+        std::error_code ec;
+        if (std::filesystem::is_directory(path, ec))
+            throw MapError(path, "is a directory, not a raster file");
         std::FILE *f = std::fopen(path.c_str(), "rb");
         if (!f)
-            throw MapError(path, "cannot open file (missing or unreadable)");
+            throw MapError(path, std::string("cannot open: ") + std::strerror(errno));
         std::fclose(f);
-        throw MapError(path, "cannot read as a raster: " + why);
+        throw MapError(path, "not a readable raster" + why);
     }
     width_ = ds_->GetRasterXSize();
     height_ = ds_->GetRasterYSize();
@@ -88,10 +96,10 @@ std::vector<double> terraplan::maps::detail::GdalRaster::readBand(int b) const
     CPLErrorReset();
     const CPLErr err =
         ds_->GetRasterBand(b)->RasterIO(GF_Read, 0, 0, width_, height_, out.data(), width_, height_, GDT_Float64, 0, 0);
-    const std::string why = lastGdalError("read failed");
+    const std::string why = lastGdalError(path_);
     CPLPopErrorHandler();
     if (err != CE_None)
-        throw MapError(path_, "cannot read band " + std::to_string(b) + ": " + why);
+        throw MapError(path_, "cannot read band " + std::to_string(b) + why);
     return out;
 }
 
@@ -118,10 +126,10 @@ void terraplan::maps::detail::GdalRaster::readRgb(std::vector<std::uint8_t> &r, 
         CPLErrorReset();
         const CPLErr err = ds_->GetRasterBand(band)->RasterIO(GF_Read, 0, 0, width_, height_, out.data(), width_,
                                                               height_, GDT_Byte, 0, 0);
-        const std::string why = lastGdalError("read failed");
+        const std::string why = lastGdalError(path_);
         CPLPopErrorHandler();
         if (err != CE_None)
-            throw MapError(path_, "cannot read band " + std::to_string(band) + ": " + why);
+            throw MapError(path_, "cannot read band " + std::to_string(band) + why);
     };
     if (colour.size() == 1 && hasPalette(colour[0]))
     {

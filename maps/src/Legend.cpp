@@ -1,6 +1,7 @@
 #include "maps/Legend.h"
 
 #include "maps/MapError.h"
+#include "maps/TextEscape.h"
 #include "maps/TextNumber.h"
 #include "maps/Types.h"
 
@@ -28,7 +29,8 @@ namespace
                 used = 0;
             }
             if (used != s.size() || v < 0 || v > 255)
-                throw MapError(where, "channel range '" + tok + "' is not lo-hi with 0 <= lo <= hi <= 255");
+                throw MapError(where, "channel range '" + terraplan::maps::escapeText(tok) +
+                                          "' is not lo-hi with 0 <= lo <= hi <= 255");
             return static_cast<std::uint8_t>(v);
         };
         const auto dash = tok.find('-', 1);
@@ -41,7 +43,7 @@ namespace
             r.hi = value(tok.substr(dash + 1));
         }
         if (r.lo > r.hi)
-            throw MapError(where, "channel range '" + tok + "' has lo > hi");
+            throw MapError(where, "channel range '" + terraplan::maps::escapeText(tok) + "' has lo > hi");
         return r;
     }
 
@@ -51,7 +53,8 @@ namespace
             return terraplan::maps::BLOCKED;
         const auto w = terraplan::maps::parseFiniteNumber(tok);
         if (!w || !(*w > 0.0))
-            throw MapError(where, "weight '" + tok + "' is not a finite number > 0 nor 'blocked'");
+            throw MapError(
+                where, "weight '" + terraplan::maps::escapeText(tok) + "' is not a finite number > 0 nor 'blocked'");
         return static_cast<float>(*w);
     }
 }  // namespace
@@ -93,7 +96,7 @@ terraplan::maps::Legend terraplan::maps::Legend::parse(const std::string &text, 
         if (tok[0] == "grey" || tok[0] == "gray")
         {
             if (tok.size() != 3)
-                throw MapError(where, "expected 'grey RANGE WEIGHT', got '" + line + "'");
+                throw MapError(where, "expected 'grey RANGE WEIGHT', got '" + escapeText(line) + "'");
             rule.grey = true;
             rule.r = parseRange(tok[1], where);
             rule.weight = parseWeight(tok[2], where);
@@ -101,8 +104,8 @@ terraplan::maps::Legend terraplan::maps::Legend::parse(const std::string &text, 
         else
         {
             if (tok.size() != 4)
-                throw MapError(where,
-                               "expected 'R G B WEIGHT' (ranges lo-hi, weight or 'blocked'), got '" + line + "'");
+                throw MapError(where, "expected 'R G B WEIGHT' (ranges lo-hi, weight or 'blocked'), got '" +
+                                          escapeText(line) + "'");
             rule.r = parseRange(tok[0], where);
             rule.g = parseRange(tok[1], where);
             rule.b = parseRange(tok[2], where);

@@ -145,7 +145,7 @@ TEST(RoadMapIO, MissingAndUnreadableFiles)
     const auto text = tt::writeTextFile("not-a-raster.png", "hello, I am text\n");
     const auto msg2 = mapErrorOf([&] { mp::loadWeightRaster(text); });
     EXPECT_TRUE(has(msg2, text)) << msg2;
-    EXPECT_TRUE(has(msg2, "cannot read as a raster")) << msg2;
+    EXPECT_TRUE(has(msg2, "not a readable raster")) << msg2;
 }
 
 TEST(RoadMapIO, ColourMapNeedsByteBands)
