@@ -2,6 +2,7 @@
 
 #include "apps/Query.h"
 #include "maps/TextEscape.h"
+#include "maps/TextFile.h"
 #include "maps/TextNumber.h"
 #include "ompl_ext/PlannerRegistry.h"
 
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 namespace
@@ -41,9 +43,11 @@ namespace
         [planner.NAME] with default parameters.) */
     std::vector<Section> readIni(const std::string &path)
     {
-        std::ifstream in(path);
-        if (!in)
-            throw std::invalid_argument(path + ": cannot read the config file");
+        std::istringstream in(terraplan::maps::readTextFile(path, "config file"));
+        if (in.str().find_first_not_of(" \t\r\n") == std::string::npos)
+            throw std::invalid_argument(path +
+                                        ": the config file is empty (it needs [problem], [query.NAME] and "
+                                        "[planner.NAME] sections)");
         std::vector<Section> sections;
         std::string line;
         for (int lineNo = 1; std::getline(in, line); ++lineNo)

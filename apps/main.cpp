@@ -34,7 +34,7 @@ int main(int argc, char **argv)
     const std::vector<std::string> args(argv + 2, argv + argc);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     // One line per problem on stderr, ours: GDAL's messages join our error or note lines
-    // (buildProblem), OpenCV's own log (imencode warnings) is dropped.
+    // (buildProblem); OpenCV's own log is dropped (its image writers report by return value).
     terraplan::maps::routeGdalMessages();
     cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
     try

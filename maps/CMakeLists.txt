@@ -23,6 +23,7 @@ terraplan_library(maps
     TerrainPieces.h
     TerrainRoads.h
     TextEscape.h
+    TextFile.h
     TextNumber.h
     Types.h
   PRIVATE_DEPS GDAL::GDAL opencv_core opencv_imgproc)

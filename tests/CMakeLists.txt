@@ -22,7 +22,8 @@ terraplan_test(test_maps
   maps/test_legend.cpp
   maps/test_road_map_io.cpp
   maps/test_clearance.cpp
-  maps/test_elevation.cpp)
+  maps/test_elevation.cpp
+  maps/test_text_escape.cpp)
 terraplan_test(test_state_spaces
   state_spaces/test_validity.cpp
   state_spaces/test_motion_validator.cpp)
@@ -42,7 +43,7 @@ terraplan_test(test_ompl_ext
   ompl_ext/test_search_queues.cpp)
 
 # The command line, run as a user runs it.
-terraplan_test(test_apps apps/test_plan_cli.cpp apps/test_bench_cli.cpp)
+terraplan_test(test_apps apps/test_plan_cli.cpp apps/test_bench_cli.cpp apps/test_messages_cli.cpp)
 target_compile_definitions(test_apps PRIVATE TERRAPLAN_BINARY="$<TARGET_FILE:terraplan_app>")
 target_link_libraries(test_apps PRIVATE GDAL::GDAL)
 add_dependencies(test_apps terraplan_app)

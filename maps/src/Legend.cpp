@@ -2,6 +2,7 @@
 
 #include "maps/MapError.h"
 #include "maps/TextEscape.h"
+#include "maps/TextFile.h"
 #include "maps/TextNumber.h"
 #include "maps/Types.h"
 
@@ -120,12 +121,7 @@ terraplan::maps::Legend terraplan::maps::Legend::parse(const std::string &text, 
 
 terraplan::maps::Legend terraplan::maps::Legend::fromFile(const std::string &path)
 {
-    std::ifstream in(path);
-    if (!in)
-        throw MapError(path, "cannot read legend file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse(text.str(), path);
+    return parse(readTextFile(path, "legend file"), path);
 }
 
 terraplan::maps::Legend terraplan::maps::Legend::byName(const std::string &nameOrPath)
