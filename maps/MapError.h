@@ -1,6 +1,8 @@
 #ifndef TERRAPLAN_MAPS_MAP_ERROR_H
 #define TERRAPLAN_MAPS_MAP_ERROR_H
 
+#include "maps/TextEscape.h"
+
 #include <stdexcept>
 #include <string>
 
@@ -13,9 +15,10 @@ namespace terraplan
         class MapError : public std::runtime_error
         {
         public:
-            /** \brief "<file>: <problem>" */
+            /** \brief "<file>: <problem>", the file name escaped (a line break in it would
+                break the one line; see escapeText). */
             MapError(const std::string &file, const std::string &problem)
-                : std::runtime_error(file.empty() ? problem : file + ": " + problem)
+                : std::runtime_error(file.empty() ? problem : escapeText(file) + ": " + problem)
             {
             }
         };

@@ -32,6 +32,13 @@ namespace
 terraplan::maps::detail::GdalRaster::GdalRaster(const std::string &path) : path_(path)
 {
     registerDrivers();
+    {
+        // GDAL would wait for ever on a FIFO (it reads the header, then seeks): refuse it.
+        std::error_code ec;
+        const auto type = std::filesystem::status(path, ec).type();
+        if (type == std::filesystem::file_type::fifo || type == std::filesystem::file_type::socket)
+            throw MapError(path, "is a FIFO or socket, not a raster file (rasters are read with seeks)");
+    }
     CPLPushErrorHandler(CPLQuietErrorHandler);
     CPLErrorReset();
     ds_ = static_cast<GDALDataset *>(GDALOpen(path.c_str(), GA_ReadOnly));

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -371,4 +373,23 @@ TEST(MessagesCli, DirectoriesEmptyAndEndlessFilesAreOneLineNamingTheFile)
         const auto line = oneErrorLine(run(c.command, c.args));
         EXPECT_TRUE(has(line, c.says)) << line;
     }
+}
+
+TEST(MessagesCli, AFifoAsMapIsRefusedNotWaitedOn)
+{
+    const std::string fifo = tempDir() + "/msg_fifo.png";
+    fs::remove(fifo);
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    // Under timeout: GDAL used to wait for a writer for ever.
+    const auto r = terraplan::test::runCli(
+        "timeout", {"20", TERRAPLAN_BINARY, "plan", "--map", fifo, "--start", "1,1", "--goal", "2,2"});
+    const auto line = oneErrorLine(r);
+    EXPECT_TRUE(has(line, fifo + ": is a FIFO")) << line;
+}
+
+TEST(MessagesCli, ALineBreakInAFileNameStaysOnOneLine)
+{
+    const auto bad = writeBytes("msg_new\nline.png", "not an image\n");
+    const auto line = oneErrorLine(run("plan", {"--map", bad, "--start", "1,1", "--goal", "2,2"}));
+    EXPECT_TRUE(has(line, tempDir() + "/msg_new\\nline.png: not a readable raster")) << line;
 }
