@@ -2,9 +2,12 @@
 
 #include "apps/BenchConfig.h"
 #include "apps/BenchTable.h"
+#include "apps/CommandLine.h"
 #include "apps/Interrupt.h"
 #include "apps/PathImage.h"
+#include "apps/Phase.h"
 #include "apps/ResultsFolder.h"
+#include "apps/RunLimits.h"
 #include "apps/AtomicFile.h"
 #include "maps/ElevationMapIO.h"
 #include "ompl_ext/BenchmarkGlue.h"
@@ -30,6 +33,9 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <cerrno>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace po = boost::program_options;
@@ -95,10 +101,21 @@ fig.tight_layout()
 fig.savefig(out, dpi=110)
 )PY";
 
+    /** Runs \e cmd with /bin/sh; its exit code, or -1. Unlike std::system, which ignores SIGINT
+        while the child runs, a Ctrl-C meanwhile reaches our handler too: an interrupted
+        post-processing step is an interruption (Interrupted), not a failure. */
     int runCommand(const std::string &cmd)
     {
-        const int rc = std::system(cmd.c_str());
-        return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+        const char *argv[] = {"sh", "-c", cmd.c_str(), nullptr};
+        pid_t pid = 0;
+        if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char *const *>(argv), environ) != 0)
+            return -1;
+        int status = 0;
+        while (waitpid(pid, &status, 0) < 0)
+            if (errno != EINTR)
+                return -1;
+        terraplan::apps::throwIfInterrupted();
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     }
 
     std::string quote(const std::string &s)
@@ -128,6 +145,7 @@ fig.savefig(out, dpi=110)
         std::string config, output, shardText;
         std::optional<unsigned> runs;
         std::optional<double> time;
+        std::optional<std::uint64_t> maxCells;
         bool overwrite{false}, removeStale{false};
         unsigned shard{1}, shards{1};
     };
@@ -217,8 +235,9 @@ fig.savefig(out, dpi=110)
                     b = {score.exact, pts};
             },
             [&] { progress.step(); }, apps::throwIfInterrupted);
-        ompl::tools::Benchmark::Request request(config.timeLimit, config.memoryLimit, runsHere, 0.05, false, false,
-                                                false);
+        ompl::tools::Benchmark::Request request(terraplan::apps::benchmarkMaxTime(config.timeLimit),
+                                                terraplan::apps::benchmarkMaxMemory(config.memoryLimit), runsHere, 0.05,
+                                                false, false, false);
         ompl::msg::OutputHandler *handler = ompl::msg::getOutputHandler();
         try
         {
@@ -274,7 +293,6 @@ fig.savefig(out, dpi=110)
         if (runCommand("ompl_benchmark_statistics" + files + " -d " + quote(db) + " > " + out + " 2>&1") != 0)
             throw std::runtime_error("ompl_benchmark_statistics could not read the logs (see its output in " + dir +
                                      "/statistics.txt)");
-        terraplan::apps::throwIfInterrupted();
         // -p writes <database name>.pdf
         if (runCommand("ompl_benchmark_statistics -d " + quote(db) + " -p >> " + out + " 2>&1") == 0 &&
             fs::exists(dir + "/benchmark.pdf"))
@@ -303,8 +321,10 @@ fig.savefig(out, dpi=110)
             "remove-stale", po::bool_switch(&o.removeStale),
             "remove the folders OUT.running-PID left by killed runs into the same output")(
             "shard", po::value(&o.shardText), "I/N: run only shard I of N (1 <= I <= N) of the runs")(
-            "runs", po::value<unsigned>(), "override [benchmark] run_count")(
-            "time", po::value<double>(), "override [benchmark] time_limit [s]")("help", "print this help");
+            "runs", po::value<std::string>(), "override [benchmark] run_count")(
+            "time", po::value<std::string>(), "override [benchmark] time_limit [s] (inf or more than 1e9: no limit)")(
+            "max-cells", po::value<std::string>(), "override [problem] max_cells (largest raster accepted)")(
+            "help", "print this help");
         po::positional_options_description pos;
         pos.add("config", 1);
         po::variables_map vm;
@@ -314,22 +334,24 @@ fig.savefig(out, dpi=110)
         if (help)
         {
             std::cout << "usage: terraplan bench CONFIG [--output DIR] [--overwrite] [--shard I/N] [--runs N] "
-                         "[--time S]\n"
+                         "[--time S] [--max-cells N]\n"
                       << desc;
             if (!vm.count("help"))
                 throw std::invalid_argument("bench needs a CONFIG file");
         }
         if (vm.count("runs"))
-            o.runs = vm["runs"].as<unsigned>();
+            o.runs = static_cast<unsigned>(
+                terraplan::apps::wholeArgument("--runs", vm["runs"].as<std::string>(), 1, UINT32_MAX));
         if (vm.count("time"))
-            o.time = vm["time"].as<double>();
+            o.time = terraplan::apps::timeLimitArgument("--time", vm["time"].as<std::string>());
+        if (vm.count("max-cells"))
+            o.maxCells = terraplan::apps::wholeArgument("--max-cells", vm["max-cells"].as<std::string>(), 1,
+                                                        terraplan::maps::MAX_INDEXABLE_CELLS);
         if (!o.shardText.empty())
         {
-            char slash = 0;
-            std::istringstream in(o.shardText);
-            if (!(in >> o.shard >> slash >> o.shards) || slash != '/' || !in.eof() || o.shards == 0 || o.shard == 0 ||
-                o.shard > o.shards)
-                throw std::invalid_argument("--shard '" + o.shardText + "' is not I/N with 1 <= I <= N");
+            const auto shard = terraplan::apps::shardArgument(o.shardText);
+            o.shard = shard.index;
+            o.shards = shard.count;
         }
         return o;
     }
@@ -343,19 +365,14 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
         return 0;
 
     // Everything is checked before the first run.
+    const Phase benchmarking("benchmarking " + o.config);
     BenchConfig config = readBenchConfig(o.config);
     if (o.runs)
-    {
-        if (*o.runs == 0)
-            throw std::invalid_argument("--runs must be >= 1");
         config.runCount = *o.runs;
-    }
     if (o.time)
-    {
-        if (!(*o.time > 0))
-            throw std::invalid_argument("--time must be > 0");
         config.timeLimit = *o.time;
-    }
+    if (o.maxCells)
+        config.problem.map.limits.maxCells = *o.maxCells;
     ompl::RNG::setSeed(config.seed + 7919u * (o.shard - 1));  // before any planner makes its RNG
     const Problem problem = checkBenchConfig(config);
     if (!problem.note.empty())
@@ -373,9 +390,10 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
 
     ResultsFolder folder(output, {o.config, fileHash(o.config), o.shards, o.shard}, o.overwrite, o.removeStale);
     std::ostringstream limit;
-    limit << config.timeLimit;
-    catchInterrupts("terraplan bench: stopping after the current run (at most " + limit.str() +
-                    " s) and keeping the finished runs' logs; signal again to stop at once");
+    limit << " (at most " << config.timeLimit << " s)";
+    catchInterrupts("terraplan bench: stopping after the current run" +
+                    (isUnlimitedTime(config.timeLimit) ? std::string() : limit.str()) +
+                    " and keeping the finished runs' logs; signal again to stop at once");
     const std::string suffix =
         o.shards > 1 ? ".shard-" + std::to_string(o.shard) + "-of-" + std::to_string(o.shards) : "";
     Progress progress(config.queries.size() * config.planners.size() * runsHere);

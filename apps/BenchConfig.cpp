@@ -1,5 +1,6 @@
 #include "apps/BenchConfig.h"
 
+#include "apps/CommandLine.h"
 #include "apps/Query.h"
 #include "maps/TextEscape.h"
 #include "maps/TextFile.h"
@@ -114,8 +115,8 @@ namespace
     /** A whole number from \e lo to 2^32 - 1 (the range of the unsigned 32-bit fields it fills). */
     std::uint32_t whole(const Where &w, const std::string &key, const std::string &text, std::uint32_t lo)
     {
-        const auto v = terraplan::maps::parseFiniteNumber(text);
-        if (!v || *v < lo || *v != std::floor(*v) || *v > 4294967295.0)
+        const auto v = terraplan::apps::parseWhole(text, lo, 4294967295u);
+        if (!v)
             w.fail(key, echoed(text) + " is not a whole number from " + std::to_string(lo) + " to 4294967295");
         return static_cast<std::uint32_t>(*v);
     }
@@ -142,6 +143,7 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
 {
     BenchConfig c;
     c.file = path;
+    c.problem.map.limits.overrideHint = "max_cells in [problem] or bench --max-cells N";
     const auto sections = readIni(path);
     const std::string base = std::filesystem::path(path).parent_path().string();
     std::set<std::string> plannerNames;
@@ -184,6 +186,13 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
                     p.slope.kDown = number(w, k, v);
                 else if (k == "max_grade")
                     p.slope.maxGrade = number(w, k, v);
+                else if (k == "max_cells")
+                {
+                    p.map.limits.maxCells = parseWhole(v, 1, terraplan::maps::MAX_INDEXABLE_CELLS);
+                    if (!p.map.limits.maxCells)
+                        w.fail(k, echoed(v) + " is not a whole number from 1 to " +
+                                      std::to_string(terraplan::maps::MAX_INDEXABLE_CELLS));
+                }
                 else if (k == "cost")
                 {
                     if (v != "exact" && v != "paper" && v != "slope")
@@ -193,7 +202,7 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
                 else
                     w.fail(k,
                            "unknown key (map, legend, mask, weights, weight, nodata, cell_size, dem, z_scale, "
-                           "z_offset, k_up, k_down, max_grade, cost)");
+                           "z_offset, k_up, k_down, max_grade, max_cells, cost)");
             }
             if (p.map.map.empty() && p.map.mask.empty())
                 w.fail("map", "missing: give map (and legend) or mask");
@@ -207,10 +216,10 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
                 const std::string &v = kv.second;
                 if (k == "time_limit")
                 {
-                    const auto t = terraplan::maps::parseFiniteNumber(v);
-                    if (!t || !(*t > 0))
-                        w.fail(k, echoed(v) + " is not a number of seconds > 0");
-                    c.timeLimit = *t;
+                    const auto seconds = parseTimeLimit(v);
+                    if (!seconds)
+                        w.fail(k, echoed(v) + " is not " + TIME_LIMIT_RULE);
+                    c.timeLimit = *seconds;
                 }
                 else if (k == "memory_limit" || k == "mem_limit")
                 {

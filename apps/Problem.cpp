@@ -1,5 +1,6 @@
 #include "apps/Problem.h"
 
+#include "apps/Phase.h"
 #include "apps/Query.h"
 #include "maps/GdalMessages.h"
 #include "maps/TerrainRoads.h"
@@ -9,10 +10,21 @@
 #include "state_spaces/TerrainSpace.h"
 
 #include <cmath>
+#include <new>
 #include <stdexcept>
 
 namespace
 {
+    /** The files a map input names, for messages. */
+    std::string filesOf(const terraplan::apps::MapInput &in)
+    {
+        std::string files;
+        for (const auto *f : {&in.map, &in.mask, &in.weights})
+            if (!f->empty())
+                files += (files.empty() ? "" : " + ") + *f;
+        return files;
+    }
+
     /** The GDAL messages kept while the maps loaded (see maps::routeGdalMessages), as one text. */
     std::string gdalNotes()
     {
@@ -25,9 +37,10 @@ namespace
     terraplan::apps::Problem loadProblem(const terraplan::apps::ProblemSpec &spec)
     {
         using namespace terraplan;
-        using apps::Problem;
+        using namespace terraplan::apps;
         Problem p;
-        auto roads = apps::loadMap(spec.map);
+        const Phase loading("loading the road map " + filesOf(spec.map));
+        auto roads = loadMap(spec.map);
         if (spec.dem.empty())
         {
             p.model = spec.cost.empty() ? "exact" : spec.cost;
@@ -46,6 +59,8 @@ namespace
         spec.slope.check();
         maps::DemOptions demOptions = spec.demOptions;
         demOptions.cellSize = spec.map.cellSize;
+        demOptions.limits = spec.map.limits;
+        const Phase loadingDem("loading the DEM " + spec.dem);
         const auto dem = maps::loadElevationMap(spec.dem, demOptions);
         auto aligned = std::make_shared<maps::ElevationMap>(maps::alignToRoads(dem, *roads, &p.note));
         p.dem = aligned;
@@ -66,6 +81,10 @@ terraplan::apps::Problem terraplan::apps::buildProblem(const ProblemSpec &spec)
     try
     {
         p = loadProblem(spec);
+    }
+    catch (const std::bad_alloc &)
+    {
+        throw;  // main says where memory ran out (Phase)
     }
     catch (const std::exception &e)
     {

@@ -1,5 +1,6 @@
 // terraplan: plan paths over remote-sensing rasters with OMPL.
 #include "apps/BenchCommand.h"
+#include "apps/Phase.h"
 #include "apps/PlanCommand.h"
 #include "apps/SynthCommand.h"
 
@@ -9,6 +10,7 @@
 #include <opencv2/core/utils/logger.hpp>
 
 #include <exception>
+#include <new>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -46,6 +48,13 @@ int main(int argc, char **argv)
         if (command == "synth")
             return terraplan::apps::synthCommand(args);
         std::cerr << "terraplan: error: unknown command '" << command << "'\n" << USAGE;
+        return 2;
+    }
+    catch (const std::bad_alloc &)
+    {
+        // A size no check foresaw: say where, rather than "std::bad_alloc".
+        const std::string &phase = terraplan::apps::Phase::current();
+        std::cerr << "terraplan: error: out of memory" << (phase.empty() ? "" : " while " + phase) << std::endl;
         return 2;
     }
     catch (const std::exception &e)

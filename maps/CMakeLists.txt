@@ -7,6 +7,7 @@ terraplan_library(maps
     src/GdalMessages.cpp
     src/GdalRaster.cpp
     src/Legend.cpp
+    src/RasterLimits.cpp
     src/RoadMap.cpp
     src/RoadMapIO.cpp
     src/TerrainRoads.cpp
@@ -18,6 +19,7 @@ terraplan_library(maps
     GridTraversal.h
     Legend.h
     MapError.h
+    RasterLimits.h
     RoadMap.h
     RoadMapIO.h
     TerrainPieces.h

@@ -29,13 +29,17 @@ namespace terraplan
             if (!in)
                 throw MapError(path, "cannot open the " + what + " (" + std::strerror(errno) + ")");
             // Bounded: /dev/zero or a raster given by mistake is not read to the end of memory.
-            std::string text(MAX_TEXT_FILE_BYTES + 1, '\0');
-            in.read(text.data(), static_cast<std::streamsize>(text.size()));
+            std::string text;
+            char chunk[1 << 16];
+            while (in.read(chunk, sizeof chunk) || in.gcount() > 0)
+            {
+                text.append(chunk, static_cast<std::size_t>(in.gcount()));
+                if (text.size() > MAX_TEXT_FILE_BYTES)
+                    throw MapError(path,
+                                   "is over " + std::to_string(MAX_TEXT_FILE_BYTES >> 20) + " MiB: not a " + what);
+            }
             if (in.bad())
                 throw MapError(path, "cannot read the " + what + " (" + std::strerror(errno) + ")");
-            text.resize(static_cast<std::size_t>(in.gcount()));
-            if (text.size() > MAX_TEXT_FILE_BYTES)
-                throw MapError(path, "is over " + std::to_string(MAX_TEXT_FILE_BYTES >> 20) + " MiB: not a " + what);
             return text;
         }
     }  // namespace maps

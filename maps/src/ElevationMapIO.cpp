@@ -113,6 +113,7 @@ namespace
 terraplan::maps::ElevationMap terraplan::maps::loadElevationMap(const std::string &path, const DemOptions &options)
 {
     detail::GdalRaster raster(path);
+    checkRasterSize(path, raster.width(), raster.height(), options.limits);
     // A negative scale is valid: depth data (bathymetry, depth below a datum) is z = -depth.
     // A zero scale would flatten every grade to 0, which is the road map without --dem.
     if (!std::isfinite(options.zScale) || options.zScale == 0.0)
