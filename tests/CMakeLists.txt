@@ -40,12 +40,15 @@ terraplan_test(test_ompl_ext
   ompl_ext/test_grid_planner.cpp
   ompl_ext/test_niaco.cpp
   ompl_ext/test_registry.cpp
+  ompl_ext/test_guarded_planner.cpp
+  ompl_ext/test_every_planner.cpp
   ompl_ext/test_terrain_planning.cpp
   ompl_ext/test_search_queues.cpp)
 
 # The command line, run as a user runs it.
 terraplan_test(test_apps apps/test_plan_cli.cpp apps/test_bench_cli.cpp apps/test_limits_cli.cpp
-               apps/test_messages_cli.cpp apps/test_command_line.cpp ${PROJECT_SOURCE_DIR}/apps/CommandLine.cpp
+               apps/test_planners_cli.cpp apps/test_messages_cli.cpp apps/test_command_line.cpp
+               ${PROJECT_SOURCE_DIR}/apps/CommandLine.cpp
                ${PROJECT_SOURCE_DIR}/apps/RunLimits.cpp)
 target_compile_definitions(test_apps PRIVATE TERRAPLAN_BINARY="$<TARGET_FILE:terraplan_app>")
 target_link_libraries(test_apps PRIVATE GDAL::GDAL)

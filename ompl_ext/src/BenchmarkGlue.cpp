@@ -1,6 +1,7 @@
 #include "ompl_ext/BenchmarkGlue.h"
 
 #include "ompl_ext/GridPlanner.h"
+#include "ompl_ext/GuardedPlanner.h"
 #include "ompl_ext/NIACO.h"
 
 #include <ompl/config.h>
@@ -29,12 +30,12 @@ void terraplan::ompl_ext::recordRunProperties(
         {
             const std::size_t heapAfter = mallinfo2().uordblks;
             std::size_t memory = heapAfter > *heapBefore ? heapAfter - *heapBefore : 0;
-            if (const auto *grid = dynamic_cast<const GridPlanner *>(planner.get()))
+            if (const auto *grid = plannerAs<GridPlanner>(*planner))
             {
                 memory = grid->memoryBytes();
                 run["expansions INTEGER"] = std::to_string(grid->expansions());
             }
-            else if (const auto *niaco = dynamic_cast<const NIACO *>(planner.get()))
+            else if (const auto *niaco = plannerAs<NIACO>(*planner))
             {
                 memory = niaco->memoryBytes();
                 run["iterations INTEGER"] = std::to_string(niaco->iterations());
@@ -68,6 +69,12 @@ void terraplan::ompl_ext::saveBenchmarkLog(const ompl::tools::Benchmark &benchma
     const auto at = log.find(empty);
     if (at != std::string::npos)
         log.replace(at, empty.size(), "OMPL version " + omplVersion() + "\n");
+    // The status enum names each PlannerStatus by asString(), which in 1.5.2 calls ABORT (our grid
+    // planners' "goal unreachable") "Unknown status", like UNKNOWN: name it.
+    const std::string abort = "|Crash|Unknown status\n";
+    const auto enumAt = log.find(abort);
+    if (enumAt != std::string::npos)
+        log.replace(enumAt, abort.size(), "|Crash|Aborted\n");
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out << log;
     if (!out)
