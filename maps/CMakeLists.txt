@@ -4,6 +4,7 @@ terraplan_library(maps
     src/Clearance.cpp
     src/ElevationMap.cpp
     src/ElevationMapIO.cpp
+    src/GdalMessages.cpp
     src/GdalRaster.cpp
     src/Legend.cpp
     src/RasterLimits.cpp
@@ -14,6 +15,7 @@ terraplan_library(maps
     Clearance.h
     ElevationMap.h
     ElevationMapIO.h
+    GdalMessages.h
     GridTraversal.h
     Legend.h
     MapError.h
@@ -22,6 +24,8 @@ terraplan_library(maps
     RoadMapIO.h
     TerrainPieces.h
     TerrainRoads.h
+    TextEscape.h
+    TextFile.h
     TextNumber.h
     Types.h
   PRIVATE_DEPS GDAL::GDAL opencv_core opencv_imgproc)

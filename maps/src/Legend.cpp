@@ -1,6 +1,8 @@
 #include "maps/Legend.h"
 
 #include "maps/MapError.h"
+#include "maps/TextEscape.h"
+#include "maps/TextFile.h"
 #include "maps/TextNumber.h"
 #include "maps/Types.h"
 
@@ -28,7 +30,8 @@ namespace
                 used = 0;
             }
             if (used != s.size() || v < 0 || v > 255)
-                throw MapError(where, "channel range '" + tok + "' is not lo-hi with 0 <= lo <= hi <= 255");
+                throw MapError(where, "channel range '" + terraplan::maps::escapeText(tok) +
+                                          "' is not lo-hi with 0 <= lo <= hi <= 255");
             return static_cast<std::uint8_t>(v);
         };
         const auto dash = tok.find('-', 1);
@@ -41,7 +44,7 @@ namespace
             r.hi = value(tok.substr(dash + 1));
         }
         if (r.lo > r.hi)
-            throw MapError(where, "channel range '" + tok + "' has lo > hi");
+            throw MapError(where, "channel range '" + terraplan::maps::escapeText(tok) + "' has lo > hi");
         return r;
     }
 
@@ -52,7 +55,8 @@ namespace
         const auto w = terraplan::maps::parseFiniteNumber(tok);
         // As a float, the weight's type: 1e-50 would become 0, and 1e39 infinity (= BLOCKED).
         if (!w || !(static_cast<float>(*w) > 0.f) || !std::isfinite(static_cast<float>(*w)))
-            throw MapError(where, "weight '" + tok + "' is not a finite number > 0 nor 'blocked'");
+            throw MapError(
+                where, "weight '" + terraplan::maps::escapeText(tok) + "' is not a finite number > 0 nor 'blocked'");
         return static_cast<float>(*w);
     }
 }  // namespace
@@ -94,7 +98,7 @@ terraplan::maps::Legend terraplan::maps::Legend::parse(const std::string &text, 
         if (tok[0] == "grey" || tok[0] == "gray")
         {
             if (tok.size() != 3)
-                throw MapError(where, "expected 'grey RANGE WEIGHT', got '" + line + "'");
+                throw MapError(where, "expected 'grey RANGE WEIGHT', got '" + escapeText(line) + "'");
             rule.grey = true;
             rule.r = parseRange(tok[1], where);
             rule.weight = parseWeight(tok[2], where);
@@ -102,8 +106,8 @@ terraplan::maps::Legend terraplan::maps::Legend::parse(const std::string &text, 
         else
         {
             if (tok.size() != 4)
-                throw MapError(where,
-                               "expected 'R G B WEIGHT' (ranges lo-hi, weight or 'blocked'), got '" + line + "'");
+                throw MapError(where, "expected 'R G B WEIGHT' (ranges lo-hi, weight or 'blocked'), got '" +
+                                          escapeText(line) + "'");
             rule.r = parseRange(tok[0], where);
             rule.g = parseRange(tok[1], where);
             rule.b = parseRange(tok[2], where);
@@ -118,12 +122,7 @@ terraplan::maps::Legend terraplan::maps::Legend::parse(const std::string &text, 
 
 terraplan::maps::Legend terraplan::maps::Legend::fromFile(const std::string &path)
 {
-    std::ifstream in(path);
-    if (!in)
-        throw MapError(path, "cannot read legend file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse(text.str(), path);
+    return parse(readTextFile(path, "legend file"), path);
 }
 
 terraplan::maps::Legend terraplan::maps::Legend::byName(const std::string &nameOrPath)

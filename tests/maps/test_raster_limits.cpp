@@ -95,7 +95,7 @@ TEST(RasterLimits, AvailableMemoryHonoursTheAddressSpaceLimit)
             setrlimit(RLIMIT_AS, &r);
             const auto m = terraplan::maps::availableMemory();
             const bool ok = m && m->bytes < (3ull << 30) && m->source.find("ulimit -v") != std::string::npos;
-            std::exit(ok ? 0 : 1);
+            std::_Exit(ok ? 0 : 1);  // not exit(): static destructors would remove the shared tempDir()
         },
         ::testing::ExitedWithCode(0), "");
 }
