@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <sstream>
 #include <filesystem>
 #include <mutex>
 
@@ -63,6 +64,25 @@ terraplan::maps::detail::GdalRaster::GdalRaster(const std::string &path) : path_
         GDALClose(ds_);
         ds_ = nullptr;
         throw MapError(path, "raster has no bands");
+    }
+    // Reading one band reads whole blocks; in a pixel-interleaved file a block holds every
+    // band. A header can claim blocks far beyond any memory (a 267-byte TIFF of 30000 bands
+    // made GDAL allocate 7.3 GB, found by fuzz_dem): refuse blocks over MAX_BLOCK_BYTES.
+    int bx = 0, by = 0;
+    GDALRasterBand *first = ds_->GetRasterBand(1);
+    first->GetBlockSize(&bx, &by);
+    const char *interleave = ds_->GetMetadataItem("INTERLEAVE", "IMAGE_STRUCTURE");
+    const double perBlock = static_cast<double>(bx) * by * GDALGetDataTypeSizeBytes(first->GetRasterDataType()) *
+                            (interleave && std::string(interleave) == "PIXEL" ? bands_ : 1);
+    if (perBlock > MAX_BLOCK_BYTES)
+    {
+        GDALClose(ds_);
+        ds_ = nullptr;
+        std::ostringstream what;
+        what << "one block of its pixels (" << bx << " x " << by << " cells x " << bands_
+             << " interleaved bands) would need " << perBlock / 1e9 << " GB; rasters with blocks over "
+             << MAX_BLOCK_BYTES / 1e9 << " GB are refused (re-tile it, e.g. gdal_translate -co TILED=YES)";
+        throw MapError(path, what.str());
     }
 }
 

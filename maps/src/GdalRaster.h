@@ -23,6 +23,8 @@ namespace terraplan
             {
             public:
                 /** \brief Open \e path; throws MapError if it is missing or not a raster. */
+                /** \brief The largest block (all interleaved bands) a raster may have [bytes]. */
+                static constexpr double MAX_BLOCK_BYTES = 2.5e8;
                 explicit GdalRaster(const std::string &path);
                 ~GdalRaster();
                 GdalRaster(const GdalRaster &) = delete;

@@ -76,22 +76,6 @@ namespace
         MemFile &operator=(const MemFile &) = delete;
         const std::string &path() const { return path_; }
 
-        /** True when the raster claims more values (cells x bands) than MAX_RASTER_CELLS. The
-            loaders' RasterLimits count cells only, and a pixel-interleaved TIFF of few cells but
-            tens of thousands of bands makes GDAL allocate a block of all bands (7 GB from 267 bytes:
-            tests/fuzz/dem/open/). Skipped here until the loaders check the band count too. */
-        bool tooManyValues() const
-        {
-            GDALDatasetH ds = GDALOpenEx(path_.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr);
-            if (!ds)
-                return false;  // the loader's error path is fuzzed too
-            const std::uint64_t values = static_cast<std::uint64_t>(GDALGetRasterXSize(ds)) *
-                                         static_cast<std::uint64_t>(GDALGetRasterYSize(ds)) *
-                                         static_cast<std::uint64_t>(std::max(1, GDALGetRasterCount(ds)));
-            GDALClose(ds);
-            return values > terraplan::fuzz::MAX_RASTER_CELLS;
-        }
-
     private:
         std::string path_;
     };
@@ -256,8 +240,6 @@ namespace
     {
         initGdal();
         const MemFile file(data, size);
-        if (file.tooManyValues())
-            return -1;
         expected(
             [&]
             {
@@ -277,8 +259,6 @@ namespace
     {
         initGdal();
         const MemFile file(data, size);
-        if (file.tooManyValues())
-            return -1;
         expected(
             [&]
             {
@@ -297,8 +277,6 @@ namespace
     {
         initGdal();
         const MemFile file(data, size);
-        if (file.tooManyValues())
-            return -1;
         expected(
             [&]
             {
@@ -318,8 +296,6 @@ namespace
     {
         initGdal();
         const MemFile file(data, size);
-        if (file.tooManyValues())
-            return -1;
         expected(
             [&]
             {
