@@ -57,12 +57,7 @@ namespace
 
     std::string sql(const std::string &db, const std::string &query)
     {
-        const auto r = runCli("sqlite3", {db, query});
-        EXPECT_EQ(r.code, 0) << r.err;
-        std::string out = r.out;
-        while (!out.empty() && out.back() == '\n')
-            out.pop_back();
-        return out;
+        return terraplan::test::sqlite(db, query);
     }
 
     CliResult bench(const std::vector<std::string> &args)

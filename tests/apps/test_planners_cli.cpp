@@ -40,20 +40,7 @@ namespace
         LazyPRM throws "Could not find solution path" once edge checks have cut it. */
     const std::string &wallsPng()
     {
-        static const std::string path = artPng("walls.png", {
-                                                                "....................#...................",  //
-                                                                "....................#...................",  //
-                                                                "....................#.........#.........",  //
-                                                                "......55555.........#.........#.........",  //
-                                                                "......55555.........#.........#.........",  //
-                                                                "....................#.........#.........",  //
-                                                                "..........###.......#.........#.........",  //
-                                                                "..........###.......#.........#.........",  //
-                                                                "....................#.........#.........",  //
-                                                                "..............................#.........",  //
-                                                                "..............................#.........",  //
-                                                                "..............................#.........",  //
-                                                            });
+        static const std::string path = artPng("walls.png", terraplan::test::twoWallsArt());
         return path;
     }
 
@@ -94,12 +81,7 @@ namespace
 
     std::string sql(const std::string &db, const std::string &query)
     {
-        const auto r = runCli("sqlite3", {db, query});
-        EXPECT_EQ(r.code, 0) << r.err;
-        std::string out = r.out;
-        while (!out.empty() && out.back() == '\n')
-            out.pop_back();
-        return out;
+        return terraplan::test::sqlite(db, query);
     }
 }  // namespace
 

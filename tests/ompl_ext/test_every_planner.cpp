@@ -47,22 +47,6 @@ namespace
 
     constexpr double TIME = 0.2;  // [s] per planner and problem
 
-    /** 40 x 12: two walls with gaps and a dear patch. */
-    const std::vector<std::string> ROADS = {
-        "....................#...................",  //
-        "....................#...................",  //
-        "....................#.........#.........",  //
-        "......55555.........#.........#.........",  //
-        "......55555.........#.........#.........",  //
-        "....................#.........#.........",  //
-        "..........###.......#.........#.........",  //
-        "..........###.......#.........#.........",  //
-        "....................#.........#.........",  //
-        "..............................#.........",  //
-        "..............................#.........",  //
-        "..............................#.........",  //
-    };
-
     /** 30 x 20 open roads (a few blocked cells) over a Gaussian hill whose flanks are steeper
         than the drivable grade (0.6). */
     struct Terrain
@@ -162,7 +146,7 @@ namespace
 
 TEST(EveryPlanner, SolvesOrSaysWhyOnARoadMap)
 {
-    const auto map = mapFromArt(ROADS);
+    const auto map = mapFromArt(terraplan::test::twoWallsArt());
     const auto si = terraplan::state_spaces::makeRoadSpaceInformation(map);
     const auto opt = std::make_shared<to::RoadCostObjective>(si, map, to::CostModel::EXACT);
     runEvery("road", si, [&] { return terraplan::state_spaces::makeRasterProblem(si, 1.5, 1.5, 38.5, 10.5, opt); });
@@ -179,7 +163,7 @@ TEST(EveryPlanner, RasterSpacesProjectOntoPixels)
 {
     // KPIECE1, BKPIECE1, LBKPIECE1, SBL, ... use the space's default projection: on a raster it is
     // (x, y) itself, in cells of 1/20 of the raster along each axis (at least one pixel).
-    const auto road = terraplan::state_spaces::makeRoadSpaceInformation(mapFromArt(ROADS));
+    const auto road = terraplan::state_spaces::makeRoadSpaceInformation(mapFromArt(terraplan::test::twoWallsArt()));
     const Terrain t;
     for (const auto &si : {road, t.si})
     {

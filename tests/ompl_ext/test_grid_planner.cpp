@@ -4,6 +4,7 @@
 #include "ompl_ext/GridDijkstra.h"
 #include "tests/ompl_ext/BruteForce.h"
 #include "tests/ompl_ext/PlanningProblem.h"
+#include "tests/support/LogCapture.h"
 #include "tests/support/TestRasters.h"
 
 #include <ompl/base/goals/GoalRegion.h>
@@ -21,20 +22,12 @@ using terraplan::test::PlanningProblem;
 
 namespace
 {
-    /** Captures OMPL's log messages. */
-    class Capture : public ompl::msg::OutputHandler
-    {
-    public:
-        void log(const std::string &text, ompl::msg::LogLevel, const char *, int) override { text_ += text + "\n"; }
-        std::string text_;
-    };
-
     const std::vector<std::string> ISLANDS = {"...#...", "...#...", "...#..."};
 }  // namespace
 
 TEST(GridPlanner, UnreachableGoalIsAbortWithALoggedReason)
 {
-    Capture capture;
+    terraplan::test::LogCapture capture;
     ompl::msg::useOutputHandler(&capture);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     PlanningProblem p(mapFromArt(ISLANDS), to::CostModel::EXACT, 0.5, 0.5, 6.5, 2.5);
@@ -42,7 +35,7 @@ TEST(GridPlanner, UnreachableGoalIsAbortWithALoggedReason)
     planner.setProblemDefinition(p.pdef);
     EXPECT_EQ(planner.solve(1.0), ob::PlannerStatus::ABORT);
     ompl::msg::restorePreviousOutputHandler();
-    EXPECT_NE(capture.text_.find("goal unreachable"), std::string::npos) << capture.text_;
+    EXPECT_NE(capture.text().find("goal unreachable"), std::string::npos) << capture.text();
     EXPECT_FALSE(p.pdef->hasSolution());
     EXPECT_EQ(planner.expansions(), 9u);  // the start's island, every cell once
 }

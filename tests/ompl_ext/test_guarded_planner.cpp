@@ -6,6 +6,7 @@
 #include "ompl_ext/PlannerRegistry.h"
 #include "ompl_ext/StatusReason.h"
 #include "tests/ompl_ext/PlanningProblem.h"
+#include "tests/support/LogCapture.h"
 #include "tests/support/TestRasters.h"
 
 #include <ompl/geometric/planners/rrt/RRTstar.h>
@@ -27,13 +28,6 @@ using terraplan::test::PlanningProblem;
 
 namespace
 {
-    /** Captures OMPL's log messages. */
-    class Capture : public ompl::msg::OutputHandler
-    {
-    public:
-        void log(const std::string &text, ompl::msg::LogLevel, const char *, int) override { text_ += text + "\n"; }
-        std::string text_;
-    };
 
     /** A planner whose solve() throws what it is told to: the failure the guard exists for. */
     class Thrower : public ob::Planner
@@ -68,7 +62,7 @@ TEST(GuardedPlanner, ExceptionsBecomeCrashWithTheirMessage)
     {
         te::GuardedPlanner guard(std::make_shared<Thrower>(p.si, c.first));
         guard.setProblemDefinition(p.pdef);
-        Capture capture;
+        terraplan::test::LogCapture capture;
         ompl::msg::useOutputHandler(&capture);
         ob::PlannerStatus status;
         EXPECT_NO_THROW(status = guard.solve(1.0));
@@ -76,7 +70,7 @@ TEST(GuardedPlanner, ExceptionsBecomeCrashWithTheirMessage)
         EXPECT_EQ(status, ob::PlannerStatus::CRASH);
         EXPECT_EQ(guard.statusReason(), c.second);
         EXPECT_EQ(te::statusText(guard, status), "Crashed: " + c.second);
-        EXPECT_NE(capture.text_.find("Thrower: crashed: " + c.second), std::string::npos) << capture.text_;
+        EXPECT_NE(capture.text().find("Thrower: crashed: " + c.second), std::string::npos) << capture.text();
         guard.clear();
         EXPECT_EQ(guard.statusReason(), "");
     }

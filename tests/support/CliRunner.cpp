@@ -2,6 +2,8 @@
 
 #include "tests/support/TestRasters.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -37,4 +39,14 @@ terraplan::test::CliResult terraplan::test::runCli(const std::string &binary, co
     r.out = readFile(base + ".out");
     r.err = readFile(base + ".err");
     return r;
+}
+
+std::string terraplan::test::sqlite(const std::string &db, const std::string &query)
+{
+    const auto r = runCli("sqlite3", {db, query});
+    EXPECT_EQ(r.code, 0) << r.err;
+    std::string out = r.out;
+    while (!out.empty() && out.back() == '\n')
+        out.pop_back();
+    return out;
 }

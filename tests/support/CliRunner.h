@@ -24,6 +24,10 @@ namespace terraplan
         /** \brief The whole of a file ("" if it cannot be read). */
         std::string readFile(const std::string &path);
 
+        /** \brief The result of an SQL query on a SQLite database (the sqlite3 program), trailing
+            newlines dropped; a failing query fails the calling test. */
+        std::string sqlite(const std::string &db, const std::string &query);
+
         /** \brief Single-quoted for /bin/sh. */
         std::string shellQuoted(const std::string &s);
     }  // namespace test
