@@ -63,10 +63,13 @@ TEST(GuardedPlanner, ExceptionsBecomeCrashWithTheirMessage)
         te::GuardedPlanner guard(std::make_shared<Thrower>(p.si, c.first));
         guard.setProblemDefinition(p.pdef);
         terraplan::test::LogCapture capture;
+        const auto level = ompl::msg::getLogLevel();  // other tests of this process may have silenced OMPL
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
         ompl::msg::useOutputHandler(&capture);
         ob::PlannerStatus status;
         EXPECT_NO_THROW(status = guard.solve(1.0));
         ompl::msg::restorePreviousOutputHandler();
+        ompl::msg::setLogLevel(level);
         EXPECT_EQ(status, ob::PlannerStatus::CRASH);
         EXPECT_EQ(guard.statusReason(), c.second);
         EXPECT_EQ(te::statusText(guard, status), "Crashed: " + c.second);
