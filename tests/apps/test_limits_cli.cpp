@@ -54,9 +54,19 @@ namespace
         return runCli(TERRAPLAN_BINARY, args + more);
     }
 
-    /** `terraplan <args>` under `ulimit -v <kilobytes>`. */
+#if defined(__SANITIZE_ADDRESS__)
+    /** AddressSanitizer reserves terabytes of address space at start: no `ulimit -v` for it. */
+    constexpr bool ADDRESS_SANITIZER = true;
+#else
+    constexpr bool ADDRESS_SANITIZER = false;
+#endif
+
+    /** `terraplan <args>` under `ulimit -v <kilobytes>` (as is in an AddressSanitizer build,
+        where the size checks alone must refuse, MemAvailable being the binding limit). */
     CliResult runLimited(const Args &args, const Args &more = {}, const std::string &kilobytes = ULIMIT_KB)
     {
+        if (ADDRESS_SANITIZER)
+            return run(args, more);
         const Args shell{"-c", "ulimit -v " + kilobytes + " && exec " + shellQuoted(TERRAPLAN_BINARY) + " \"$@\"",
                          "sh"};
         return runCli("/bin/sh", shell + args + more);
@@ -259,7 +269,7 @@ TEST(LimitsCli, HeaderClaimingMoreThanMemoryIsRefusedWithTheOverride)
 {
     const auto r = runLimited({"plan", "--map", bigRgbPng(), "--legend", "paper"}, query());
     expectOneLineError(r, {bigRgbPng(), "60000 x 60000", "3600000000 cells", "144.0 GB", "40 bytes per cell",
-                           "available", "ulimit -v", "--max-cells N"});
+                           "available", ADDRESS_SANITIZER ? "MemAvailable" : "ulimit -v", "--max-cells N"});
 }
 
 TEST(LimitsCli, EveryRasterOfPlanIsChecked)
@@ -296,6 +306,8 @@ TEST(LimitsCli, AnAllocationThatStillFailsNamesWhatWasLoading)
 {
     // The override says the raster fits; under the address-space limit it does not: the
     // allocation fails and the one line says where.
+    if (ADDRESS_SANITIZER)
+        GTEST_SKIP() << "needs an address-space limit, which AddressSanitizer cannot run under";
     const auto r =
         runLimited({"plan", "--map", bigRgbPng(), "--legend", "paper", "--max-cells", "4000000000"}, query());
     EXPECT_EQ(r.code, 2) << describe(r);
@@ -449,6 +461,8 @@ TEST(LimitsCli, SynthChecksItsSizeAgainstMemory)
 {
     const std::string out = freshDir("out");
     // 8192 x 8192 needs about 1.4 GB; an address-space limit of 1 GB leaves less.
+    if (ADDRESS_SANITIZER)
+        GTEST_SKIP() << "needs an address-space limit, which AddressSanitizer cannot run under";
     const auto r = runLimited({"synth", "--out", out, "--width", "8192", "--height", "8192"}, {}, "1000000");
     expectOneLineError(r, {"--width 8192 --height 8192", "8192 x 8192", "available"});
     EXPECT_TRUE(fs::is_empty(out));
