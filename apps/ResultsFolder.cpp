@@ -219,7 +219,13 @@ void terraplan::apps::ResultsFolder::lock(bool wait)
             throw std::invalid_argument(lockPath_ + ": cannot create the lock file (" + std::strerror(errno) + ")");
         if (::flock(fd, LOCK_EX | (wait ? 0 : LOCK_NB)) != 0)
         {
-            const std::string holder = lockHolder(fd);
+            // The holder writes its note just after taking the lock: give it a moment.
+            std::string holder = lockHolder(fd);
+            for (int tries = 0; holder.empty() && tries < 50; ++tries)
+            {
+                ::usleep(10000);
+                holder = lockHolder(fd);
+            }
             ::close(fd);
             const std::string shardTag = " shard-of " + id_.configHash + " " + std::to_string(id_.shards);
             if (id_.shards > 1 && holder.size() > shardTag.size() &&
