@@ -151,6 +151,12 @@ fig.savefig(out, dpi=110)
         unsigned shard{1}, shards{1};
     };
 
+    /** ".shard-I-of-N" in the names of a shard's logs and pictures, "" when not sharded. */
+    std::string shardSuffix(const BenchOptions &o)
+    {
+        return o.shards > 1 ? ".shard-" + std::to_string(o.shard) + "-of-" + std::to_string(o.shards) : "";
+    }
+
     /** The run's progress on stderr: runs done of total, elapsed and remaining. */
     class Progress
     {
@@ -183,8 +189,7 @@ fig.savefig(out, dpi=110)
                   const std::string &dir, Progress &progress)
     {
         using namespace terraplan;
-        const std::string suffix =
-            o.shards > 1 ? ".shard-" + std::to_string(o.shard) + "-of-" + std::to_string(o.shards) : "";
+        const std::string suffix = shardSuffix(o);
         ompl::geometric::SimpleSetup ss(problem.si);
         ompl::base::ScopedState<> s(problem.si), g(problem.si);
         s[0] = q.start[0];
@@ -227,13 +232,15 @@ fig.savefig(out, dpi=110)
                     pts.push_back({v[0], v[1]});
                 }
                 const auto score = problem.score(pts);
-                std::ostringstream exact, paper;
-                exact << std::setprecision(17) << score.exact;
-                paper << std::setprecision(17) << score.paper;
-                if (std::isfinite(score.exact))
-                    run["path cost REAL"] = exact.str();
-                if (std::isfinite(score.paper))
-                    run["paper cost REAL"] = paper.str();
+                auto record = [&run](const char *key, double v)
+                {
+                    std::ostringstream text;
+                    text << std::setprecision(17) << v;
+                    if (std::isfinite(v))
+                        run[key] = text.str();
+                };
+                record("path cost REAL", score.exact);
+                record("paper cost REAL", score.paper);
                 auto &b = best[planner->getName()];
                 if (b.second.empty() || score.exact < b.first)
                     b = {score.exact, pts};
@@ -402,8 +409,7 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
     catchInterrupts(
         "terraplan bench: stopping (the run in progress ends now) and keeping the finished runs' logs; "
         "signal again to stop at once");
-    const std::string suffix =
-        o.shards > 1 ? ".shard-" + std::to_string(o.shard) + "-of-" + std::to_string(o.shards) : "";
+    const std::string suffix = shardSuffix(o);
     Progress progress(config.queries.size() * config.planners.size() * runsHere);
     std::vector<BenchRow> rows;
     try

@@ -142,12 +142,7 @@ terraplan::apps::ResultsFolder::ResultsFolder(const std::string &output, const R
     }
     catch (...)
     {
-        if (lockFd_ >= 0)
-        {
-            ::unlink(lockPath_.c_str());
-            ::close(lockFd_);
-            lockFd_ = -1;
-        }
+        unlock(true);
         throw;
     }
 }
@@ -191,11 +186,8 @@ void terraplan::apps::ResultsFolder::prepare(bool removeStale)
     fs::create_directories(work_ + "/logs");
     writeMarker("running");
     // Shards of one experiment run side by side: the lock is taken again for the final merge.
-    if (id_.shards > 1 && lockFd_ >= 0)
-    {
-        ::close(lockFd_);
-        lockFd_ = -1;
-    }
+    if (id_.shards > 1)
+        unlock(false);
 }
 
 terraplan::apps::ResultsFolder::~ResultsFolder()
@@ -203,11 +195,17 @@ terraplan::apps::ResultsFolder::~ResultsFolder()
     std::error_code ec;
     if (!done_ && !work_.empty() && readMarker(work_).valid)
         fs::remove_all(work_, ec);
-    if (lockFd_ >= 0)
-    {
-        ::unlink(lockPath_.c_str());
-        ::close(lockFd_);
-    }
+    unlock(true);
+}
+
+void terraplan::apps::ResultsFolder::unlock(bool removeFile)
+{
+    if (lockFd_ < 0)
+        return;
+    if (removeFile)
+        ::unlink(lockPath_.c_str());  // while still held: a waiting run then retries on a new file
+    ::close(lockFd_);
+    lockFd_ = -1;
 }
 
 void terraplan::apps::ResultsFolder::lock(bool wait)
@@ -355,9 +353,7 @@ void terraplan::apps::ResultsFolder::commit()
     done_ = true;
     if (replace)
         fs::remove_all(old, ec);  // holds only files terraplan wrote (checked above)
-    ::unlink(lockPath_.c_str());
-    ::close(lockFd_);
-    lockFd_ = -1;
+    unlock(true);
 }
 
 std::string terraplan::apps::ResultsFolder::keepPartial()

@@ -63,6 +63,8 @@ namespace terraplan
 
         private:
             void lock(bool wait);
+            /** \brief Releases the lock if held; \e removeFile: the lock file too. */
+            void unlock(bool removeFile);
             void checkExisting(bool overwrite);
             void prepare(bool removeStale);
             void writeMarker(const std::string &state) const;
