@@ -9,11 +9,11 @@
 #include "apps/ResultsFolder.h"
 #include "apps/RunLimits.h"
 #include "apps/AtomicFile.h"
-#include "maps/ElevationMapIO.h"
-#include "ompl_ext/BenchmarkGlue.h"
-#include "ompl_ext/BenchmarkLog.h"
-#include "ompl_ext/GuardedPlanner.h"
-#include "ompl_ext/PlannerRegistry.h"
+#include <terraplan/maps/ElevationMapIO.h>
+#include <terraplan/ompl_ext/BenchmarkGlue.h>
+#include <terraplan/ompl_ext/BenchmarkLog.h>
+#include <terraplan/ompl_ext/GuardedPlanner.h>
+#include <terraplan/ompl_ext/PlannerRegistry.h>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>

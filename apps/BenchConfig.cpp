@@ -2,10 +2,10 @@
 
 #include "apps/CommandLine.h"
 #include "apps/Query.h"
-#include "maps/TextEscape.h"
-#include "maps/TextFile.h"
-#include "maps/TextNumber.h"
-#include "ompl_ext/PlannerRegistry.h"
+#include <terraplan/maps/TextEscape.h>
+#include <terraplan/maps/TextFile.h>
+#include <terraplan/maps/TextNumber.h>
+#include <terraplan/ompl_ext/PlannerRegistry.h>
 
 #include <cmath>
 #include <filesystem>

@@ -15,9 +15,12 @@ add_executable(terraplan_app
   Query.cpp
   RunLimits.cpp
   SynthCommand.cpp
+  Version.cpp
   main.cpp)
 set_target_properties(terraplan_app PROPERTIES OUTPUT_NAME terraplan)
 target_link_libraries(terraplan_app PRIVATE terraplan Boost::program_options GDAL::GDAL opencv_core opencv_imgproc
                       opencv_imgcodecs)
+target_include_directories(terraplan_app PRIVATE ${PROJECT_SOURCE_DIR})  # "apps/..."
+target_compile_definitions(terraplan_app PRIVATE TERRAPLAN_VERSION="${PROJECT_VERSION}")
 terraplan_warnings(terraplan_app)
 install(TARGETS terraplan_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

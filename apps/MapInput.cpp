@@ -1,7 +1,7 @@
 #include "apps/MapInput.h"
 
-#include "maps/Legend.h"
-#include "maps/RoadMapIO.h"
+#include <terraplan/maps/Legend.h>
+#include <terraplan/maps/RoadMapIO.h>
 
 #include <stdexcept>
 

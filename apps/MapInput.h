@@ -1,8 +1,8 @@
 #ifndef TERRAPLAN_APPS_MAP_INPUT_H
 #define TERRAPLAN_APPS_MAP_INPUT_H
 
-#include "maps/RasterLimits.h"
-#include "maps/RoadMap.h"
+#include <terraplan/maps/RasterLimits.h>
+#include <terraplan/maps/RoadMap.h>
 
 #include <optional>
 #include <string>

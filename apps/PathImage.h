@@ -1,7 +1,7 @@
 #ifndef TERRAPLAN_APPS_PATH_IMAGE_H
 #define TERRAPLAN_APPS_PATH_IMAGE_H
 
-#include "maps/RoadMap.h"
+#include <terraplan/maps/RoadMap.h>
 
 #include <array>
 #include <string>

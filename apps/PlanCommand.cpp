@@ -9,13 +9,13 @@
 #include "apps/Phase.h"
 #include "apps/Query.h"
 #include "apps/RunLimits.h"
-#include "objectives/RoadCost.h"
-#include "objectives/LatticeView.h"
-#include "ompl_ext/GridPlanner.h"
-#include "ompl_ext/GuardedPlanner.h"
-#include "ompl_ext/PlannerRegistry.h"
-#include "ompl_ext/StatusReason.h"
-#include "state_spaces/RasterProblem.h"
+#include <terraplan/objectives/RoadCost.h>
+#include <terraplan/objectives/LatticeView.h>
+#include <terraplan/ompl_ext/GridPlanner.h>
+#include <terraplan/ompl_ext/GuardedPlanner.h>
+#include <terraplan/ompl_ext/PlannerRegistry.h>
+#include <terraplan/ompl_ext/StatusReason.h>
+#include <terraplan/state_spaces/RasterProblem.h>
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>

@@ -2,12 +2,12 @@
 
 #include "apps/Phase.h"
 #include "apps/Query.h"
-#include "maps/GdalMessages.h"
-#include "maps/TerrainRoads.h"
-#include "objectives/RoadCostObjective.h"
-#include "objectives/WeightedSlopeObjective.h"
-#include "state_spaces/RoadSpace.h"
-#include "state_spaces/TerrainSpace.h"
+#include <terraplan/maps/GdalMessages.h>
+#include <terraplan/maps/TerrainRoads.h>
+#include <terraplan/objectives/RoadCostObjective.h>
+#include <terraplan/objectives/WeightedSlopeObjective.h>
+#include <terraplan/state_spaces/RoadSpace.h>
+#include <terraplan/state_spaces/TerrainSpace.h>
 
 #include <cmath>
 #include <new>

@@ -2,11 +2,11 @@
 #define TERRAPLAN_APPS_PROBLEM_H
 
 #include "apps/MapInput.h"
-#include "maps/ElevationMap.h"
-#include "maps/ElevationMapIO.h"
-#include "maps/RoadMap.h"
-#include "objectives/RoadCost.h"
-#include "objectives/SlopeModel.h"
+#include <terraplan/maps/ElevationMap.h>
+#include <terraplan/maps/ElevationMapIO.h>
+#include <terraplan/maps/RoadMap.h>
+#include <terraplan/objectives/RoadCost.h>
+#include <terraplan/objectives/SlopeModel.h>
 
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/SpaceInformation.h>

@@ -1,7 +1,7 @@
 #include "apps/Query.h"
 
-#include "maps/TextEscape.h"
-#include "maps/TextNumber.h"
+#include <terraplan/maps/TextEscape.h>
+#include <terraplan/maps/TextNumber.h>
 
 #include <cmath>
 #include <iomanip>

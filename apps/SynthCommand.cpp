@@ -2,7 +2,7 @@
 
 #include "apps/AtomicFile.h"
 #include "apps/CommandLine.h"
-#include "maps/RasterLimits.h"
+#include <terraplan/maps/RasterLimits.h>
 
 #include <boost/program_options.hpp>
 #include <gdal_priv.h>

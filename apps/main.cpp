@@ -3,8 +3,9 @@
 #include "apps/Phase.h"
 #include "apps/PlanCommand.h"
 #include "apps/SynthCommand.h"
+#include "apps/Version.h"
 
-#include "maps/GdalMessages.h"
+#include <terraplan/maps/GdalMessages.h>
 
 #include <ompl/util/Console.h>
 #include <opencv2/core/utils/logger.hpp>
@@ -22,7 +23,8 @@ namespace
         "commands:\n"
         "  plan    plan one path on a road map or terrain (terraplan plan --help)\n"
         "  bench   run an experiment config with OMPL's Benchmark (terraplan bench --help)\n"
-        "  synth   generate the synthetic demo maps (terraplan synth --help)\n";
+        "  synth   generate the synthetic demo maps (terraplan synth --help)\n"
+        "terraplan --version prints the versions of terraplan, OMPL, GDAL and OpenCV.\n";
 }
 
 int main(int argc, char **argv)
@@ -33,6 +35,11 @@ int main(int argc, char **argv)
         return argc < 2 ? 2 : 0;
     }
     const std::string command = argv[1];
+    if (command == "--version")
+    {
+        std::cout << terraplan::apps::versionText();
+        return 0;
+    }
     const std::vector<std::string> args(argv + 2, argv + argc);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     // One line per problem on stderr, ours: GDAL's messages join our error or note lines

@@ -1,8 +1,10 @@
 # Benchmarks print figures; they assert nothing (see README, Performance).
 add_executable(grid_bench grid_bench.cpp)
 target_link_libraries(grid_bench PRIVATE terraplan)
+target_include_directories(grid_bench PRIVATE ${PROJECT_SOURCE_DIR})
 terraplan_warnings(grid_bench)
 
 add_executable(niaco_bench niaco_bench.cpp)
 target_link_libraries(niaco_bench PRIVATE terraplan)
+target_include_directories(niaco_bench PRIVATE ${PROJECT_SOURCE_DIR})
 terraplan_warnings(niaco_bench)

@@ -4,12 +4,12 @@
 // The paper's queries and its terrain scene as the benchmarks use them (one definition for
 // grid_bench and niaco_bench).
 
-#include "maps/ElevationMapIO.h"
-#include "maps/RoadMapIO.h"
-#include "maps/TerrainRoads.h"
-#include "objectives/WeightedSlopeObjective.h"
-#include "state_spaces/RasterProblem.h"
-#include "state_spaces/TerrainSpace.h"
+#include <terraplan/maps/ElevationMapIO.h>
+#include <terraplan/maps/RoadMapIO.h>
+#include <terraplan/maps/TerrainRoads.h>
+#include <terraplan/objectives/WeightedSlopeObjective.h>
+#include <terraplan/state_spaces/RasterProblem.h>
+#include <terraplan/state_spaces/TerrainSpace.h>
 
 #include <string>
 #include <vector>

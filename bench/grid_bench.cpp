@@ -7,12 +7,12 @@
 // usage: grid_bench [PAPER_DIR] [RUNS] [WARMUP]   (PAPER_DIR defaults to ../shared/paper, RUNS to 25,
 // WARMUP, the untimed solves of a case before each timed one, to 1)
 #include "bench/PaperScenes.h"
-#include "maps/Legend.h"
-#include "maps/RoadMapIO.h"
-#include "objectives/RoadCostObjective.h"
-#include "ompl_ext/GridAStar.h"
-#include "ompl_ext/GridDijkstra.h"
-#include "state_spaces/RoadSpace.h"
+#include <terraplan/maps/Legend.h>
+#include <terraplan/maps/RoadMapIO.h>
+#include <terraplan/objectives/RoadCostObjective.h>
+#include <terraplan/ompl_ext/GridAStar.h>
+#include <terraplan/ompl_ext/GridDijkstra.h>
+#include <terraplan/state_spaces/RoadSpace.h>
 
 #include <ompl/util/Console.h>
 

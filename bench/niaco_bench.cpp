@@ -12,12 +12,12 @@
 //        legends/paper_grey80.legend or ../legends/paper_grey80.legend relative to the current
 //        directory; the paper 3D case is skipped when none exists)
 #include "bench/PaperScenes.h"
-#include "maps/Legend.h"
-#include "maps/RoadMapIO.h"
-#include "objectives/RoadCostObjective.h"
-#include "ompl_ext/GridDijkstra.h"
-#include "ompl_ext/NIACO.h"
-#include "state_spaces/RoadSpace.h"
+#include <terraplan/maps/Legend.h>
+#include <terraplan/maps/RoadMapIO.h>
+#include <terraplan/objectives/RoadCostObjective.h>
+#include <terraplan/ompl_ext/GridDijkstra.h>
+#include <terraplan/ompl_ext/NIACO.h>
+#include <terraplan/state_spaces/RoadSpace.h>
 
 #include <ompl/util/Console.h>
 

@@ -2,8 +2,9 @@
 # terraplan::terraplan.
 include(CMakePackageConfigHelpers)
 get_property(libs GLOBAL PROPERTY TERRAPLAN_LIBRARIES)
-set_target_properties(terraplan_ompl PROPERTIES EXPORT_NAME ompl)
-install(TARGETS ${libs} terraplan terraplan_ompl EXPORT terraplanTargets
+# terraplan_ompl is not exported: it holds this machine's absolute OMPL paths. The package
+# config finds OMPL again where it is installed and makes terraplan::ompl from that.
+install(TARGETS ${libs} terraplan EXPORT terraplanTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,7 +1,7 @@
 #ifndef TERRAPLAN_MAPS_CLEARANCE_H
 #define TERRAPLAN_MAPS_CLEARANCE_H
 
-#include "maps/RoadMap.h"
+#include <terraplan/maps/RoadMap.h>
 
 #include <vector>
 

@@ -1,7 +1,7 @@
 #ifndef TERRAPLAN_MAPS_ELEVATION_MAP_H
 #define TERRAPLAN_MAPS_ELEVATION_MAP_H
 
-#include "maps/Types.h"
+#include <terraplan/maps/Types.h>
 
 #include <cmath>
 #include <memory>

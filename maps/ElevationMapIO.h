@@ -1,9 +1,9 @@
 #ifndef TERRAPLAN_MAPS_ELEVATION_MAP_IO_H
 #define TERRAPLAN_MAPS_ELEVATION_MAP_IO_H
 
-#include "maps/ElevationMap.h"
-#include "maps/RasterLimits.h"
-#include "maps/RoadMap.h"
+#include <terraplan/maps/ElevationMap.h>
+#include <terraplan/maps/RasterLimits.h>
+#include <terraplan/maps/RoadMap.h>
 
 #include <cstdint>
 #include <optional>

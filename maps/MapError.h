@@ -1,7 +1,7 @@
 #ifndef TERRAPLAN_MAPS_MAP_ERROR_H
 #define TERRAPLAN_MAPS_MAP_ERROR_H
 
-#include "maps/TextEscape.h"
+#include <terraplan/maps/TextEscape.h>
 
 #include <stdexcept>
 #include <string>

@@ -1,9 +1,9 @@
 #ifndef TERRAPLAN_MAPS_ROAD_MAP_IO_H
 #define TERRAPLAN_MAPS_ROAD_MAP_IO_H
 
-#include "maps/Legend.h"
-#include "maps/RasterLimits.h"
-#include "maps/RoadMap.h"
+#include <terraplan/maps/Legend.h>
+#include <terraplan/maps/RasterLimits.h>
+#include <terraplan/maps/RoadMap.h>
 
 #include <optional>
 #include <string>

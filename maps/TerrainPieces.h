@@ -1,7 +1,7 @@
 #ifndef TERRAPLAN_MAPS_TERRAIN_PIECES_H
 #define TERRAPLAN_MAPS_TERRAIN_PIECES_H
 
-#include "maps/ElevationMap.h"
+#include <terraplan/maps/ElevationMap.h>
 
 #include <algorithm>
 #include <cmath>

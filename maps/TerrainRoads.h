@@ -1,8 +1,8 @@
 #ifndef TERRAPLAN_MAPS_TERRAIN_ROADS_H
 #define TERRAPLAN_MAPS_TERRAIN_ROADS_H
 
-#include "maps/ElevationMap.h"
-#include "maps/RoadMap.h"
+#include <terraplan/maps/ElevationMap.h>
+#include <terraplan/maps/RoadMap.h>
 
 namespace terraplan
 {

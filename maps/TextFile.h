@@ -1,7 +1,7 @@
 #ifndef TERRAPLAN_MAPS_TEXT_FILE_H
 #define TERRAPLAN_MAPS_TEXT_FILE_H
 
-#include "maps/MapError.h"
+#include <terraplan/maps/MapError.h>
 
 #include <cerrno>
 #include <cstring>

@@ -1,8 +1,8 @@
 #ifndef TERRAPLAN_OBJECTIVES_LATTICE_VIEW_H
 #define TERRAPLAN_OBJECTIVES_LATTICE_VIEW_H
 
-#include "maps/Types.h"
-#include "objectives/SlopeModel.h"
+#include <terraplan/maps/Types.h>
+#include <terraplan/objectives/SlopeModel.h>
 
 #include <algorithm>
 #include <cstdint>

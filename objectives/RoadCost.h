@@ -1,7 +1,7 @@
 #ifndef TERRAPLAN_OBJECTIVES_ROAD_COST_H
 #define TERRAPLAN_OBJECTIVES_ROAD_COST_H
 
-#include "maps/RoadMap.h"
+#include <terraplan/maps/RoadMap.h>
 
 #include <array>
 #include <string>

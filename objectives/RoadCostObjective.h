@@ -1,9 +1,9 @@
 #ifndef TERRAPLAN_OBJECTIVES_ROAD_COST_OBJECTIVE_H
 #define TERRAPLAN_OBJECTIVES_ROAD_COST_OBJECTIVE_H
 
-#include "maps/RoadMap.h"
-#include "objectives/LatticeView.h"
-#include "objectives/RoadCost.h"
+#include <terraplan/maps/RoadMap.h>
+#include <terraplan/objectives/LatticeView.h>
+#include <terraplan/objectives/RoadCost.h>
 
 #include <ompl/base/OptimizationObjective.h>
 

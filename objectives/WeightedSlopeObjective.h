@@ -1,10 +1,10 @@
 #ifndef TERRAPLAN_OBJECTIVES_WEIGHTED_SLOPE_OBJECTIVE_H
 #define TERRAPLAN_OBJECTIVES_WEIGHTED_SLOPE_OBJECTIVE_H
 
-#include "maps/ElevationMap.h"
-#include "maps/RoadMap.h"
-#include "objectives/LatticeView.h"
-#include "objectives/SlopeModel.h"
+#include <terraplan/maps/ElevationMap.h>
+#include <terraplan/maps/RoadMap.h>
+#include <terraplan/objectives/LatticeView.h>
+#include <terraplan/objectives/SlopeModel.h>
 
 #include <ompl/base/OptimizationObjective.h>
 

@@ -1,7 +1,7 @@
 #ifndef TERRAPLAN_OMPL_EXT_GRID_DIJKSTRA_H
 #define TERRAPLAN_OMPL_EXT_GRID_DIJKSTRA_H
 
-#include "ompl_ext/GridPlanner.h"
+#include <terraplan/ompl_ext/GridPlanner.h>
 
 namespace terraplan
 {

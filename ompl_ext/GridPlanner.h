@@ -1,8 +1,8 @@
 #ifndef TERRAPLAN_OMPL_EXT_GRID_PLANNER_H
 #define TERRAPLAN_OMPL_EXT_GRID_PLANNER_H
 
-#include "objectives/LatticeView.h"
-#include "ompl_ext/StatusReason.h"
+#include <terraplan/objectives/LatticeView.h>
+#include <terraplan/ompl_ext/StatusReason.h>
 
 #include <ompl/base/Planner.h>
 

@@ -1,7 +1,7 @@
 #ifndef TERRAPLAN_OMPL_EXT_GUARDED_PLANNER_H
 #define TERRAPLAN_OMPL_EXT_GUARDED_PLANNER_H
 
-#include "ompl_ext/StatusReason.h"
+#include <terraplan/ompl_ext/StatusReason.h>
 
 #include <ompl/base/Planner.h>
 

@@ -1,8 +1,8 @@
 #ifndef TERRAPLAN_OMPL_EXT_NIACO_H
 #define TERRAPLAN_OMPL_EXT_NIACO_H
 
-#include "objectives/LatticeView.h"
-#include "ompl_ext/StatusReason.h"
+#include <terraplan/objectives/LatticeView.h>
+#include <terraplan/ompl_ext/StatusReason.h>
 
 #include <ompl/base/Planner.h>
 #include <ompl/util/RandomNumbers.h>

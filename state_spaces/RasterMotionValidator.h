@@ -1,7 +1,7 @@
 #ifndef TERRAPLAN_STATE_SPACES_RASTER_MOTION_VALIDATOR_H
 #define TERRAPLAN_STATE_SPACES_RASTER_MOTION_VALIDATOR_H
 
-#include "maps/RoadMap.h"
+#include <terraplan/maps/RoadMap.h>
 
 #include <ompl/base/MotionValidator.h>
 

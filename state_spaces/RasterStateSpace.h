@@ -1,7 +1,7 @@
 #ifndef TERRAPLAN_STATE_SPACES_RASTER_STATE_SPACE_H
 #define TERRAPLAN_STATE_SPACES_RASTER_STATE_SPACE_H
 
-#include "maps/Types.h"
+#include <terraplan/maps/Types.h>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/ClassForward.h>

@@ -1,7 +1,7 @@
 #ifndef TERRAPLAN_STATE_SPACES_ROAD_SPACE_H
 #define TERRAPLAN_STATE_SPACES_ROAD_SPACE_H
 
-#include "maps/RoadMap.h"
+#include <terraplan/maps/RoadMap.h>
 
 #include <ompl/base/SpaceInformation.h>
 

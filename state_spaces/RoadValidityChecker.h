@@ -1,7 +1,7 @@
 #ifndef TERRAPLAN_STATE_SPACES_ROAD_VALIDITY_CHECKER_H
 #define TERRAPLAN_STATE_SPACES_ROAD_VALIDITY_CHECKER_H
 
-#include "maps/RoadMap.h"
+#include <terraplan/maps/RoadMap.h>
 
 #include <ompl/base/StateValidityChecker.h>
 

@@ -1,8 +1,8 @@
 #ifndef TERRAPLAN_STATE_SPACES_TERRAIN_MOTION_VALIDATOR_H
 #define TERRAPLAN_STATE_SPACES_TERRAIN_MOTION_VALIDATOR_H
 
-#include "maps/ElevationMap.h"
-#include "state_spaces/RasterMotionValidator.h"
+#include <terraplan/maps/ElevationMap.h>
+#include <terraplan/state_spaces/RasterMotionValidator.h>
 
 namespace terraplan
 {

@@ -1,8 +1,8 @@
 #ifndef TERRAPLAN_STATE_SPACES_TERRAIN_SPACE_H
 #define TERRAPLAN_STATE_SPACES_TERRAIN_SPACE_H
 
-#include "maps/ElevationMap.h"
-#include "maps/RoadMap.h"
+#include <terraplan/maps/ElevationMap.h>
+#include <terraplan/maps/RoadMap.h>
 
 #include <ompl/base/SpaceInformation.h>
 

@@ -1,8 +1,8 @@
 #ifndef TERRAPLAN_STATE_SPACES_TERRAIN_STATE_SPACE_H
 #define TERRAPLAN_STATE_SPACES_TERRAIN_STATE_SPACE_H
 
-#include "maps/ElevationMap.h"
-#include "state_spaces/RasterStateSpace.h"
+#include <terraplan/maps/ElevationMap.h>
+#include <terraplan/state_spaces/RasterStateSpace.h>
 
 namespace terraplan
 {

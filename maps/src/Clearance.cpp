@@ -1,4 +1,4 @@
-#include "maps/Clearance.h"
+#include <terraplan/maps/Clearance.h>
 
 #include <opencv2/imgproc.hpp>
 

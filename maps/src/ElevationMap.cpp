@@ -1,6 +1,6 @@
-#include "maps/ElevationMap.h"
+#include <terraplan/maps/ElevationMap.h>
 
-#include "maps/MapError.h"
+#include <terraplan/maps/MapError.h>
 
 #include <algorithm>
 #include <limits>

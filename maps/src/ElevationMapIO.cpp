@@ -1,7 +1,7 @@
-#include "maps/ElevationMapIO.h"
+#include <terraplan/maps/ElevationMapIO.h>
 
-#include "maps/MapError.h"
-#include "maps/src/GdalRaster.h"
+#include <terraplan/maps/MapError.h>
+#include <terraplan/maps/src/GdalRaster.h>
 
 #include <gdal_alg.h>
 #include <gdal_priv.h>

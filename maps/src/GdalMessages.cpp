@@ -1,6 +1,6 @@
-#include "maps/GdalMessages.h"
+#include <terraplan/maps/GdalMessages.h>
 
-#include "maps/TextEscape.h"
+#include <terraplan/maps/TextEscape.h>
 
 #include <cpl_error.h>
 

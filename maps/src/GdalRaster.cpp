@@ -1,7 +1,7 @@
-#include "maps/src/GdalRaster.h"
+#include <terraplan/maps/src/GdalRaster.h>
 
-#include "maps/GdalMessages.h"
-#include "maps/MapError.h"
+#include <terraplan/maps/GdalMessages.h>
+#include <terraplan/maps/MapError.h>
 
 #include <cpl_error.h>
 #include <gdal_priv.h>

@@ -1,7 +1,7 @@
 #ifndef TERRAPLAN_MAPS_SRC_GDAL_RASTER_H
 #define TERRAPLAN_MAPS_SRC_GDAL_RASTER_H
 
-#include "maps/Types.h"
+#include <terraplan/maps/Types.h>
 
 #include <cstdint>
 #include <memory>

@@ -1,10 +1,10 @@
-#include "maps/Legend.h"
+#include <terraplan/maps/Legend.h>
 
-#include "maps/MapError.h"
-#include "maps/TextEscape.h"
-#include "maps/TextFile.h"
-#include "maps/TextNumber.h"
-#include "maps/Types.h"
+#include <terraplan/maps/MapError.h>
+#include <terraplan/maps/TextEscape.h>
+#include <terraplan/maps/TextFile.h>
+#include <terraplan/maps/TextNumber.h>
+#include <terraplan/maps/Types.h>
 
 #include <cmath>
 #include <fstream>

@@ -1,6 +1,6 @@
-#include "maps/RasterLimits.h"
+#include <terraplan/maps/RasterLimits.h>
 
-#include "maps/MapError.h"
+#include <terraplan/maps/MapError.h>
 
 #include <sys/resource.h>
 

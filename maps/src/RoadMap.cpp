@@ -1,6 +1,6 @@
-#include "maps/RoadMap.h"
+#include <terraplan/maps/RoadMap.h>
 
-#include "maps/MapError.h"
+#include <terraplan/maps/MapError.h>
 
 #include <cmath>
 #include <sstream>

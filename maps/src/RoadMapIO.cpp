@@ -1,7 +1,7 @@
-#include "maps/RoadMapIO.h"
+#include <terraplan/maps/RoadMapIO.h>
 
-#include "maps/MapError.h"
-#include "maps/src/GdalRaster.h"
+#include <terraplan/maps/MapError.h>
+#include <terraplan/maps/src/GdalRaster.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
-#include "maps/TerrainRoads.h"
+#include <terraplan/maps/TerrainRoads.h>
 
-#include "maps/MapError.h"
+#include <terraplan/maps/MapError.h>
 
 terraplan::maps::RoadMap terraplan::maps::roadsWithElevation(const RoadMap &roads, const ElevationMap &dem)
 {

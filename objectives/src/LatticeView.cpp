@@ -1,4 +1,4 @@
-#include "objectives/LatticeView.h"
+#include <terraplan/objectives/LatticeView.h>
 
 std::vector<std::uint8_t> terraplan::objectives::latticeEdges(int width, int height,
                                                               const std::vector<std::uint8_t> &free)

@@ -1,6 +1,6 @@
-#include "objectives/RoadCost.h"
+#include <terraplan/objectives/RoadCost.h>
 
-#include "maps/GridTraversal.h"
+#include <terraplan/maps/GridTraversal.h>
 
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "objectives/RoadCostObjective.h"
+#include <terraplan/objectives/RoadCostObjective.h>
 
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>

@@ -1,7 +1,7 @@
-#include "objectives/WeightedSlopeObjective.h"
+#include <terraplan/objectives/WeightedSlopeObjective.h>
 
-#include "maps/TerrainPieces.h"
-#include "objectives/RoadCost.h"
+#include <terraplan/maps/TerrainPieces.h>
+#include <terraplan/objectives/RoadCost.h>
 
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>

@@ -1,10 +1,10 @@
 #ifndef TERRAPLAN_OMPL_EXT_SRC_ASTAR_QUEUE_H
 #define TERRAPLAN_OMPL_EXT_SRC_ASTAR_QUEUE_H
 
-#include "ompl_ext/src/BucketQueue.h"
-#include "ompl_ext/src/CellFlags.h"
-#include "ompl_ext/src/CostQueue.h"
-#include "ompl_ext/src/RadixHeap.h"
+#include <terraplan/ompl_ext/src/BucketQueue.h>
+#include <terraplan/ompl_ext/src/CellFlags.h>
+#include <terraplan/ompl_ext/src/CostQueue.h>
+#include <terraplan/ompl_ext/src/RadixHeap.h>
 
 #include <algorithm>
 #include <cstdint>

@@ -1,8 +1,8 @@
-#include "ompl_ext/BenchmarkGlue.h"
+#include <terraplan/ompl_ext/BenchmarkGlue.h>
 
-#include "ompl_ext/GridPlanner.h"
-#include "ompl_ext/GuardedPlanner.h"
-#include "ompl_ext/NIACO.h"
+#include <terraplan/ompl_ext/GridPlanner.h>
+#include <terraplan/ompl_ext/GuardedPlanner.h>
+#include <terraplan/ompl_ext/NIACO.h>
 
 #include <ompl/config.h>
 

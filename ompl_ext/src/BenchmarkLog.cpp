@@ -1,4 +1,4 @@
-#include "ompl_ext/BenchmarkLog.h"
+#include <terraplan/ompl_ext/BenchmarkLog.h>
 
 #include <fstream>
 #include <sstream>

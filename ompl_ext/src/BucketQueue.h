@@ -1,8 +1,8 @@
 #ifndef TERRAPLAN_OMPL_EXT_SRC_BUCKET_QUEUE_H
 #define TERRAPLAN_OMPL_EXT_SRC_BUCKET_QUEUE_H
 
-#include "objectives/LatticeView.h"
-#include "ompl_ext/src/CellFlags.h"
+#include <terraplan/objectives/LatticeView.h>
+#include <terraplan/ompl_ext/src/CellFlags.h>
 
 #include <algorithm>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "ompl_ext/GridAStar.h"
+#include <terraplan/ompl_ext/GridAStar.h>
 
 terraplan::ompl_ext::GridAStar::GridAStar(const ompl::base::SpaceInformationPtr &si)
     : GridPlanner(si, "GridAStar", true)

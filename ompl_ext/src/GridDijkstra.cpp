@@ -1,4 +1,4 @@
-#include "ompl_ext/GridDijkstra.h"
+#include <terraplan/ompl_ext/GridDijkstra.h>
 
 terraplan::ompl_ext::GridDijkstra::GridDijkstra(const ompl::base::SpaceInformationPtr &si)
     : GridPlanner(si, "GridDijkstra", false)

@@ -1,8 +1,8 @@
-#include "ompl_ext/GridPlanner.h"
+#include <terraplan/ompl_ext/GridPlanner.h>
 
-#include "ompl_ext/src/GridSearch.h"
-#include "ompl_ext/src/LatticeQuery.h"
-#include "ompl_ext/src/OmplLatticeKernel.h"
+#include <terraplan/ompl_ext/src/GridSearch.h>
+#include <terraplan/ompl_ext/src/LatticeQuery.h>
+#include <terraplan/ompl_ext/src/OmplLatticeKernel.h>
 
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>

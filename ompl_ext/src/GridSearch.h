@@ -5,10 +5,10 @@
 // lattice, generic over the edge-cost kernel (see objectives/LatticeView.h for the concept:
 // edges(c), edge(a, b, d), heuristic(x, y, gx, gy), minEdgeCost()). Kept apart from the OMPL adapter (Smac style).
 
-#include "objectives/LatticeView.h"
-#include "ompl_ext/src/AStarQueue.h"
-#include "ompl_ext/src/CellFlags.h"
-#include "ompl_ext/src/CostQueue.h"
+#include <terraplan/objectives/LatticeView.h>
+#include <terraplan/ompl_ext/src/AStarQueue.h>
+#include <terraplan/ompl_ext/src/CellFlags.h>
+#include <terraplan/ompl_ext/src/CostQueue.h>
 
 #include <ompl/base/PlannerTerminationCondition.h>
 

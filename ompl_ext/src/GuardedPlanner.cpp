@@ -1,4 +1,4 @@
-#include "ompl_ext/GuardedPlanner.h"
+#include <terraplan/ompl_ext/GuardedPlanner.h>
 
 #include <ompl/util/Exception.h>
 

@@ -1,4 +1,4 @@
-#include "ompl_ext/src/LatticeQuery.h"
+#include <terraplan/ompl_ext/src/LatticeQuery.h>
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>

@@ -4,7 +4,7 @@
 // What every lattice planner (GridDijkstra, GridAStar, NIACO) does around its search: the cells
 // of the space, the start and goal cells of a query, and the OMPL path of a cell sequence.
 
-#include "objectives/LatticeView.h"
+#include <terraplan/objectives/LatticeView.h>
 
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/PathGeometric.h>

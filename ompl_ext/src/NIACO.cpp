@@ -1,7 +1,7 @@
-#include "ompl_ext/NIACO.h"
+#include <terraplan/ompl_ext/NIACO.h>
 
-#include "ompl_ext/src/GridSearch.h"
-#include "ompl_ext/src/LatticeQuery.h"
+#include <terraplan/ompl_ext/src/GridSearch.h>
+#include <terraplan/ompl_ext/src/LatticeQuery.h>
 
 #include <ompl/base/OptimizationObjective.h>
 

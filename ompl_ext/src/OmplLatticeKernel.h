@@ -5,7 +5,7 @@
 // costs asked of OMPL on lattice states (isValid, checkMotion, motionCost,
 // motionCostHeuristic). Slow, general, and the same kernel concept as objectives/LatticeView.h.
 
-#include "objectives/LatticeView.h"
+#include <terraplan/objectives/LatticeView.h>
 
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/ScopedState.h>

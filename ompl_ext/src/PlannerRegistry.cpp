@@ -1,9 +1,9 @@
-#include "ompl_ext/PlannerRegistry.h"
+#include <terraplan/ompl_ext/PlannerRegistry.h>
 
-#include "ompl_ext/GridAStar.h"
-#include "ompl_ext/GridDijkstra.h"
-#include "ompl_ext/GuardedPlanner.h"
-#include "ompl_ext/NIACO.h"
+#include <terraplan/ompl_ext/GridAStar.h>
+#include <terraplan/ompl_ext/GridDijkstra.h>
+#include <terraplan/ompl_ext/GuardedPlanner.h>
+#include <terraplan/ompl_ext/NIACO.h>
 
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>

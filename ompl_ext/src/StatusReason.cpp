@@ -1,4 +1,4 @@
-#include "ompl_ext/StatusReason.h"
+#include <terraplan/ompl_ext/StatusReason.h>
 
 std::string terraplan::ompl_ext::statusText(const ompl::base::Planner &planner, ompl::base::PlannerStatus status)
 {

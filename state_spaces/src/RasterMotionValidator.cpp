@@ -1,6 +1,6 @@
-#include "state_spaces/RasterMotionValidator.h"
+#include <terraplan/state_spaces/RasterMotionValidator.h>
 
-#include "maps/GridTraversal.h"
+#include <terraplan/maps/GridTraversal.h>
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>

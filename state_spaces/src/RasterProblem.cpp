@@ -1,4 +1,4 @@
-#include "state_spaces/RasterProblem.h"
+#include <terraplan/state_spaces/RasterProblem.h>
 
 #include <ompl/base/ScopedState.h>
 

@@ -1,6 +1,6 @@
-#include "state_spaces/RasterProjection.h"
+#include <terraplan/state_spaces/RasterProjection.h>
 
-#include "state_spaces/RasterStateSpace.h"
+#include <terraplan/state_spaces/RasterStateSpace.h>
 
 #include <algorithm>
 

@@ -1,8 +1,8 @@
-#include "state_spaces/RoadSpace.h"
+#include <terraplan/state_spaces/RoadSpace.h>
 
-#include "state_spaces/RasterMotionValidator.h"
-#include "state_spaces/RasterStateSpace.h"
-#include "state_spaces/RoadValidityChecker.h"
+#include <terraplan/state_spaces/RasterMotionValidator.h>
+#include <terraplan/state_spaces/RasterStateSpace.h>
+#include <terraplan/state_spaces/RoadValidityChecker.h>
 
 ompl::base::SpaceInformationPtr terraplan::state_spaces::makeRoadSpaceInformation(const maps::RoadMapPtr &map)
 {

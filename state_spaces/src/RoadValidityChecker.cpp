@@ -1,6 +1,6 @@
-#include "state_spaces/RoadValidityChecker.h"
+#include <terraplan/state_spaces/RoadValidityChecker.h>
 
-#include "maps/Clearance.h"
+#include <terraplan/maps/Clearance.h>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Exception.h>

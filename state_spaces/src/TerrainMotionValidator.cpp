@@ -1,6 +1,6 @@
-#include "state_spaces/TerrainMotionValidator.h"
+#include <terraplan/state_spaces/TerrainMotionValidator.h>
 
-#include "maps/TerrainPieces.h"
+#include <terraplan/maps/TerrainPieces.h>
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>

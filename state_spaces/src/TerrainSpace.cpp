@@ -1,8 +1,8 @@
-#include "state_spaces/TerrainSpace.h"
+#include <terraplan/state_spaces/TerrainSpace.h>
 
-#include "state_spaces/RoadValidityChecker.h"
-#include "state_spaces/TerrainMotionValidator.h"
-#include "state_spaces/TerrainStateSpace.h"
+#include <terraplan/state_spaces/RoadValidityChecker.h>
+#include <terraplan/state_spaces/TerrainMotionValidator.h>
+#include <terraplan/state_spaces/TerrainStateSpace.h>
 
 #include <ompl/util/Exception.h>
 

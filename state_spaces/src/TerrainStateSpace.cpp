@@ -1,4 +1,4 @@
-#include "state_spaces/TerrainStateSpace.h"
+#include <terraplan/state_spaces/TerrainStateSpace.h>
 
 #include <cmath>
 

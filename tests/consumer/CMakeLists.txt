@@ -8,3 +8,5 @@ message(STATUS "terraplan package: ${terraplan_DIR}")
 
 add_executable(consumer consumer.cpp)
 target_link_libraries(consumer PRIVATE terraplan::terraplan)
+# The consumer's own headers, among them a maps/Types.h: it must not collide with terraplan's.
+target_include_directories(consumer BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -2,6 +2,8 @@
 // map made in memory, terraplan's space information, objective and grid planner, and otherwise
 // plain OMPL calls. Exit code 0 only for an exact solution of the expected cost.
 
+#include "maps/Types.h"  // the consumer's own, not terraplan's
+
 #include <terraplan/maps/RoadMap.h>
 #include <terraplan/objectives/RoadCostObjective.h>
 #include <terraplan/ompl_ext/GridAStar.h>
@@ -20,6 +22,9 @@
 
 int main()
 {
+    const consumer::MapTile tile;  // the consumer's own maps/Types.h is the one it sees
+    if (tile.row != 0)
+        return 1;
     namespace ob = ompl::base;
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 

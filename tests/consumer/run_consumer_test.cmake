@@ -49,6 +49,22 @@ if(NOT config OR NOT maps_lib)
 endif()
 get_filename_component(libdir ${maps_lib} DIRECTORY)
 
+# Relocatable: the exported targets name no absolute library path of this machine (OMPL comes
+# from find_dependency in the package config) and no include directory but <prefix>/include.
+get_filename_component(cfgdir ${config} DIRECTORY)
+file(GLOB targets_files ${cfgdir}/terraplanTargets*.cmake)
+foreach(f ${targets_files})
+  file(STRINGS ${f} links REGEX "INTERFACE_LINK_LIBRARIES|INTERFACE_INCLUDE_DIRECTORIES")
+  foreach(line ${links})
+    if(line MATCHES "\"/|;/|/usr/lib|\\.so|include/terraplan")
+      message(FATAL_ERROR "install: ${f} is not relocatable:\n${line}")
+    endif()
+  endforeach()
+endforeach()
+if(NOT targets_files)
+  message(FATAL_ERROR "install: no terraplanTargets*.cmake in ${cfgdir}")
+endif()
+
 step("configure consumer" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer -B ${build}
      -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
 # It must have found this install, not another one.
@@ -85,6 +101,10 @@ step("run consumer" ${consumer})
 message(STATUS "${step_output}")
 
 # The installed command line runs too, from this prefix, through its relative RUNPATH.
+step("installed terraplan --version" ${prefix}/bin/terraplan --version)
+if(NOT step_output MATCHES "^terraplan [0-9]+\\.[0-9]+\\.[0-9]+\nOMPL 1\\.[0-9.]+\nGDAL [0-9.]+.*\nOpenCV [0-9.]+")
+  message(FATAL_ERROR "installed terraplan --version: unexpected output:\n${step_output}")
+endif()
 step("run installed terraplan" ${prefix}/bin/terraplan plan
      --list-planners)
 if(NOT step_output MATCHES "GridAStar\n" OR NOT step_output MATCHES "RRTstar\n")

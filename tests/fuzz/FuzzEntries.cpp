@@ -2,11 +2,11 @@
 
 #include "apps/BenchConfig.h"
 #include "apps/Query.h"
-#include "maps/ElevationMapIO.h"
-#include "maps/Legend.h"
-#include "maps/RoadMapIO.h"
-#include "maps/TextNumber.h"
-#include "maps/Types.h"
+#include <terraplan/maps/ElevationMapIO.h>
+#include <terraplan/maps/Legend.h>
+#include <terraplan/maps/RoadMapIO.h>
+#include <terraplan/maps/TextNumber.h>
+#include <terraplan/maps/Types.h>
 
 #include <cpl_conv.h>
 #include <cpl_error.h>

@@ -1,4 +1,4 @@
-#include "maps/Clearance.h"
+#include <terraplan/maps/Clearance.h>
 #include "tests/support/TestRasters.h"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // DEMs: loading, nodata, scaling, georeference and alignment errors, slope and hillshade.
-#include "maps/ElevationMapIO.h"
-#include "maps/MapError.h"
-#include "maps/TerrainPieces.h"
-#include "maps/TerrainRoads.h"
+#include <terraplan/maps/ElevationMapIO.h>
+#include <terraplan/maps/MapError.h>
+#include <terraplan/maps/TerrainPieces.h>
+#include <terraplan/maps/TerrainRoads.h>
 #include "tests/support/TestRasters.h"
 
 #include <gtest/gtest.h>

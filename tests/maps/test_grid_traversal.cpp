@@ -1,5 +1,5 @@
 // Exact grid traversal against hand-computed cell sequences and lengths.
-#include "maps/GridTraversal.h"
+#include <terraplan/maps/GridTraversal.h>
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-#include "maps/Legend.h"
-#include "maps/MapError.h"
-#include "maps/Types.h"
+#include <terraplan/maps/Legend.h>
+#include <terraplan/maps/MapError.h>
+#include <terraplan/maps/Types.h>
 
 #include <gtest/gtest.h>
 

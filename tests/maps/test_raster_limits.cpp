@@ -1,8 +1,8 @@
 // RasterLimits: the size a header claims against the cells allowed or the memory available, with
 // the memory given (so the answers do not depend on the machine), and the memory reading itself.
 
-#include "maps/MapError.h"
-#include "maps/RasterLimits.h"
+#include <terraplan/maps/MapError.h>
+#include <terraplan/maps/RasterLimits.h>
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Loaders through GDAL, and every bad input the issue lists.
-#include "maps/MapError.h"
-#include "maps/RoadMapIO.h"
+#include <terraplan/maps/MapError.h>
+#include <terraplan/maps/RoadMapIO.h>
 #include "tests/support/TestRasters.h"
 
 #include <gtest/gtest.h>

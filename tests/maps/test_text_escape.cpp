@@ -1,8 +1,8 @@
 // The one escaper and the one text-file reader of terraplan's text formats (maps/TextEscape.h,
 // maps/TextFile.h): what is kept, what is spelt \xHH, and the reasons a file is refused.
-#include "maps/MapError.h"
-#include "maps/TextEscape.h"
-#include "maps/TextFile.h"
+#include <terraplan/maps/MapError.h>
+#include <terraplan/maps/TextEscape.h>
+#include <terraplan/maps/TextFile.h>
 #include "tests/support/TestRasters.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // Line integrals and paper chains with hand-computed answers.
-#include "objectives/RoadCost.h"
+#include <terraplan/objectives/RoadCost.h>
 #include "tests/support/TestRasters.h"
 
 #include <gtest/gtest.h>

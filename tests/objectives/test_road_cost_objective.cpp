@@ -1,5 +1,5 @@
-#include "objectives/RoadCostObjective.h"
-#include "state_spaces/RoadSpace.h"
+#include <terraplan/objectives/RoadCostObjective.h>
+#include <terraplan/state_spaces/RoadSpace.h>
 #include "tests/support/TestRasters.h"
 
 #include <ompl/base/ScopedState.h>

@@ -4,10 +4,10 @@
 // An independent reference: Bellman-Ford over the 8-connected lattice, with edge costs written
 // straight from the cost definitions (not through the lattice view).
 
-#include "maps/ElevationMap.h"
-#include "maps/RoadMap.h"
-#include "objectives/RoadCost.h"
-#include "objectives/SlopeModel.h"
+#include <terraplan/maps/ElevationMap.h>
+#include <terraplan/maps/RoadMap.h>
+#include <terraplan/objectives/RoadCost.h>
+#include <terraplan/objectives/SlopeModel.h>
 
 namespace terraplan
 {

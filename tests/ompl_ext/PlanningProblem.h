@@ -3,9 +3,9 @@
 
 // A road map, its space, an objective and a query, wired as a user would.
 
-#include "objectives/RoadCostObjective.h"
-#include "state_spaces/RasterProblem.h"
-#include "state_spaces/RoadSpace.h"
+#include <terraplan/objectives/RoadCostObjective.h>
+#include <terraplan/state_spaces/RasterProblem.h>
+#include <terraplan/state_spaces/RoadSpace.h>
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/ProblemDefinition.h>

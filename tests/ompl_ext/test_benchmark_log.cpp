@@ -1,8 +1,8 @@
 // readBenchmarkLog against OMPL's own writer: a Benchmark's record, saved and read back, is the
 // same record; malformed logs fail naming the file and line.
-#include "ompl_ext/BenchmarkGlue.h"
-#include "ompl_ext/BenchmarkLog.h"
-#include "ompl_ext/GridDijkstra.h"
+#include <terraplan/ompl_ext/BenchmarkGlue.h>
+#include <terraplan/ompl_ext/BenchmarkLog.h>
+#include <terraplan/ompl_ext/GridDijkstra.h>
 #include "tests/ompl_ext/PlanningProblem.h"
 #include "tests/support/TestRasters.h"
 

@@ -2,17 +2,17 @@
 // `bench` allocate it, on a small road map and on small terrain: it returns a real status, does not
 // crash the process, and any path it returns is valid segment by segment under the exact raster
 // motion validator. Then an unreachable goal: the grid planners say so.
-#include "maps/TerrainRoads.h"
-#include "objectives/RoadCostObjective.h"
-#include "objectives/WeightedSlopeObjective.h"
-#include "ompl_ext/GuardedPlanner.h"
-#include "ompl_ext/PlannerRegistry.h"
-#include "ompl_ext/StatusReason.h"
-#include "state_spaces/RasterMotionValidator.h"
-#include "state_spaces/RasterProblem.h"
-#include "state_spaces/RasterStateSpace.h"
-#include "state_spaces/RoadSpace.h"
-#include "state_spaces/TerrainSpace.h"
+#include <terraplan/maps/TerrainRoads.h>
+#include <terraplan/objectives/RoadCostObjective.h>
+#include <terraplan/objectives/WeightedSlopeObjective.h>
+#include <terraplan/ompl_ext/GuardedPlanner.h>
+#include <terraplan/ompl_ext/PlannerRegistry.h>
+#include <terraplan/ompl_ext/StatusReason.h>
+#include <terraplan/state_spaces/RasterMotionValidator.h>
+#include <terraplan/state_spaces/RasterProblem.h>
+#include <terraplan/state_spaces/RasterStateSpace.h>
+#include <terraplan/state_spaces/RoadSpace.h>
+#include <terraplan/state_spaces/TerrainSpace.h>
 #include "tests/support/TestRasters.h"
 
 #include <ompl/base/ProblemDefinition.h>

@@ -1,7 +1,7 @@
 // GridPlanner behaviour beyond the contract: failure statuses, the OMPL-call fallback, goal
 // regions, off-centre endpoints, weighted A*, reported extras.
-#include "ompl_ext/GridAStar.h"
-#include "ompl_ext/GridDijkstra.h"
+#include <terraplan/ompl_ext/GridAStar.h>
+#include <terraplan/ompl_ext/GridDijkstra.h>
 #include "tests/ompl_ext/BruteForce.h"
 #include "tests/ompl_ext/PlanningProblem.h"
 #include "tests/support/LogCapture.h"

@@ -1,7 +1,7 @@
 // GridDijkstra and GridAStar against Bellman-Ford on hundreds of random small maps, both cost
 // models: equal costs, and A* equal to Dijkstra every time.
-#include "ompl_ext/GridAStar.h"
-#include "ompl_ext/GridDijkstra.h"
+#include <terraplan/ompl_ext/GridAStar.h>
+#include <terraplan/ompl_ext/GridDijkstra.h>
 #include "tests/ompl_ext/BruteForce.h"
 #include "tests/ompl_ext/PlanningProblem.h"
 #include "tests/support/TestRasters.h"

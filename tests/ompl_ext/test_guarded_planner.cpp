@@ -1,10 +1,10 @@
 // GuardedPlanner, which the registry puts round every planner: an exception out of solve() is a
 // CRASH status with its message, and otherwise the guard is the planner it guards (name,
 // parameters, progress properties, specs, the concrete type through plannerAs).
-#include "ompl_ext/GridAStar.h"
-#include "ompl_ext/GuardedPlanner.h"
-#include "ompl_ext/PlannerRegistry.h"
-#include "ompl_ext/StatusReason.h"
+#include <terraplan/ompl_ext/GridAStar.h>
+#include <terraplan/ompl_ext/GuardedPlanner.h>
+#include <terraplan/ompl_ext/PlannerRegistry.h>
+#include <terraplan/ompl_ext/StatusReason.h>
 #include "tests/ompl_ext/PlanningProblem.h"
 #include "tests/support/LogCapture.h"
 #include "tests/support/TestRasters.h"

@@ -1,8 +1,8 @@
 // NIACO on small analytic maps: the only way through a maze, the cheap long road over the
 // expensive short one, reproducibility across thread counts, prompt termination, an unreachable
 // goal. Fixed seeds through the planner's own seed parameter; no timing assertions.
-#include "ompl_ext/GridDijkstra.h"
-#include "ompl_ext/NIACO.h"
+#include <terraplan/ompl_ext/GridDijkstra.h>
+#include <terraplan/ompl_ext/NIACO.h>
 #include "tests/ompl_ext/PlanningProblem.h"
 #include "tests/support/TestRasters.h"
 

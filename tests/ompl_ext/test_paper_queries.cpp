@@ -1,9 +1,9 @@
 // The paper's 2D queries on its weighted road map, paper legend and step model: the optimum the
 // paper's Dijkstra found (it prints these plus w(start); ../shared/paper/README.md).
-#include "maps/Legend.h"
-#include "maps/RoadMapIO.h"
-#include "ompl_ext/GridAStar.h"
-#include "ompl_ext/GridDijkstra.h"
+#include <terraplan/maps/Legend.h>
+#include <terraplan/maps/RoadMapIO.h>
+#include <terraplan/ompl_ext/GridAStar.h>
+#include <terraplan/ompl_ext/GridDijkstra.h>
 #include "tests/ompl_ext/PlanningProblem.h"
 #include "tests/support/TestRasters.h"
 

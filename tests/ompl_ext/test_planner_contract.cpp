@@ -1,8 +1,8 @@
 // One contract suite for every planner (STYLE.md): solve, clear, solve again; termination
 // honoured; returned path passes check(); parameters round-trip through the ParamSet.
-#include "ompl_ext/GridAStar.h"
-#include "ompl_ext/GridDijkstra.h"
-#include "ompl_ext/NIACO.h"
+#include <terraplan/ompl_ext/GridAStar.h>
+#include <terraplan/ompl_ext/GridDijkstra.h>
+#include <terraplan/ompl_ext/NIACO.h>
 #include "tests/ompl_ext/PlanningProblem.h"
 #include "tests/support/TestRasters.h"
 

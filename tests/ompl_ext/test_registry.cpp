@@ -1,4 +1,4 @@
-#include "ompl_ext/PlannerRegistry.h"
+#include <terraplan/ompl_ext/PlannerRegistry.h>
 #include "tests/ompl_ext/PlanningProblem.h"
 #include "tests/support/TestRasters.h"
 

@@ -3,7 +3,7 @@
 // buckets after the switch), near ties a float cannot tell apart (the hand-over to the buckets
 // and their exact bounds), buckets whose entries span many pool chunks, and a cost range far
 // beyond the bucket ring (its side chain).
-#include "ompl_ext/src/GridSearch.h"
+#include <terraplan/ompl_ext/src/GridSearch.h>
 
 #include <gtest/gtest.h>
 

@@ -1,13 +1,13 @@
 // Weighted-slope planning on analytic terrains with closed-form answers, and against brute force.
-#include "maps/MapError.h"
-#include "maps/TerrainRoads.h"
-#include "objectives/WeightedSlopeObjective.h"
-#include "ompl_ext/GridAStar.h"
-#include "ompl_ext/GridDijkstra.h"
-#include "state_spaces/RasterProblem.h"
-#include "state_spaces/TerrainMotionValidator.h"
-#include "state_spaces/TerrainSpace.h"
-#include "state_spaces/TerrainStateSpace.h"
+#include <terraplan/maps/MapError.h>
+#include <terraplan/maps/TerrainRoads.h>
+#include <terraplan/objectives/WeightedSlopeObjective.h>
+#include <terraplan/ompl_ext/GridAStar.h>
+#include <terraplan/ompl_ext/GridDijkstra.h>
+#include <terraplan/state_spaces/RasterProblem.h>
+#include <terraplan/state_spaces/TerrainMotionValidator.h>
+#include <terraplan/state_spaces/TerrainSpace.h>
+#include <terraplan/state_spaces/TerrainStateSpace.h>
 #include "tests/ompl_ext/BruteForce.h"
 #include "tests/support/TestRasters.h"
 

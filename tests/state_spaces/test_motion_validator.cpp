@@ -1,6 +1,6 @@
 // The exact motion validator against OMPL's sampling one on one-pixel-wide diagonal roads.
-#include "state_spaces/RasterMotionValidator.h"
-#include "state_spaces/RoadSpace.h"
+#include <terraplan/state_spaces/RasterMotionValidator.h>
+#include <terraplan/state_spaces/RoadSpace.h>
 #include "tests/support/TestRasters.h"
 
 #include <ompl/base/DiscreteMotionValidator.h>

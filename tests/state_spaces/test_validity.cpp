@@ -1,6 +1,6 @@
-#include "state_spaces/RasterStateSpace.h"
-#include "state_spaces/RoadSpace.h"
-#include "state_spaces/RoadValidityChecker.h"
+#include <terraplan/state_spaces/RasterStateSpace.h>
+#include <terraplan/state_spaces/RoadSpace.h>
+#include <terraplan/state_spaces/RoadValidityChecker.h>
 #include "tests/support/TestRasters.h"
 
 #include <ompl/base/ScopedState.h>

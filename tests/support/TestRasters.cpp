@@ -1,6 +1,6 @@
 #include "tests/support/TestRasters.h"
 
-#include "maps/MapError.h"
+#include <terraplan/maps/MapError.h>
 
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>

@@ -3,7 +3,7 @@
 
 // Small rasters written with GDAL for tests, in a fresh temporary folder per test binary.
 
-#include "maps/RoadMap.h"
+#include <terraplan/maps/RoadMap.h>
 
 #include <array>
 #include <functional>
