@@ -9,6 +9,7 @@ terraplan_library(ompl_ext
     src/GuardedPlanner.cpp
     src/LatticeQuery.cpp
     src/NIACO.cpp
+    src/PathSimplification.cpp
     src/PlannerRegistry.cpp
     src/StatusReason.cpp
   HEADERS
@@ -19,6 +20,7 @@ terraplan_library(ompl_ext
     GridPlanner.h
     GuardedPlanner.h
     NIACO.h
+    PathSimplification.h
     PlannerRegistry.h
     StatusReason.h
   PUBLIC_DEPS terraplan_objectives terraplan_ompl)
