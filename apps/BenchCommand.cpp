@@ -4,10 +4,12 @@
 #include "apps/BenchTable.h"
 #include "apps/CommandLine.h"
 #include "apps/Interrupt.h"
+#include "apps/Iterations.h"
 #include "apps/PathImage.h"
 #include "apps/Phase.h"
 #include "apps/ResultsFolder.h"
 #include "apps/RunLimits.h"
+#include "apps/Simplify.h"
 #include "apps/AtomicFile.h"
 #include <terraplan/maps/ElevationMapIO.h>
 #include <terraplan/ompl_ext/BenchmarkGlue.h>
@@ -205,13 +207,15 @@ fig.savefig(out, dpi=110)
         bench.addExperimentParameter("query", "VARCHAR", q.startText + " -> " + q.goalText);
         bench.addExperimentParameter("cost_model", "VARCHAR", problem.model);
         bench.addExperimentParameter("shard", "VARCHAR", std::to_string(o.shard) + "/" + std::to_string(o.shards));
+        // Each run's iteration budget (reset before every run), or-ed with Benchmark's time limit.
+        const auto iterations = std::make_shared<apps::IterationLimit>(config.iterations);
         for (const auto &pc : config.planners)
         {
             auto planner = ompl_ext::PlannerRegistry::instance().allocate(pc.type, problem.si);
             ompl_ext::applySettings(*planner, pc.settings);
             // A Ctrl-C ends the run in progress too (Benchmark makes the runs' own conditions).
             if (auto *guarded = dynamic_cast<ompl_ext::GuardedPlanner *>(planner.get()))
-                guarded->setStopCondition([] { return apps::interruptSignal() != 0; });
+                guarded->setStopCondition([iterations] { return apps::interruptSignal() != 0 || (*iterations)(); });
             planner->setName(pc.name);
             bench.addPlanner(planner);
         }
@@ -222,6 +226,8 @@ fig.savefig(out, dpi=110)
             [&](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
             {
                 const auto &pdef = planner->getProblemDefinition();
+                if (config.iterations != 0)
+                    run["iteration limit reached BOOLEAN"] = std::to_string(iterations->reached());
                 if (!pdef->hasExactSolution())
                     return;
                 const auto *path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
@@ -241,6 +247,8 @@ fig.savefig(out, dpi=110)
                 };
                 record("path cost REAL", score.exact);
                 record("paper cost REAL", score.paper);
+                if (config.simplify)
+                    apps::recordSimplifiedRun(problem, *path, pdef->getGoal(), run);
                 auto &b = best[planner->getName()];
                 if (b.second.empty() || score.exact < b.first)
                     b = {score.exact, pts};
@@ -251,7 +259,11 @@ fig.savefig(out, dpi=110)
                 apps::throwIfInterrupted();
                 progress.step();
             },
-            apps::throwIfInterrupted);
+            [iterations]
+            {
+                apps::throwIfInterrupted();
+                iterations->reset();
+            });
         ompl::tools::Benchmark::Request request(terraplan::apps::benchmarkMaxTime(config.timeLimit),
                                                 terraplan::apps::benchmarkMaxMemory(config.memoryLimit), runsHere, 0.05,
                                                 false, false, false);

@@ -1,7 +1,9 @@
 #include "apps/BenchConfig.h"
 
 #include "apps/CommandLine.h"
+#include "apps/Iterations.h"
 #include "apps/Query.h"
+#include "apps/Simplify.h"
 #include <terraplan/maps/TextEscape.h>
 #include <terraplan/maps/TextFile.h>
 #include <terraplan/maps/TextNumber.h>
@@ -236,8 +238,12 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
                     c.seed = whole(w, k, v, 0);
                 else if (k == "output")
                     c.output = v;
+                else if (k == "iterations")
+                    c.iterations = iterationsKey(path, k, v);
+                else if (k == "simplify")
+                    c.simplify = switchKey(path, k, v);
                 else
-                    w.fail(k, "unknown key (time_limit, memory_limit, run_count, seed, output)");
+                    w.fail(k, "unknown key (time_limit, memory_limit, run_count, seed, output, iterations, simplify)");
             }
         }
         else if (name.rfind("query.", 0) == 0)

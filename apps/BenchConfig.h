@@ -39,7 +39,9 @@ namespace terraplan
             double memoryLimit{4096.0};  ///< [MB]
             unsigned runCount{10};
             std::uint32_t seed{1};
-            std::string output;  ///< results folder
+            std::uint64_t iterations{0};  ///< planner iterations per run (apps/Iterations.h); 0: no limit
+            bool simplify{true};          ///< simplify each solution with the objective (apps/Simplify.h)
+            std::string output;           ///< results folder
         };
 
         /** \brief Read and check a config. Relative paths in [problem] are relative to the config

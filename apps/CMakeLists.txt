@@ -3,6 +3,7 @@ add_executable(terraplan_app
   AtomicFile.cpp
   BenchTable.cpp
   Interrupt.cpp
+  Iterations.cpp
   ResultsFolder.cpp
   BenchCommand.cpp
   BenchConfig.cpp
@@ -14,6 +15,7 @@ add_executable(terraplan_app
   PlanCommand.cpp
   Query.cpp
   RunLimits.cpp
+  Simplify.cpp
   SynthCommand.cpp
   Version.cpp
   main.cpp)

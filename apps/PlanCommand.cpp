@@ -3,12 +3,14 @@
 #include "apps/AtomicFile.h"
 #include "apps/CommandLine.h"
 #include "apps/Interrupt.h"
+#include "apps/Iterations.h"
 #include "apps/MapInput.h"
 #include "apps/Problem.h"
 #include "apps/PathImage.h"
 #include "apps/Phase.h"
 #include "apps/Query.h"
 #include "apps/RunLimits.h"
+#include "apps/Simplify.h"
 #include <terraplan/objectives/RoadCost.h>
 #include <terraplan/objectives/LatticeView.h>
 #include <terraplan/ompl_ext/GridPlanner.h>
@@ -45,6 +47,8 @@ namespace
         std::vector<std::string> settings;
         double time{1.0};
         std::optional<std::uint32_t> seed;
+        std::uint64_t iterations{0};  // 0: no iteration limit
+        bool simplify{false};
         std::string pathOut, imageOut;
         bool json{false};
     };
@@ -152,7 +156,13 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
         "goal", po::value(&o.goal)->required(), "goal X,Y")("planner", po::value(&o.planner),
                                                             "planner name (default GridAStar; see --list-planners)")(
         "set", po::value(&o.settings)->composing(), "planner setting name.param=value (repeatable)")(
-        "time", po::value<std::string>(), "time limit [s] (default 1; inf or more than 1e9: no limit)")(
+        "time", po::value<std::string>(),
+        "time limit [s] (default 1, or none with --iterations; inf or more than 1e9: no limit)")(
+        "iterations", po::value<std::string>(),
+        "end the search after N planner iterations (termination-condition checks: one per RRT* iteration, "
+        "one per 4096 grid expansions), or-ed with --time: the same --seed gives the same path on any machine")(
+        "simplify", po::bool_switch(&o.simplify),
+        "simplify the path with the cost objective (kept only if its cost does not rise)")(
         "cost", po::value(&o.problem.cost),
         "cost model optimised: exact (line integral, default) or paper (step model); slope with --dem")(
         "seed", po::value<std::string>(), "random seed for sampling planners (0 to 4294967295)")(
@@ -187,6 +197,12 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
         o.seed = static_cast<std::uint32_t>(wholeArgument("--seed", vm["seed"].as<std::string>(), 0, UINT32_MAX));
     if (vm.count("time"))
         o.time = timeLimitArgument("--time", vm["time"].as<std::string>());
+    if (vm.count("iterations"))
+    {
+        o.iterations = iterationsArgument("--iterations", vm["iterations"].as<std::string>());
+        if (!vm.count("time"))
+            o.time = std::numeric_limits<double>::infinity();  // the count alone ends the run
+    }
     m.limits.overrideHint = "--max-cells N";
     if (vm.count("max-cells"))
         m.limits.maxCells =
@@ -228,9 +244,15 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     const auto t0 = std::chrono::steady_clock::now();
     // A time-checking termination condition (solve(double) adds a watchdog thread whose sleep
     // steps would be timed too).
-    const ompl::base::PlannerStatus status =
-        planner->solve(ompl::base::plannerOrTerminationCondition(timeLimitCondition(o.time), interruptCondition()));
+    const auto iterations = std::make_shared<IterationLimit>(o.iterations);
+    const ompl::base::PlannerTerminationCondition timeUp = timeLimitCondition(o.time);
+    const ompl::base::PlannerStatus status = planner->solve(ompl::base::plannerOrTerminationCondition(
+        ompl::base::plannerOrTerminationCondition(timeUp, interruptCondition()), iterationCondition(iterations)));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (o.iterations != 0 && !iterations->reached() && timeUp() && !interruptSignal())
+        std::cerr << "terraplan: warning: the time limit ended the search before " << o.iterations
+                  << " iterations: the path depends on this machine's speed (raise --time, or leave it out)"
+                  << std::endl;
     const std::size_t heapAfter = mallinfo2().uordblks;
 
     // The planner's own memory: what it reports, else its heap growth during solve().
@@ -249,14 +271,17 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     }
     const bool solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
     std::vector<std::array<double, 2>> points;
+    std::optional<SimplifiedPath> simplified;
     if (solved)
     {
         const auto *path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-        for (std::size_t i = 0; i < path->getStateCount(); ++i)
+        if (o.simplify)
         {
-            const auto *v = path->getState(i)->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-            points.push_back({v[0], v[1]});
+            simplified = simplifyForProblem(problem, *path, pdef->getGoal());
+            points = simplified->points;
         }
+        else
+            points = pathPoints(*path);
     }
     const auto score = problem.score(points);
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -285,7 +310,10 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
                   << ", \"cost\": " << num(cost) << ", \"paper_cost\": " << num(paper)
                   << ", \"time_s\": " << num(seconds) << ", \"memory_bytes\": " << memory
                   << ", \"expansions\": " << (expansions ? std::to_string(*expansions) : "null")
-                  << ", \"path_cells\": " << (solved ? std::to_string(score.cells) : "null") << "}" << std::endl;
+                  << ", \"path_cells\": " << (solved ? std::to_string(score.cells) : "null");
+        if (o.simplify)
+            std::cout << ", \"unsimplified_cost\": " << num(simplified ? simplified->before.exact : nan);
+        std::cout << "}" << std::endl;
     }
     else
     {
@@ -298,6 +326,9 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
                   << "memory_bytes  " << memory << "\n"
                   << "expansions    " << (expansions ? std::to_string(*expansions) : "-") << "\n"
                   << "path_cells    " << (solved ? std::to_string(score.cells) : "-") << std::endl;
+        if (o.simplify)
+            std::cout << "unsimplified  " << num(simplified ? simplified->before.exact : nan)
+                      << "  (the planner's cost; cost above is the simplified path's)" << std::endl;
     }
     return solved ? 0 : 1;
 }
