@@ -561,18 +561,7 @@ TEST(PlanCli, SamplingPlannerRRTstarRuns)
     EXPECT_EQ(filesIn(dir), std::vector<std::string>{"a.csv"});
 }
 
-// RRTstar is anytime: it refines its path until --time runs out, so how far it gets (and the path
-// it prints) depends on how busy the machine is, even with a fixed seed. Measured here with
-// --seed 1 --time 0.5: 20 of 20 runs gave the same path on an idle machine, but with one core
-// kept busy 6 of 8 runs gave another (better refined) path. Kept, disabled, to show it: run it
-// with --gtest_also_run_disabled_tests.
-TEST(PlanCli, DISABLED_SamplingPlannerRRTstarIsReproducibleWithASeed)
-{
-    const std::string dir = outDir();
-    const std::string a = samplingRun("RRTstar", "1", dir + "/a.csv");
-    const std::string b = samplingRun("RRTstar", "1", dir + "/b.csv");
-    EXPECT_EQ(a, b) << "RRTstar with --seed 1 --time 0.5 gave two different paths";
-}
+// RRTstar with --iterations is reproducible with a seed: tests/apps/test_reproducible_cli.cpp.
 
 // RRTConnect stops at its first solution, so with a fixed seed its path depends on nothing else.
 TEST(PlanCli, SamplingPlannerIsReproducibleWithASeed)
