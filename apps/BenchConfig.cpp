@@ -1,9 +1,8 @@
 #include "apps/BenchConfig.h"
 
+#include "apps/BenchRunKeys.h"
 #include "apps/CommandLine.h"
-#include "apps/Iterations.h"
 #include "apps/Query.h"
-#include "apps/Simplify.h"
 #include <terraplan/maps/TextEscape.h>
 #include <terraplan/maps/TextFile.h>
 #include <terraplan/maps/TextNumber.h>

@@ -7,6 +7,7 @@ add_executable(terraplan_app
   ResultsFolder.cpp
   BenchCommand.cpp
   BenchConfig.cpp
+  BenchRunKeys.cpp
   CommandLine.cpp
   MapInput.cpp
   PathImage.cpp

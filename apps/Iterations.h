@@ -56,11 +56,6 @@ namespace terraplan
         /** \brief A whole number of iterations from 1 to MAX_ITERATIONS, or std::invalid_argument
             "<what> must be a whole number from 1 to 4294967295, got '<text>'". */
         std::uint64_t iterationsArgument(const std::string &what, const std::string &text);
-
-        /** \brief The bench key \e key (iterations) of [benchmark] in \e file: a whole number from 1
-            to MAX_ITERATIONS, or std::invalid_argument "FILE: [benchmark] KEY: 'V' is not a whole
-            number from 1 to 4294967295". */
-        std::uint64_t iterationsKey(const std::string &file, const std::string &key, const std::string &value);
     }  // namespace apps
 }  // namespace terraplan
 

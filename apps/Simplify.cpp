@@ -1,7 +1,6 @@
 #include "apps/Simplify.h"
 
 #include "apps/Interrupt.h"
-#include <terraplan/maps/TextEscape.h>
 #include <terraplan/ompl_ext/PathSimplification.h>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -10,7 +9,6 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
-#include <stdexcept>
 
 namespace
 {
@@ -82,14 +80,4 @@ void terraplan::apps::recordSimplifiedRun(const Problem &problem, const ompl::ge
     if (std::isfinite(s.after.paper))
         run["simplified paper cost REAL"] = real(s.after.paper);
     run["simplified path changed BOOLEAN"] = std::to_string(s.changed);
-}
-
-bool terraplan::apps::switchKey(const std::string &file, const std::string &key, const std::string &value)
-{
-    if (value == "true" || value == "on" || value == "yes" || value == "1")
-        return true;
-    if (value == "false" || value == "off" || value == "no" || value == "0")
-        return false;
-    throw std::invalid_argument(file + ": [benchmark] " + key + ": '" + maps::escapeText(value) +
-                                "' is not true or false");
 }

@@ -44,11 +44,6 @@ namespace terraplan
             paper cost REAL" and "simplified path changed BOOLEAN". */
         void recordSimplifiedRun(const Problem &problem, const ompl::geometric::PathGeometric &path,
                                  const ompl::base::GoalPtr &goal, ompl::tools::Benchmark::RunProperties &run);
-
-        /** \brief The value of the bench key \e key (simplify) in [benchmark] of \e file: true, on,
-            yes, 1 or false, off, no, 0; else std::invalid_argument "FILE: [benchmark] KEY: 'V' is
-            not true or false". */
-        bool switchKey(const std::string &file, const std::string &key, const std::string &value);
     }  // namespace apps
 }  // namespace terraplan
 

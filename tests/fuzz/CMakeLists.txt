@@ -5,6 +5,7 @@
 add_library(terraplan_fuzz_entries STATIC
   FuzzEntries.cpp
   ${PROJECT_SOURCE_DIR}/apps/BenchConfig.cpp
+  ${PROJECT_SOURCE_DIR}/apps/BenchRunKeys.cpp
   ${PROJECT_SOURCE_DIR}/apps/CommandLine.cpp
   ${PROJECT_SOURCE_DIR}/apps/MapInput.cpp
   ${PROJECT_SOURCE_DIR}/apps/Phase.cpp
