@@ -264,6 +264,8 @@ fig.savefig(out, dpi=110)
                 apps::throwIfInterrupted();
                 iterations->reset();
             });
+        // Request::simplify off: OMPL's simplifier shortens by length (raising costs); [benchmark]
+        // simplify runs ours, with the objective, in the post-run event above.
         ompl::tools::Benchmark::Request request(terraplan::apps::benchmarkMaxTime(config.timeLimit),
                                                 terraplan::apps::benchmarkMaxMemory(config.memoryLimit), runsHere, 0.05,
                                                 false, false, false);
