@@ -3,9 +3,11 @@ add_executable(terraplan_app
   AtomicFile.cpp
   BenchTable.cpp
   Interrupt.cpp
+  Iterations.cpp
   ResultsFolder.cpp
   BenchCommand.cpp
   BenchConfig.cpp
+  BenchRunKeys.cpp
   CommandLine.cpp
   MapInput.cpp
   PathImage.cpp
@@ -14,6 +16,7 @@ add_executable(terraplan_app
   PlanCommand.cpp
   Query.cpp
   RunLimits.cpp
+  Simplify.cpp
   SynthCommand.cpp
   Version.cpp
   main.cpp)
