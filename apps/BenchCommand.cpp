@@ -1,6 +1,7 @@
 #include "apps/BenchCommand.h"
 
 #include "apps/BenchConfig.h"
+#include "apps/BenchResults.h"
 #include "apps/BenchTable.h"
 #include "apps/CommandLine.h"
 #include "apps/Interrupt.h"
@@ -8,6 +9,7 @@
 #include "apps/Phase.h"
 #include "apps/ResultsFolder.h"
 #include "apps/RunLimits.h"
+#include "apps/SlurmShard.h"
 #include "apps/AtomicFile.h"
 #include <terraplan/maps/ElevationMapIO.h>
 #include <terraplan/ompl_ext/BenchmarkGlue.h>
@@ -337,7 +339,8 @@ fig.savefig(out, dpi=110)
             "replace the results folder if it is one terraplan wrote (and holds nothing else)")(
             "remove-stale", po::bool_switch(&o.removeStale),
             "remove the folders OUT.running-PID left by killed runs into the same output")(
-            "shard", po::value(&o.shardText), "I/N: run only shard I of N (1 <= I <= N) of the runs")(
+            "shard", po::value(&o.shardText),
+            "I/N: run only shard I of N (1 <= I <= N) of the runs; auto: I/N of this Slurm array task")(
             "runs", po::value<std::string>(), "override [benchmark] run_count")(
             "time", po::value<std::string>(), "override [benchmark] time_limit [s] (inf or more than 1e9: no limit)")(
             "max-cells", po::value<std::string>(), "override [problem] max_cells (largest raster accepted)")(
@@ -366,9 +369,16 @@ fig.savefig(out, dpi=110)
                                                         terraplan::maps::MAX_INDEXABLE_CELLS);
         if (!o.shardText.empty())
         {
-            const auto shard = terraplan::apps::shardArgument(o.shardText);
+            const bool slurm = o.shardText == "auto";
+            const auto shard = slurm ? terraplan::apps::slurmArrayShard() : terraplan::apps::shardArgument(o.shardText);
             o.shard = shard.index;
             o.shards = shard.count;
+            if (slurm)
+            {
+                o.shardText = std::to_string(o.shard) + "/" + std::to_string(o.shards);
+                std::cerr << "terraplan: note: --shard auto: Slurm array task " << std::getenv("SLURM_ARRAY_TASK_ID")
+                          << " runs shard " << o.shardText << std::endl;
+            }
         }
         return o;
     }
@@ -426,10 +436,7 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
             rebuilt.push_back(q.name + suffix + ".png");
         }
         folder.inherit(rebuilt);
-        const auto logs = folder.logs();
-        rows = benchRows(config, readLogs(logs), problem.model == "paper");
-        writeFileBytes(folder.work() + "/table.csv", benchTableCsv(rows));
-        statistics(folder.work(), logs);
+        rows = writeBenchResults(config, folder.work(), folder.logs(), problem.model == "paper");
         throwIfInterrupted();
         folder.commit();
     }
@@ -447,4 +454,20 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
               << "picture per query" << (o.shards > 1 ? " and shard" : "") << ")\n"
               << benchSummaryText(rows);
     return 0;
+}
+
+std::vector<terraplan::apps::BenchRow> terraplan::apps::writeBenchResults(const BenchConfig &config,
+                                                                          const std::string &dir,
+                                                                          const std::vector<std::string> &logs,
+                                                                          bool paperModel)
+{
+    auto rows = benchRows(config, readLogs(logs), paperModel);
+    writeFileBytes(dir + "/table.csv", benchTableCsv(rows));
+    statistics(dir, logs);
+    return rows;
+}
+
+std::string terraplan::apps::configFileHash(const std::string &path)
+{
+    return fileHash(path);
 }

@@ -8,12 +8,14 @@ add_executable(terraplan_app
   BenchConfig.cpp
   CommandLine.cpp
   MapInput.cpp
+  MergeCommand.cpp
   PathImage.cpp
   Phase.cpp
   Problem.cpp
   PlanCommand.cpp
   Query.cpp
   RunLimits.cpp
+  SlurmShard.cpp
   SynthCommand.cpp
   Version.cpp
   main.cpp)

@@ -21,14 +21,7 @@ const char *const terraplan::apps::RESULTS_MARKER = ".terraplan-bench";
 
 namespace
 {
-    /** What a marker file says. */
-    struct Marker
-    {
-        bool valid{false};
-        std::string state, configHash;
-        unsigned shards{1};
-        std::set<std::string> files;  // relative to the folder
-    };
+    using Marker = terraplan::apps::ResultsMarker;
 
     Marker readMarker(const fs::path &folder)
     {
@@ -45,6 +38,8 @@ namespace
                               value = space == std::string::npos ? "" : line.substr(space + 1);
             if (key == "state")
                 m.state = value;
+            else if (key == "config")
+                m.config = value;
             else if (key == "config_hash")
                 m.configHash = value;
             else if (key == "shards")
@@ -107,6 +102,11 @@ namespace
         return s;
     }
 }  // namespace
+
+terraplan::apps::ResultsMarker terraplan::apps::readResultsMarker(const std::string &folder)
+{
+    return readMarker(folder);
+}
 
 terraplan::apps::ResultsFolder::ResultsFolder(const std::string &output, const ResultsIdentity &id, bool overwrite,
                                               bool removeStale)

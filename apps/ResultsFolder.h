@@ -1,6 +1,7 @@
 #ifndef TERRAPLAN_APPS_RESULTS_FOLDER_H
 #define TERRAPLAN_APPS_RESULTS_FOLDER_H
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,20 @@ namespace terraplan
 
         /** \brief The marker file's name inside a results folder. */
         extern const char *const RESULTS_MARKER;
+
+        /** \brief What a results folder's marker file says. */
+        struct ResultsMarker
+        {
+            bool valid{false};            ///< the folder has a marker of ours
+            std::string state;            ///< running, partial or complete
+            std::string config;           ///< the config file, as given to the run
+            std::string configHash;       ///< see ResultsIdentity
+            unsigned shards{1};           ///< N of --shard I/N
+            std::set<std::string> files;  ///< every file terraplan wrote there, relative to it
+        };
+
+        /** \brief The marker of \e folder (not valid if it has none of ours). */
+        ResultsMarker readResultsMarker(const std::string &folder);
     }  // namespace apps
 }  // namespace terraplan
 

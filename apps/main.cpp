@@ -1,5 +1,6 @@
 // terraplan: plan paths over remote-sensing rasters with OMPL.
 #include "apps/BenchCommand.h"
+#include "apps/MergeCommand.h"
 #include "apps/Phase.h"
 #include "apps/PlanCommand.h"
 #include "apps/SynthCommand.h"
@@ -23,6 +24,7 @@ namespace
         "commands:\n"
         "  plan    plan one path on a road map or terrain (terraplan plan --help)\n"
         "  bench   run an experiment config with OMPL's Benchmark (terraplan bench --help)\n"
+        "  merge   merge the results folders of an experiment's shards (terraplan merge --help)\n"
         "  synth   generate the synthetic demo maps (terraplan synth --help)\n"
         "terraplan --version prints the versions of terraplan, OMPL, GDAL and OpenCV.\n";
 }
@@ -52,6 +54,8 @@ int main(int argc, char **argv)
             return terraplan::apps::planCommand(args);
         if (command == "bench")
             return terraplan::apps::benchCommand(args);
+        if (command == "merge")
+            return terraplan::apps::mergeCommand(args);
         if (command == "synth")
             return terraplan::apps::synthCommand(args);
         std::cerr << "terraplan: error: unknown command '" << command << "'\n" << USAGE;

@@ -1,0 +1,28 @@
+#ifndef TERRAPLAN_APPS_BENCH_RESULTS_H
+#define TERRAPLAN_APPS_BENCH_RESULTS_H
+
+#include "apps/BenchConfig.h"
+#include "apps/BenchTable.h"
+
+#include <string>
+#include <vector>
+
+namespace terraplan
+{
+    namespace apps
+    {
+        /** \brief What `bench` makes from the logs once its runs are done, and `merge` from the
+            shards' logs: table.csv, benchmark.db, plots.pdf, summary.png (and statistics.txt,
+            the tools' output) in \e dir, from every log in \e logs (all shards of \e config).
+            \e paperModel: the table's ratio is taken in the paper model (cost = paper). Returns
+            the table's rows. Throws Interrupted when a signal asked to stop. */
+        std::vector<BenchRow> writeBenchResults(const BenchConfig &config, const std::string &dir,
+                                                const std::vector<std::string> &logs, bool paperModel);
+
+        /** \brief The hash of a config file's bytes that a results folder's marker records
+            (shards of one experiment have the same). */
+        std::string configFileHash(const std::string &path);
+    }  // namespace apps
+}  // namespace terraplan
+
+#endif
