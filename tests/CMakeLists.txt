@@ -65,3 +65,9 @@ add_test(NAME install.consumer
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)
+
+# Scale-out: bench --shard auto, terraplan merge, and a real single-node Slurm running
+# scripts/slurm/*.sbatch (skipped where Slurm cannot start).
+terraplan_test(test_slurm apps/test_merge_cli.cpp apps/test_slurm.cpp)
+target_compile_definitions(test_slurm PRIVATE TERRAPLAN_BINARY="$<TARGET_FILE:terraplan_app>")
+add_dependencies(test_slurm terraplan_app)
