@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 namespace fs = std::filesystem;
 using terraplan::test::CliResult;
@@ -218,6 +219,12 @@ TEST(Merge, RefusesWhatIsNotOneCompleteExperiment)
     const std::string other = terraplan::test::writeTextFile("other.cfg", readFile(cfg) + "\n# changed\n");
     const auto otherShard = cli({"bench", other, "--shard", "2/2", "--output", base + "/other"});
     ASSERT_EQ(otherShard.code, 0) << otherShard.err;
+    // An interrupted shard's folder (as bench leaves it: OUT.partial-PID, marked partial).
+    const std::string partial = base + "/b.partial-1";
+    fs::copy(b, partial, fs::copy_options::recursive);
+    std::string marker = readFile(partial + "/.terraplan-bench");
+    marker.replace(marker.find("state complete"), 14, "state partial");
+    std::ofstream(partial + "/.terraplan-bench") << marker;
     const std::string out = base + "/merged";
 
     const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
@@ -227,6 +234,10 @@ TEST(Merge, RefusesWhatIsNotOneCompleteExperiment)
         {{a, again, b}, "shard 1/2 of query east is in two folders with different runs"},
         {{a, runs}, "the shards of query east ran different run counts (1/2 2, 2/2 3 runs per planner)"},
         {{a, time}, "ran with a time limit of 0.300000 s, but"},
+        {{a, partial},
+         "shard folder " + partial +
+             " holds no complete results (state partial: the shard was "
+             "interrupted; run it again)"},
         {{a, base + "/none"}, "shard folder " + base + "/none does not exist"},
         {{a, tempDir()}, "shard folder " + tempDir() + " holds no terraplan results"},
         {{a, b, "--config", other}, other + " is not the config the shards in " + a + " ran"},
