@@ -13,6 +13,7 @@
 #include <chrono>
 #include <filesystem>
 #include <thread>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using terraplan::test::CliResult;
@@ -74,7 +75,8 @@ TEST(Slurm, TwoTaskArrayMergesLikeOneUnshardedRun)
     LocalSlurm slurm;
     slurm.dir = tempDir() + "/slurm";
     slurm.conf = slurm.dir + "/slurm.conf";
-    const auto started = runCli(CLUSTER, {"start", slurm.dir});
+    // Stopped by the guard, or by the script's watcher if this process is killed (a timeout).
+    const auto started = runCli(CLUSTER, {"start", slurm.dir, std::to_string(::getpid())});
     if (started.code == 77)
         GTEST_SKIP() << "no Slurm here: " << started.err;
     ASSERT_EQ(started.code, 0) << started.out << started.err;

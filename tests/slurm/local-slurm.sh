@@ -4,13 +4,18 @@
 #   local-slurm.sh start DIR   start the daemons under DIR (made if missing); prints
 #                              "SLURM_CONF=DIR/slurm.conf" once the node is idle; exit 0.
 #                              Exit 77 (with a reason on stderr) when Slurm cannot run here.
+#   local-slurm.sh start DIR OWNER_PID   the same, and the daemons are stopped once process
+#                              OWNER_PID has gone (a test killed by its timeout leaks nothing).
 #   local-slurm.sh stop DIR    stop the daemons by the pids in their pid files (always safe).
 # Needs root (slurmd runs jobs as the submitting user and must be able to switch users).
 set -u
-cmd=${1:-} S=${2:-}
+cmd=${1:-} S=${2:-} owner=${3:-}
 [ -n "$cmd" ] && [ -n "$S" ] || { echo "usage: $0 start|stop DIR" >&2; exit 2; }
 
 skip() { echo "local-slurm: $*" >&2; exit 77; }
+
+# Gone, or a zombie (exited; its parent, init here, reaps it when it will).
+gone() { [ ! -e "/proc/$1" ] || [ "$(sed 's/.*) //' "/proc/$1/stat" 2>/dev/null | cut -c1)" = Z ]; }
 
 stop() {
     # slurmd first (it reports to slurmctld), then slurmctld, then munged.
@@ -21,7 +26,7 @@ stop() {
         # Only the daemon this folder started: its command line names this folder's files.
         if [ -r "/proc/$pid/cmdline" ] && tr '\0' ' ' <"/proc/$pid/cmdline" | grep -q "$name"; then
             kill "$pid" 2>/dev/null
-            for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+            for _ in $(seq 50); do gone "$pid" && break; sleep 0.1; done
             kill -9 "$pid" 2>/dev/null
         fi
         rm -f "$f"
@@ -92,7 +97,15 @@ slurmctld 2>"$S/log/slurmctld.err" || { stop; skip "slurmctld does not start (se
 slurmd 2>"$S/log/slurmd.err" || { stop; skip "slurmd does not start (see $S/log)"; }
 for _ in $(seq 100); do
     state=$(sinfo -h -N -o '%T' 2>/dev/null | head -n1)
-    [ "$state" = idle ] && { echo "SLURM_CONF=$SLURM_CONF"; exit 0; }
+    if [ "$state" = idle ]; then
+        if [ -n "$owner" ]; then
+            # A watcher of its own session, holding none of the caller's files open.
+            setsid bash -c 'while kill -0 "$1" 2>/dev/null && [ -e "$2/slurm.conf" ]; do sleep 2; done
+                            "$0" stop "$2"' "$0" "$owner" "$S" </dev/null >/dev/null 2>&1 &
+        fi
+        echo "SLURM_CONF=$SLURM_CONF"
+        exit 0
+    fi
     sleep 0.2
 done
 stop
