@@ -10,6 +10,7 @@ add_executable(terraplan_app
   BenchRunKeys.cpp
   CommandLine.cpp
   MapInput.cpp
+  MergeCommand.cpp
   PathImage.cpp
   Phase.cpp
   Problem.cpp
@@ -17,6 +18,7 @@ add_executable(terraplan_app
   Query.cpp
   RunLimits.cpp
   Simplify.cpp
+  SlurmShard.cpp
   SynthCommand.cpp
   Version.cpp
   main.cpp)
