@@ -147,7 +147,7 @@ fig.savefig(out, dpi=110)
         std::optional<unsigned> runs;
         std::optional<double> time;
         std::optional<std::uint64_t> maxCells;
-        bool overwrite{false}, removeStale{false};
+        bool overwrite{false}, removeStale{false}, noPlots{false};
         unsigned shard{1}, shards{1};
     };
 
@@ -183,10 +183,12 @@ fig.savefig(out, dpi=110)
     };
 
     /** One query with every planner through ompl::tools::Benchmark: its log (only the runs that
-        finished, if interrupted: then Interrupted is rethrown) and its picture in \e dir. */
-    void runQuery(const terraplan::apps::BenchConfig &config, const terraplan::apps::Problem &problem,
-                  const terraplan::apps::BenchQuery &q, const BenchOptions &o, unsigned runsHere,
-                  const std::string &dir, Progress &progress)
+        finished, if interrupted: then Interrupted is rethrown) and its picture in \e dir. Returns
+        the picture's legend (the configurations whose best path it draws). */
+    std::vector<std::string> runQuery(const terraplan::apps::BenchConfig &config,
+                                      const terraplan::apps::Problem &problem, const terraplan::apps::BenchQuery &q,
+                                      const BenchOptions &o, unsigned runsHere, const std::string &dir,
+                                      Progress &progress)
     {
         using namespace terraplan;
         const std::string suffix = shardSuffix(o);
@@ -205,9 +207,13 @@ fig.savefig(out, dpi=110)
         bench.addExperimentParameter("query", "VARCHAR", q.startText + " -> " + q.goalText);
         bench.addExperimentParameter("cost_model", "VARCHAR", problem.model);
         bench.addExperimentParameter("shard", "VARCHAR", std::to_string(o.shard) + "/" + std::to_string(o.shards));
+        // Runs are told apart by the planner object that made them, not by its name: a planner may
+        // rename itself (OMPL's BIT* calls itself kBITstar when k-nearest).
+        std::vector<const ompl::base::Planner *> configured;
         for (const auto &pc : config.planners)
         {
             auto planner = ompl_ext::PlannerRegistry::instance().allocate(pc.type, problem.si);
+            configured.push_back(planner.get());
             ompl_ext::applySettings(*planner, pc.settings);
             // A Ctrl-C ends the run in progress too (Benchmark makes the runs' own conditions).
             if (auto *guarded = dynamic_cast<ompl_ext::GuardedPlanner *>(planner.get()))
@@ -215,8 +221,8 @@ fig.savefig(out, dpi=110)
             planner->setName(pc.name);
             bench.addPlanner(planner);
         }
-        // Best path of each planner, for the picture.
-        std::map<std::string, std::pair<double, Points>> best;
+        // Best path of each configuration (index in config.planners), for the picture.
+        std::map<std::size_t, std::pair<double, Points>> best;
         ompl_ext::recordRunProperties(
             bench,
             [&](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
@@ -241,7 +247,8 @@ fig.savefig(out, dpi=110)
                 };
                 record("path cost REAL", score.exact);
                 record("paper cost REAL", score.paper);
-                auto &b = best[planner->getName()];
+                const auto at = std::find(configured.begin(), configured.end(), planner.get());
+                auto &b = best[static_cast<std::size_t>(at - configured.begin())];
                 if (b.second.empty() || score.exact < b.first)
                     b = {score.exact, pts};
             },
@@ -274,18 +281,21 @@ fig.savefig(out, dpi=110)
         ompl_ext::saveBenchmarkLog(bench, dir + "/logs/" + q.name + suffix + ".log");
 
         std::vector<apps::DrawnPath> drawn;
-        std::size_t index = 0;
-        for (const auto &pc : config.planners)
+        std::vector<std::string> legend;
+        for (std::size_t index = 0; index < config.planners.size(); ++index)
         {
-            const auto it = best.find(pc.name);
-            if (it != best.end())
-                drawn.push_back({it->second.second, plannerColour(pc.type, index), pc.name});
-            ++index;
+            const auto &pc = config.planners[index];
+            const auto it = best.find(index);
+            if (it == best.end())
+                continue;
+            drawn.push_back({it->second.second, plannerColour(pc.type, index), pc.name});
+            legend.push_back(pc.name);
         }
         const auto shade = problem.dem ? maps::hillshadeMap(*problem.dem) : std::vector<std::uint8_t>();
         const std::string picture = dir + "/" + q.name + suffix + ".png";
         apps::writeFileBytes(picture, apps::encodePathImage(picture, *problem.roads, drawn, q.start, q.goal,
                                                             problem.dem ? &shade : nullptr));
+        return legend;
     }
 
     /** The experiments of every log in \e logs, by query (the log's experiment name). */
@@ -300,18 +310,27 @@ fig.savefig(out, dpi=110)
         return out;
     }
 
-    /** OMPL's database and plots from every log in the folder, then our summary picture. */
-    void statistics(const std::string &dir, const std::vector<std::string> &logs)
+    /** OMPL's database (and, with \e plots, its plots.pdf and our summary.png) from every log in
+        the folder. The tools run inside the folder on relative paths, so that statistics.txt,
+        which keeps what they print, names files as they are in the results folder (not the
+        working name OUT.running-PID or a temporary path). */
+    void statistics(const std::string &dir, const std::vector<std::string> &logs, bool plots)
     {
         std::string files;
         for (const auto &l : logs)
-            files += " " + quote(l);
-        const std::string db = dir + "/benchmark.db", out = quote(dir + "/statistics.txt");
-        if (runCommand("ompl_benchmark_statistics" + files + " -d " + quote(db) + " > " + out + " 2>&1") != 0)
+            files += " " + quote("logs/" + fs::path(l).filename().string());
+        const std::string in = "cd " + quote(dir) + " && ", out = " >> statistics.txt 2>&1";
+        terraplan::apps::writeFileBytes(dir + "/statistics.txt",
+                                        "# What ompl_benchmark_statistics" +
+                                            std::string(plots ? " and the summary plot script" : "") +
+                                            " printed while making this folder (paths relative to it).\n");
+        if (runCommand(in + "ompl_benchmark_statistics" + files + " -d benchmark.db" + out) != 0)
             throw std::runtime_error("ompl_benchmark_statistics could not read the logs (see its output in " + dir +
                                      "/statistics.txt)");
+        if (!plots)
+            return;
         // -p writes <database name>.pdf
-        if (runCommand("ompl_benchmark_statistics -d " + quote(db) + " -p >> " + out + " 2>&1") == 0 &&
+        if (runCommand(in + "ompl_benchmark_statistics -d benchmark.db -p" + out) == 0 &&
             fs::exists(dir + "/benchmark.pdf"))
             fs::rename(dir + "/benchmark.pdf", dir + "/plots.pdf");
         else
@@ -319,8 +338,7 @@ fig.savefig(out, dpi=110)
                       << "statistics.txt in the results)" << std::endl;
         terraplan::apps::throwIfInterrupted();
         terraplan::apps::writeFileBytes(dir + "/summary.py", SUMMARY_SCRIPT);
-        if (runCommand("/usr/bin/python3 " + quote(dir + "/summary.py") + " " + quote(db) + " " +
-                       quote(dir + "/summary.png") + " >> " + out + " 2>&1") != 0)
+        if (runCommand(in + "/usr/bin/python3 summary.py benchmark.db summary.png" + out) != 0)
             std::cerr << "terraplan: warning: no summary plot (needs Debian's python3-matplotlib; see "
                       << "statistics.txt in the results)" << std::endl;
         fs::remove(dir + "/summary.py");
@@ -341,6 +359,8 @@ fig.savefig(out, dpi=110)
             "runs", po::value<std::string>(), "override [benchmark] run_count")(
             "time", po::value<std::string>(), "override [benchmark] time_limit [s] (inf or more than 1e9: no limit)")(
             "max-cells", po::value<std::string>(), "override [problem] max_cells (largest raster accepted)")(
+            "no-plots", po::bool_switch(&o.noPlots),
+            "no plots.pdf and summary.png (the slow part of a short bench; [benchmark] plots = false)")(
             "help", "print this help");
         po::positional_options_description pos;
         pos.add("config", 1);
@@ -351,7 +371,7 @@ fig.savefig(out, dpi=110)
         if (help)
         {
             std::cout << "usage: terraplan bench CONFIG [--output DIR] [--overwrite] [--shard I/N] [--runs N] "
-                         "[--time S] [--max-cells N]\n"
+                         "[--time S] [--max-cells N] [--no-plots]\n"
                       << desc;
             if (!vm.count("help"))
                 throw std::invalid_argument("bench needs a CONFIG file");
@@ -412,10 +432,17 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
     const std::string suffix = shardSuffix(o);
     Progress progress(config.queries.size() * config.planners.size() * runsHere);
     std::vector<BenchRow> rows;
+    std::string pictures;  // one line per picture: the planners it draws
     try
     {
         for (const auto &q : config.queries)
-            runQuery(config, problem, q, o, runsHere, folder.work(), progress);
+        {
+            const auto legend = runQuery(config, problem, q, o, runsHere, folder.work(), progress);
+            pictures += "picture " + q.name + suffix + ".png:";
+            for (const auto &name : legend)
+                pictures += " " + name;
+            pictures += legend.empty() ? " no planner solved\n" : "\n";
+        }
         throwIfInterrupted();
         // A shard adds to the folder: the other shards' logs and pictures join ours, and the
         // database, plots and table are made from all the logs.
@@ -429,7 +456,7 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
         const auto logs = folder.logs();
         rows = benchRows(config, readLogs(logs), problem.model == "paper");
         writeFileBytes(folder.work() + "/table.csv", benchTableCsv(rows));
-        statistics(folder.work(), logs);
+        statistics(folder.work(), logs, config.plots && !o.noPlots);
         throwIfInterrupted();
         folder.commit();
     }
@@ -443,8 +470,9 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
         return 128 + signal;
     }
 
-    std::cout << "results in " << output << "/ (logs/, benchmark.db, plots.pdf, table.csv, summary.png, one "
+    std::cout << "results in " << output << "/ (logs/, benchmark.db, "
+              << (config.plots && !o.noPlots ? "plots.pdf, summary.png, " : "") << "table.csv, one "
               << "picture per query" << (o.shards > 1 ? " and shard" : "") << ")\n"
-              << benchSummaryText(rows);
+              << benchSummaryText(rows) << pictures;
     return 0;
 }

@@ -236,8 +236,17 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
                     c.seed = whole(w, k, v, 0);
                 else if (k == "output")
                     c.output = v;
+                else if (k == "plots")
+                {
+                    if (v == "true" || v == "yes" || v == "1")
+                        c.plots = true;
+                    else if (v == "false" || v == "no" || v == "0")
+                        c.plots = false;
+                    else
+                        w.fail(k, echoed(v) + " is not true or false");
+                }
                 else
-                    w.fail(k, "unknown key (time_limit, memory_limit, run_count, seed, output)");
+                    w.fail(k, "unknown key (time_limit, memory_limit, mem_limit, run_count, seed, output, plots)");
             }
         }
         else if (name.rfind("query.", 0) == 0)

@@ -40,6 +40,7 @@ namespace terraplan
             unsigned runCount{10};
             std::uint32_t seed{1};
             std::string output;  ///< results folder
+            bool plots{true};    ///< plots.pdf and summary.png ([benchmark] plots; bench --no-plots)
         };
 
         /** \brief Read and check a config. Relative paths in [problem] are relative to the config

@@ -41,7 +41,40 @@ namespace
         s << std::setprecision(precision) << v;
         return s.str();
     }
+
+    std::string withoutPrefix(const std::string &logged)
+    {
+        for (const char *prefix : {"geometric_", "control_"})
+            if (logged.rfind(prefix, 0) == 0)
+                return logged.substr(std::string(prefix).size());
+        return logged;
+    }
 }  // namespace
+
+std::vector<int> terraplan::apps::configIndexOfLoggedPlanners(
+    const BenchConfig &config, const ompl::tools::Benchmark::CompleteExperiment &experiment)
+{
+    const std::size_t n = experiment.planners.size(), m = config.planners.size();
+    std::vector<int> index(n, -1);
+    std::vector<bool> taken(m, false);
+    auto match = [&](auto &&same)
+    {
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t j = 0; j < m && index[i] < 0; ++j)
+                if (!taken[j] && same(withoutPrefix(experiment.planners[i].name), i, j))
+                {
+                    index[i] = static_cast<int>(j);
+                    taken[j] = true;
+                }
+    };
+    match([&](const std::string &logged, std::size_t, std::size_t j) { return logged == config.planners[j].name; });
+    // BIT* and ABIT* rename themselves when k-nearest (OMPL_WARN "Changing the name to 'kBITstar'").
+    match([&](const std::string &logged, std::size_t, std::size_t j)
+          { return logged == "k" + config.planners[j].name || logged == "k" + config.planners[j].type; });
+    if (n == m)
+        match([](const std::string &, std::size_t i, std::size_t j) { return i == j; });
+    return index;
+}
 
 std::vector<terraplan::apps::BenchRow> terraplan::apps::benchRows(
     const BenchConfig &config,
@@ -54,16 +87,20 @@ std::vector<terraplan::apps::BenchRow> terraplan::apps::benchRows(
         if (found == experiments.end())
             continue;
         std::vector<BenchRow> rows;
-        for (const auto &pc : config.planners)
+        std::vector<std::vector<int>> configOf;  // per experiment (shard log), per logged planner
+        for (const auto &exp : found->second)
+            configOf.push_back(configIndexOfLoggedPlanners(config, exp));
+        for (std::size_t j = 0; j < config.planners.size(); ++j)
         {
+            const auto &pc = config.planners[j];
             std::vector<double> cost, paper, time, memory, expansions;
             std::size_t runs = 0, solved = 0;
-            for (const auto &exp : found->second)
-                for (const auto &pe : exp.planners)
+            for (std::size_t e = 0; e < found->second.size(); ++e)
+                for (std::size_t i = 0; i < found->second[e].planners.size(); ++i)
                 {
-                    if (pe.name != "geometric_" + pc.name && pe.name != pc.name)
+                    if (configOf[e][i] != static_cast<int>(j))
                         continue;
-                    for (const auto &run : pe.runs)
+                    for (const auto &run : found->second[e].planners[i].runs)
                     {
                         ++runs;
                         const double c = value(run, "path cost REAL");

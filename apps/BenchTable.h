@@ -13,6 +13,15 @@ namespace terraplan
 {
     namespace apps
     {
+        /** \brief For each planner of a logged experiment (in the log's order), the index of the
+            configuration of \e config it ran (config.planners), or -1. Matched by what the log
+            records: the name (OMPL's "geometric_" or "control_" prefix dropped), then a name OMPL
+            gave the planner itself ("kBITstar" for a k-nearest BITstar, "kABITstar"), then the
+            position (Benchmark logs planners in the order they were added, the config's). Each
+            configuration takes at most one logged planner. */
+        std::vector<int> configIndexOfLoggedPlanners(const BenchConfig &config,
+                                                     const ompl::tools::Benchmark::CompleteExperiment &experiment);
+
         /** \brief One planner on one query, as the paper's Tables I and II: medians over runs. */
         struct BenchRow
         {
