@@ -34,6 +34,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <tuple>
 #include <cerrno>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -221,22 +222,41 @@ fig.savefig(out, dpi=110)
             planner->setName(pc.name);
             bench.addPlanner(planner);
         }
-        // Best path of each configuration (index in config.planners), for the picture.
-        std::map<std::size_t, std::pair<double, Points>> best;
+        // Best path of each configuration (index in config.planners), for the picture, with its
+        // run; with save_paths = all, every solution path (configuration, run, path).
+        struct Best
+        {
+            double cost;
+            Points points;
+            std::size_t run;
+        };
+        std::map<std::size_t, Best> best;
+        std::map<std::size_t, std::size_t> runsDone;
+        std::vector<std::tuple<std::size_t, std::size_t, Points>> allPaths;
+        auto pointsOf = [](const ompl::base::PathPtr &solution)
+        {
+            Points pts;
+            const auto *path = solution->as<ompl::geometric::PathGeometric>();
+            for (std::size_t i = 0; i < path->getStateCount(); ++i)
+            {
+                const auto *v = path->getState(i)->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+                pts.push_back({v[0], v[1]});
+            }
+            return pts;
+        };
         ompl_ext::recordRunProperties(
             bench,
             [&](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
             {
                 const auto &pdef = planner->getProblemDefinition();
+                const auto at = std::find(configured.begin(), configured.end(), planner.get());
+                const auto index = static_cast<std::size_t>(at - configured.begin());
+                const std::size_t runIndex = runsDone[index]++;
+                if (config.savePaths == "all" && pdef->hasSolution())  // approximate ones too, as OMPL.app
+                    allPaths.emplace_back(index, runIndex, pointsOf(pdef->getSolutionPath()));
                 if (!pdef->hasExactSolution())
                     return;
-                const auto *path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-                Points pts;
-                for (std::size_t i = 0; i < path->getStateCount(); ++i)
-                {
-                    const auto *v = path->getState(i)->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-                    pts.push_back({v[0], v[1]});
-                }
+                const Points pts = pointsOf(pdef->getSolutionPath());
                 const auto score = problem.score(pts);
                 auto record = [&run](const char *key, double v)
                 {
@@ -247,10 +267,9 @@ fig.savefig(out, dpi=110)
                 };
                 record("path cost REAL", score.exact);
                 record("paper cost REAL", score.paper);
-                const auto at = std::find(configured.begin(), configured.end(), planner.get());
-                auto &b = best[static_cast<std::size_t>(at - configured.begin())];
-                if (b.second.empty() || score.exact < b.first)
-                    b = {score.exact, pts};
+                auto &b = best[index];
+                if (b.points.empty() || score.exact < b.cost)
+                    b = {score.exact, pts, runIndex};
             },
             [&]
             {
@@ -288,8 +307,22 @@ fig.savefig(out, dpi=110)
             const auto it = best.find(index);
             if (it == best.end())
                 continue;
-            drawn.push_back({it->second.second, plannerColour(pc.type, index), pc.name});
+            drawn.push_back({it->second.points, plannerColour(pc.type, index), pc.name});
             legend.push_back(pc.name);
+            if (config.savePaths == "shortest")
+                allPaths.emplace_back(index, it->second.run, it->second.points);
+        }
+        // OMPL.app's save_paths: EXPERIMENT_PLANNER_RUN.path, one state "x y" a line.
+        for (const auto &[index, run, points] : allPaths)
+        {
+            std::ostringstream text;
+            text << std::setprecision(17);
+            for (const auto &p : points)
+                text << p[0] << " " << p[1] << "\n";
+            fs::create_directories(dir + "/paths");
+            apps::writeFileBytes(dir + "/paths/" + q.name + suffix + "_geometric_" + config.planners[index].name + "_" +
+                                     std::to_string(run) + ".path",
+                                 text.str());
         }
         const auto shade = problem.dem ? maps::hillshadeMap(*problem.dem) : std::vector<std::uint8_t>();
         const std::string picture = dir + "/" + q.name + suffix + ".png";
@@ -372,7 +405,7 @@ fig.savefig(out, dpi=110)
         {
             std::cout << "usage: terraplan bench CONFIG [--output DIR] [--overwrite] [--shard I/N] [--runs N] "
                          "[--time S] [--max-cells N] [--no-plots]\n"
-                      << desc;
+                      << desc << terraplan::apps::benchConfigFormat();
             if (!vm.count("help"))
                 throw std::invalid_argument("bench needs a CONFIG file");
         }

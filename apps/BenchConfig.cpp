@@ -7,7 +7,9 @@
 #include <terraplan/maps/TextNumber.h>
 #include <terraplan/ompl_ext/PlannerRegistry.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -17,10 +19,15 @@
 namespace
 {
     /** One [section] of the INI file: its keys in order (a section may be empty). */
+    struct Key
+    {
+        std::string first, second;  ///< key, value
+        int line{0};
+    };
     struct Section
     {
         std::string name;
-        std::vector<std::pair<std::string, std::string>> keys;
+        std::vector<Key> keys;
     };
 
     using terraplan::maps::escapeText;
@@ -84,24 +91,31 @@ namespace
             const std::string key = trim(line.substr(0, eq));
             if (key.empty())
                 throw std::invalid_argument(where + "empty key");
+            // OMPL.app's single [planner] section names a planner once per instance (rrtconnect=
+            // twice is two RRTConnects).
             for (const auto &kv : sections.back().keys)
-                if (kv.first == key)
+                if (kv.first == key && sections.back().name != "planner")
                     throw std::invalid_argument(where + "key " + echoed(key) + " appears twice in [" +
                                                 escapeText(sections.back().name) + "]");
-            sections.back().keys.emplace_back(key, trim(line.substr(eq + 1)));
+            sections.back().keys.push_back({key, trim(line.substr(eq + 1)), lineNo});
         }
         return sections;
     }
 
     struct Where
     {
-        const std::string &file;
+        std::string file;
         std::string section;
-        /** Throws "FILE: [SECTION] KEY: PROBLEM"; \e problem escapes what it echoes itself. */
+        int line{0};  ///< of the key in hand, 0 if none
+        /** Throws "FILE:LINE: [SECTION] KEY: PROBLEM" (no LINE if 0); \e problem escapes what it
+            echoes itself. */
         [[noreturn]] void fail(const std::string &key, const std::string &problem) const
         {
-            throw std::invalid_argument(file + ": [" + escapeText(section) + "] " + escapeText(key) + ": " + problem);
+            throw std::invalid_argument(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": [" +
+                                        escapeText(section) + "] " + escapeText(key) + ": " + problem);
         }
+        /** The same place at \e key's line. */
+        Where at(const Key &key) const { return {file, section, key.line}; }
     };
 
     double number(const Where &w, const std::string &key, const std::string &text)
@@ -139,6 +153,131 @@ namespace
     }
 }  // namespace
 
+namespace
+{
+    const char *const PROBLEM_KEYS =
+        "map, legend, mask, weights, weight, nodata, cell_size, dem, z_scale, z_offset, k_up, k_down, max_grade, "
+        "max_cells, cost; OMPL.app's name, start.x, start.y, goal.x, goal.y, objective, objective.threshold, "
+        "threshold, sampler";
+    const char *const BENCHMARK_KEYS =
+        "time_limit, memory_limit (or OMPL.app's mem_limit), run_count, seed, output, plots, save_paths";
+
+    /** Why an OMPL.app [problem] key has no meaning here (empty: it is not one of OMPL.app's). */
+    std::string omplAppRefusal(const std::string &k)
+    {
+        if (k == "world" || k == "robot")
+            return "not applicable: OMPL.app's meshes; terraplan plans for a point vehicle on a raster (give map = "
+                   "ROADS.png and legend = ..., or mask = ..., instead)";
+        if (k == "start.theta" || k == "goal.theta" || k.rfind("start.axis.", 0) == 0 || k.rfind("goal.axis.", 0) == 0)
+            return "not applicable: a heading needs an SE(2) vehicle, which terraplan does not have yet (a state is "
+                   "a point x, y)";
+        if (k == "start.z" || k == "goal.z")
+            return "not applicable: a state is a point x, y on the raster (the height comes from the dem)";
+        if (k.rfind("volume.", 0) == 0)
+            return "not applicable: the bounds are the raster's, [0, width) x [0, height) pixels";
+        if (k == "control")
+            return "not applicable: terraplan has no kinodynamic systems (geometric planning only)";
+        if (k == "solution_length")
+            return "not supported (use objective.threshold for optimising planners)";
+        if (k == "longest_valid_segment_fraction" || k.rfind("projection.", 0) == 0)
+            return "not applicable: motions are checked exactly, cell by cell, by terraplan's motion validator";
+        return "";
+    }
+
+    /** OMPL.app's lower-case planner names that are not the registry name in lower case. */
+    std::string registryName(const std::string &lower)
+    {
+        static const std::map<std::string, std::string> ALIASES = {
+            {"kpiece", "KPIECE1"}, {"bkpiece", "BKPIECE1"}, {"lbkpiece", "LBKPIECE1"}, {"spars2", "SPARStwo"}};
+        const auto alias = ALIASES.find(lower);
+        if (alias != ALIASES.end())
+            return alias->second;
+        for (const auto &n : terraplan::ompl_ext::PlannerRegistry::instance().names())
+        {
+            std::string l = n;
+            std::transform(l.begin(), l.end(), l.begin(), [](unsigned char c) { return std::tolower(c); });
+            if (l == lower)
+                return n;
+        }
+        return "";
+    }
+
+    std::string validPlanners()
+    {
+        std::string names;
+        for (const auto &n : terraplan::ompl_ext::PlannerRegistry::instance().names())
+            names += (names.empty() ? "" : ", ") + n;
+        return names;
+    }
+
+    /** One planner instance of OMPL.app's [planner] section, while it is read. */
+    struct Instance
+    {
+        terraplan::apps::BenchPlanner planner;
+        bool named{false};  ///< by NAME.name = ...
+        int line{0};
+    };
+
+    /** OMPL.app's [planner] section, in its order: "NAME=" makes an instance of NAME (any case;
+        kpiece, bkpiece, lbkpiece, spars2 as OMPL.app names them), "NAME.PARAM=VALUE" sets PARAM of
+        the last instance of NAME (making one if there is none), "NAME.name=X" names it. */
+    std::vector<Instance> omplAppPlanners(const Where &section, const std::vector<Key> &keys)
+    {
+        std::vector<Instance> out;
+        for (const auto &kv : keys)
+        {
+            const Where w = section.at(kv);
+            std::string k = kv.first;
+            std::transform(k.begin(), k.end(), k.begin(), [](unsigned char c) { return std::tolower(c); });
+            if (k.rfind("problem.", 0) == 0)
+                w.fail(kv.first,
+                       "not supported: every planner here runs the one problem of [problem] (OMPL.app's "
+                       "per-planner problem settings, such as problem.sampler, do not apply)");
+            const auto dot = k.find('.');
+            const std::string lower = k.substr(0, dot);
+            const std::string type = registryName(lower);
+            if (type.empty())
+                w.fail(kv.first, "unknown planner " + echoed(lower) +
+                                     " (names are case-insensitive); valid planners: " + validPlanners());
+            if (dot == std::string::npos)
+            {
+                if (!kv.second.empty())
+                    w.fail(kv.first, "a planner line has no value (" + lower + "=); its parameters are " + lower +
+                                         ".PARAM = VALUE");
+                out.push_back({{"", type, {}}, false, kv.line});
+                continue;
+            }
+            const std::string param = kv.first.substr(dot + 1);
+            auto last =
+                std::find_if(out.rbegin(), out.rend(), [&](const Instance &i) { return i.planner.type == type; });
+            if (last == out.rend())
+            {
+                out.push_back({{"", type, {}}, false, kv.line});
+                last = out.rbegin();
+            }
+            if (param == "name")
+            {
+                if (!safeName(kv.second))
+                    w.fail(kv.first, echoed(kv.second) + ": planner names use letters, digits, _ and -");
+                last->planner.name = kv.second;
+                last->named = true;
+            }
+            else
+                last->planner.settings.push_back(param + "=" + kv.second);
+        }
+        // Unnamed instances: the registry name, then NAME_2, NAME_3, ... (logs, the table and the
+        // pictures tell configurations apart by name).
+        std::map<std::string, int> count;
+        for (auto &i : out)
+            if (!i.named)
+            {
+                const int n = ++count[i.planner.type];
+                i.planner.name = n == 1 ? i.planner.type : i.planner.type + "_" + std::to_string(n);
+            }
+        return out;
+    }
+}  // namespace
+
 terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string &path)
 {
     BenchConfig c;
@@ -146,18 +285,29 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
     c.problem.map.limits.overrideHint = "max_cells in [problem] or bench --max-cells N";
     const auto sections = readIni(path);
     const std::string base = std::filesystem::path(path).parent_path().string();
-    std::set<std::string> plannerNames;
+    std::set<std::string> plannerNames, queryNames;
     bool sawProblem = false, sawBenchmark = false;
+    auto addPlanner = [&](const Where &w, const BenchPlanner &p)
+    {
+        if (!plannerNames.insert(p.name).second)
+            w.fail(p.name, "planner named twice (give the instance another name)");
+        if (!ompl_ext::PlannerRegistry::instance().has(p.type))
+            w.fail("type", "unknown planner " + echoed(p.type) + "; valid planners: " + validPlanners());
+        c.planners.push_back(p);
+    };
     for (const auto &section : sections)
     {
         const std::string &name = section.name;
-        const Where w{path, name};
+        const Where ws{path, name};
         if (name == "problem")
         {
             sawProblem = true;
             auto &p = c.problem;
+            // OMPL.app's one query: name, start.x, start.y, goal.x, goal.y.
+            std::map<std::string, std::pair<std::string, int>> single;
             for (const auto &kv : section.keys)
             {
+                const Where w = ws.at(kv);
                 const std::string &k = kv.first;
                 const std::string &v = kv.second;
                 if (k == "map")
@@ -193,25 +343,98 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
                         w.fail(k, echoed(v) + " is not a whole number from 1 to " +
                                       std::to_string(terraplan::maps::MAX_INDEXABLE_CELLS));
                 }
-                else if (k == "cost")
+                else if (k == "cost" || k == "objective")
                 {
+                    // OMPL.app's objective names its objectives; ours are the cost models.
+                    if (k == "objective" && (v == "length" || v == "max_min_clearance" || v == "mechanical_work"))
+                        w.fail(k, echoed(v) +
+                                      " is not offered: terraplan's objectives are the road costs exact, "
+                                      "paper and slope (exact: the path length weighted by the road "
+                                      "under it)");
                     if (v != "exact" && v != "paper" && v != "slope")
                         w.fail(k, echoed(v) + " is not exact, paper or slope");
+                    if (!p.cost.empty() && p.cost != v)
+                        w.fail(k, "cost and objective disagree");
                     p.cost = v;
                 }
+                else if (k == "objective.threshold")
+                {
+                    const double t = number(w, k, v);
+                    if (!(t >= 0))
+                        w.fail(k, echoed(v) + " is not a cost >= 0");
+                    c.costThreshold = t;
+                }
+                else if (k == "threshold")
+                {
+                    // OMPL.app's goal threshold (default 1e-6); terraplan's goal is the goal state.
+                    const double t = number(w, k, v);
+                    if (!(t >= 0 && t <= 1e-6))
+                        w.fail(k, echoed(v) +
+                                      ": a goal region is not supported (the goal is the goal state; "
+                                      "a threshold up to 1e-6 is accepted as that)");
+                }
+                else if (k == "sampler")
+                {
+                    if (v != "uniform")
+                        w.fail(k, echoed(v) + " is not supported (only uniform, OMPL's default)");
+                }
+                else if (k == "name" || k == "start.x" || k == "start.y" || k == "goal.x" || k == "goal.y")
+                    single[k] = {v, kv.line};
+                else if (!omplAppRefusal(k).empty())
+                    w.fail(k, omplAppRefusal(k));
                 else
-                    w.fail(k,
-                           "unknown key (map, legend, mask, weights, weight, nodata, cell_size, dem, z_scale, "
-                           "z_offset, k_up, k_down, max_grade, max_cells, cost)");
+                    w.fail(k, std::string("unknown key (") + PROBLEM_KEYS + ")");
             }
             if (p.map.map.empty() && p.map.mask.empty())
-                w.fail("map", "missing: give map (and legend) or mask");
+                ws.fail("map", "missing: give map (and legend) or mask");
+            if (!single.empty())
+            {
+                for (const char *k : {"start.x", "start.y", "goal.x", "goal.y"})
+                    if (!single.count(k))
+                        ws.fail(k, single.size() == 1 && single.count("name")
+                                       ? "missing: name names the query of start.x, start.y, goal.x, goal.y "
+                                         "([query.NAME] sections are named by their section)"
+                                       : "missing (start.x, start.y, goal.x and goal.y go together)");
+                BenchQuery q;
+                q.name = single.count("name") ? single["name"].first : std::filesystem::path(path).stem().string();
+                if (!safeName(q.name))
+                {
+                    if (single.count("name"))
+                        ws.at({"", "", single["name"].second})
+                            .fail("name", echoed(q.name) + ": query names use letters, digits, _ and -");
+                    q.name = "query";
+                }
+                // As start = X,Y: whole numbers are a cell's centre, others continuous pixel
+                // coordinates (x = column, y = row).
+                q.startText = single["start.x"].first + "," + single["start.y"].first;
+                q.goalText = single["goal.x"].first + "," + single["goal.y"].first;
+                try
+                {
+                    q.start = parsePoint(q.startText, "start");
+                }
+                catch (const std::invalid_argument &e)
+                {
+                    ws.at({"", "", single["start.x"].second}).fail("start.x, start.y", e.what());
+                }
+                try
+                {
+                    q.goal = parsePoint(q.goalText, "goal");
+                }
+                catch (const std::invalid_argument &e)
+                {
+                    ws.at({"", "", single["goal.x"].second}).fail("goal.x, goal.y", e.what());
+                }
+                if (!queryNames.insert(q.name).second)
+                    ws.fail("name", "query " + echoed(q.name) + " named twice");
+                c.queries.push_back(q);
+            }
         }
         else if (name == "benchmark")
         {
             sawBenchmark = true;
             for (const auto &kv : section.keys)
             {
+                const Where w = ws.at(kv);
                 const std::string &k = kv.first;
                 const std::string &v = kv.second;
                 if (k == "time_limit")
@@ -245,8 +468,15 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
                     else
                         w.fail(k, echoed(v) + " is not true or false");
                 }
+                else if (k == "save_paths")
+                {
+                    // OMPL.app: none (default), all, shortest (or best).
+                    if (v != "none" && v != "all" && v != "shortest" && v != "best")
+                        w.fail(k, echoed(v) + " is not none, all or shortest");
+                    c.savePaths = v == "best" ? "shortest" : v;
+                }
                 else
-                    w.fail(k, "unknown key (time_limit, memory_limit, mem_limit, run_count, seed, output, plots)");
+                    w.fail(k, std::string("unknown key (") + BENCHMARK_KEYS + ")");
             }
         }
         else if (name.rfind("query.", 0) == 0)
@@ -258,6 +488,7 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
                                             "]: query names use letters, digits, _ and -");
             for (const auto &kv : section.keys)
             {
+                const Where w = ws.at(kv);
                 const std::string &k = kv.first;
                 const std::string &v = kv.second;
                 try
@@ -283,10 +514,17 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
                 }
             }
             if (q.startText.empty())
-                w.fail("start", "missing");
+                ws.fail("start", "missing");
             if (q.goalText.empty())
-                w.fail("goal", "missing");
+                ws.fail("goal", "missing");
+            if (!queryNames.insert(q.name).second)
+                ws.fail("name", "query " + echoed(q.name) + " named twice ([problem] name and a [query.NAME])");
             c.queries.push_back(q);
+        }
+        else if (name == "planner")
+        {
+            for (const auto &i : omplAppPlanners(ws, section.keys))
+                addPlanner(ws.at({"", "", i.line}), i.planner);
         }
         else if (name.rfind("planner.", 0) == 0)
         {
@@ -296,7 +534,7 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
             if (!safeName(p.name))
                 throw std::invalid_argument(path + ": [" + escapeText(name) +
                                             "]: planner names use letters, digits, _ and -");
-            if (!plannerNames.insert(p.name).second)
+            if (plannerNames.count(p.name))
                 throw std::invalid_argument(path + ": [" + escapeText(name) + "]: planner named twice");
             for (const auto &kv : section.keys)
             {
@@ -305,26 +543,21 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
                 else
                     p.settings.push_back(kv.first + "=" + kv.second);
             }
-            if (!ompl_ext::PlannerRegistry::instance().has(p.type))
-            {
-                std::string names;
-                for (const auto &n : ompl_ext::PlannerRegistry::instance().names())
-                    names += (names.empty() ? "" : ", ") + n;
-                w.fail("type", "unknown planner " + echoed(p.type) + "; valid planners: " + names);
-            }
-            c.planners.push_back(p);
+            addPlanner(ws, p);
         }
         else
             throw std::invalid_argument(path + ": unknown section [" + escapeText(name) +
-                                        "] (problem, benchmark, query.NAME, planner.NAME)");
+                                        "] (problem, benchmark, query.NAME, planner.NAME, or OMPL.app's planner)");
     }
     if (!sawProblem)
         throw std::invalid_argument(path + ": [problem] section missing");
     (void)sawBenchmark;  // all of [benchmark] has defaults
     if (c.queries.empty())
-        throw std::invalid_argument(path + ": no [query.NAME] section");
+        throw std::invalid_argument(path +
+                                    ": no query ([query.NAME] sections, or OMPL.app's start.x, start.y, goal.x, "
+                                    "goal.y in [problem])");
     if (c.planners.empty())
-        throw std::invalid_argument(path + ": no [planner.NAME] section");
+        throw std::invalid_argument(path + ": no planner ([planner.NAME] sections, or OMPL.app's [planner])");
     return c;
 }
 
@@ -339,6 +572,8 @@ terraplan::apps::Problem terraplan::apps::checkBenchConfig(const BenchConfig &co
     {
         throw std::invalid_argument(config.file + ": [problem]: " + e.what());
     }
+    if (config.costThreshold)
+        problem.objective->setCostThreshold(ompl::base::Cost(*config.costThreshold));
     for (const auto &q : config.queries)
     {
         const Where w{config.file, "query." + q.name};
@@ -373,4 +608,30 @@ terraplan::apps::Problem terraplan::apps::checkBenchConfig(const BenchConfig &co
         }
     }
     return problem;
+}
+
+const char *terraplan::apps::benchConfigFormat()
+{
+    return R"(
+config (INI; '#' or ';' starts a comment; paths relative to the config file):
+  [problem]      map, legend (a file or paper), mask (or roads), weights, weight, nodata,
+                 cell_size [m], dem, z_scale, z_offset, k_up, k_down, max_grade,
+                 max_cells, cost = exact | paper | slope
+  [query.NAME]   start = X,Y   goal = X,Y   (pixels: x = column, y = row; whole numbers
+                 are the cell's centre, e.g. 8,30 is (8.5, 30.5))
+  [benchmark]    time_limit [s] (inf: none), memory_limit or mem_limit [MB], run_count,
+                 seed, output (results folder), plots = true | false,
+                 save_paths = none | all | shortest
+  [planner.NAME] type = REGISTRY_NAME (default NAME), then PARAM = VALUE lines
+OMPL.app's form (ompl_benchmark) is read too:
+  [problem]      name = QUERY, start.x, start.y, goal.x, goal.y (pixels, as above),
+                 objective = exact | paper | slope (as cost), objective.threshold (a cost),
+                 threshold (<= 1e-6: the goal state), sampler = uniform
+  [planner]      rrtconnect=  (a new instance; any case; kpiece, bkpiece, lbkpiece, spars2 as
+                 in OMPL.app), rrtconnect.range=100 (a parameter of the last instance),
+                 rrtconnect.name=wide (its name; unnamed instances: RRTConnect, RRTConnect_2, ...)
+  refused, naming the key: world, robot (use map =), start.theta, goal.theta, start.z,
+  *.axis.*, volume.*, control, solution_length, problem.* in [planner], objective = length,
+  max_min_clearance or mechanical_work
+)";
 }

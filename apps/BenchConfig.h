@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,9 @@ namespace terraplan
             std::vector<std::string> settings;  ///< "param=value"
         };
 
-        /** \brief A benchmark experiment read from an INI config (OMPL.app style). */
+        /** \brief A benchmark experiment read from an INI config: terraplan's sections ([problem],
+            [query.NAME], [benchmark], [planner.NAME]) or OMPL.app's form ([problem] name, start.x,
+            ..., one [planner] section of lower-case names), or a mix. */
         struct BenchConfig
         {
             std::string file;
@@ -39,8 +42,10 @@ namespace terraplan
             double memoryLimit{4096.0};  ///< [MB]
             unsigned runCount{10};
             std::uint32_t seed{1};
-            std::string output;  ///< results folder
-            bool plots{true};    ///< plots.pdf and summary.png ([benchmark] plots; bench --no-plots)
+            std::string output;                   ///< results folder
+            bool plots{true};                     ///< plots.pdf and summary.png ([benchmark] plots; bench --no-plots)
+            std::string savePaths{"none"};        ///< none | all | shortest (OMPL.app's save_paths)
+            std::optional<double> costThreshold;  ///< OMPL.app's objective.threshold, in cost units
         };
 
         /** \brief Read and check a config. Relative paths in [problem] are relative to the config
@@ -48,6 +53,9 @@ namespace terraplan
             (std::invalid_argument). Map-level checks (files, queries on the map, planner
             parameters) are done by checkBenchConfig. */
         BenchConfig readBenchConfig(const std::string &path);
+
+        /** \brief The config format, both dialects, as bench --help prints it. */
+        const char *benchConfigFormat();
 
         /** \brief Check what needs the maps: the problem loads, every query lies on a free cell,
             every planner type exists and accepts its parameters. Returns the loaded problem. */
