@@ -244,7 +244,7 @@ namespace
                 if (!kv.second.empty())
                     w.fail(kv.first, "a planner line has no value (" + lower + "=); its parameters are " + lower +
                                          ".PARAM = VALUE");
-                out.push_back({{"", type, {}}, false, kv.line});
+                out.push_back({{"", type, {}, {}, kv.line, "planner"}, false, kv.line});
                 continue;
             }
             const std::string param = kv.first.substr(dot + 1);
@@ -252,7 +252,7 @@ namespace
                 std::find_if(out.rbegin(), out.rend(), [&](const Instance &i) { return i.planner.type == type; });
             if (last == out.rend())
             {
-                out.push_back({{"", type, {}}, false, kv.line});
+                out.push_back({{"", type, {}, {}, kv.line, "planner"}, false, kv.line});
                 last = out.rbegin();
             }
             if (param == "name")
@@ -263,7 +263,10 @@ namespace
                 last->named = true;
             }
             else
+            {
                 last->planner.settings.push_back(param + "=" + kv.second);
+                last->planner.lines.push_back(kv.line);
+            }
         }
         // Unnamed instances: the registry name, then NAME_2, NAME_3, ... (logs, the table and the
         // pictures tell configurations apart by name).
@@ -529,6 +532,7 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
         else if (name.rfind("planner.", 0) == 0)
         {
             BenchPlanner p;
+            p.section = name;
             p.name = name.substr(8);
             p.type = p.name;
             if (!safeName(p.name))
@@ -541,7 +545,10 @@ terraplan::apps::BenchConfig terraplan::apps::readBenchConfig(const std::string 
                 if (kv.first == "type")
                     p.type = kv.second;
                 else
+                {
                     p.settings.push_back(kv.first + "=" + kv.second);
+                    p.lines.push_back(kv.line);
+                }
             }
             addPlanner(ws, p);
         }
@@ -596,16 +603,20 @@ terraplan::apps::Problem terraplan::apps::checkBenchConfig(const BenchConfig &co
     }
     for (const auto &p : config.planners)
     {
-        const Where w{config.file, "planner." + p.name};
+        const Where w{config.file, p.section.empty() ? "planner." + p.name : p.section, p.line};
         auto planner = ompl_ext::PlannerRegistry::instance().allocate(p.type, problem.si);
-        try
-        {
-            ompl_ext::applySettings(*planner, p.settings);
-        }
-        catch (const ompl_ext::RegistryError &e)
-        {
-            w.fail(p.settings.empty() ? "type" : "parameter", e.what());
-        }
+        // One setting at a time, so that an error names its line.
+        for (std::size_t i = 0; i < p.settings.size(); ++i)
+            try
+            {
+                ompl_ext::applySettings(*planner, {p.settings[i]});
+            }
+            catch (const ompl_ext::RegistryError &e)
+            {
+                Where at = w;
+                at.line = i < p.lines.size() ? p.lines[i] : p.line;
+                at.fail("parameter", e.what());
+            }
     }
     return problem;
 }

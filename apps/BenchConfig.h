@@ -27,6 +27,9 @@ namespace terraplan
             std::string name;                   ///< as logged (several configurations of a type differ by it)
             std::string type;                   ///< registry name
             std::vector<std::string> settings;  ///< "param=value"
+            std::vector<int> lines;             ///< the config line of each setting (0: none)
+            int line{0};                        ///< the config line of its OMPL.app [planner] line (0: none)
+            std::string section;                ///< "planner.NAME", or "planner" (OMPL.app's form)
         };
 
         /** \brief A benchmark experiment read from an INI config: terraplan's sections ([problem],
