@@ -485,6 +485,12 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
             rebuilt.push_back("logs/" + q.name + suffix + ".log");
             rebuilt.push_back(q.name + suffix + ".png");
         }
+        // This shard's saved paths replace those an earlier run of it left (other runs' indices).
+        std::error_code noPaths;
+        for (const auto &e : fs::directory_iterator(output + "/paths", noPaths))
+            for (const auto &q : config.queries)
+                if (e.path().filename().string().rfind(q.name + suffix + "_geometric_", 0) == 0)
+                    rebuilt.push_back("paths/" + e.path().filename().string());
         folder.inherit(rebuilt);
         const auto logs = folder.logs();
         rows = benchRows(config, readLogs(logs), problem.model == "paper");
