@@ -330,7 +330,7 @@ TEST(MessagesCli, BenchNumbersSayWhatIsAccepted)
             "msg_numbers.cfg", "[problem]\nmap = " + allRoads() + "\n[benchmark]\n" + c.line +
                                    "\n[query.a]\nstart = 1,1\ngoal = 2,2\n[planner.GridAStar]\n");
         const auto line = oneErrorLine(run("bench", {cfg}));
-        EXPECT_TRUE(has(line, cfg + ": [benchmark] " + c.says)) << line;
+        EXPECT_TRUE(has(line, cfg + ":4: [benchmark] " + c.says)) << line;
     }
 }
 
