@@ -250,6 +250,8 @@ fig.savefig(out, dpi=110)
             {
                 const auto &pdef = planner->getProblemDefinition();
                 const auto at = std::find(configured.begin(), configured.end(), planner.get());
+                if (at == configured.end())
+                    return;  // not one of ours (Benchmark runs only the planners added above)
                 const auto index = static_cast<std::size_t>(at - configured.begin());
                 const std::size_t runIndex = runsDone[index]++;
                 if (config.savePaths == "all" && pdef->hasSolution())  // approximate ones too, as OMPL.app

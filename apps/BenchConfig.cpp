@@ -18,12 +18,13 @@
 
 namespace
 {
-    /** One [section] of the INI file: its keys in order (a section may be empty). */
+    /** One key = value line, with its line number for messages. */
     struct Key
     {
         std::string first, second;  ///< key, value
         int line{0};
     };
+    /** One [section] of the INI file: its keys in order (a section may be empty). */
     struct Section
     {
         std::string name;
