@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -44,22 +43,43 @@ namespace
         return out;
     }
 
+    /** The fields of a CSV line ("..." may hold commas). */
+    std::vector<std::string> csvFields(const std::string &line)
+    {
+        std::vector<std::string> out(1);
+        bool quoted = false;
+        for (char c : line)
+            if (c == '"')
+                quoted = !quoted;
+            else if (c == ',' && !quoted)
+                out.emplace_back();
+            else
+                out.back() += c;
+        return out;
+    }
+
     /** table.csv's rows: planner -> solved runs, for \e query. */
     std::map<std::string, int> solvedByPlanner(const std::string &table, const std::string &query)
     {
         std::map<std::string, int> out;
         std::istringstream in(table);
         std::string line;
-        std::getline(in, line);  // header
-        // query,"x,y","x,y",planner,type,runs,solved,...
-        const std::regex row("^([^,]+),\"[^\"]*\",\"[^\"]*\",([^,]+),[^,]+,([0-9]+),([0-9]+),.*$");
+        std::getline(in, line);  // header: query,start,goal,planner,type,runs,solved,...
         while (std::getline(in, line))
         {
-            std::smatch m;
-            if (std::regex_match(line, m, row) && m[1] == query)
-                out[m[2]] = std::stoi(m[4]);
+            const auto f = csvFields(line);
+            if (f.size() > 6 && f[0] == query)
+                out[f[3]] = std::stoi(f[6]);
         }
         return out;
+    }
+
+    /** \e text with every \e from replaced by \e to. */
+    std::string replaced(std::string text, const std::string &from, const std::string &to)
+    {
+        for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+            text.replace(at, from.size(), to);
+        return text;
     }
 
     /** The planners the stdout line "picture FILE: A B C" names for \e picture. */
@@ -99,7 +119,7 @@ TEST(BenchDialectCli, NoPlotsKeepsTheDatabaseTableAndPicturesAndStatisticsNamesN
     const std::string cfgText = "[problem]\nmap = " + smallMap() +
                                 "\nlegend = paper\n[query.first]\nstart = 1,4\ngoal = 25,18\n[benchmark]\n"
                                 "time_limit = 0.2\nrun_count = 2\n%PLOTS%[planner.GridDijkstra]\n[planner.GridAStar]\n";
-    auto withPlots = [&](const std::string &line) { return std::regex_replace(cfgText, std::regex("%PLOTS%"), line); };
+    auto withPlots = [&](const std::string &line) { return replaced(cfgText, "%PLOTS%", line); };
     struct Case
     {
         std::string name, cfg;
@@ -155,8 +175,10 @@ TEST(BenchDialectCli, EveryConfiguredPlannerThatSolvedIsDrawnAndSaved)
         // save_paths = shortest: the drawn path, as OMPL.app names it (EXPERIMENT_PLANNER_RUN.path).
         bool saved = false;
         for (const auto &e : fs::directory_iterator(out + "/paths"))
-            saved = saved || std::regex_match(e.path().filename().string(),
-                                              std::regex("across_geometric_" + name + "_[01]\\.path"));
+        {
+            const std::string f = e.path().filename().string();
+            saved = saved || f == "across_geometric_" + name + "_0.path" || f == "across_geometric_" + name + "_1.path";
+        }
         EXPECT_EQ(saved, solved.at(name) > 0) << name;
     }
     EXPECT_GT(solved.at("GridAStar"), 0);  // deterministic; the sampling planners usually solve too
@@ -176,7 +198,7 @@ TEST(BenchDialectCli, TheTableCountsRunsOfALogThatNamesBITstarAsOMPLDoes)
     const std::string log = out + "/logs/q.shard-1-of-2.log";
     std::string text = readFile(log);
     ASSERT_NE(text.find("\ngeometric_BITstar\n"), std::string::npos);
-    text = std::regex_replace(text, std::regex("\ngeometric_BITstar\n"), "\ngeometric_kBITstar\n");
+    text = replaced(text, "\ngeometric_BITstar\n", "\ngeometric_kBITstar\n");
     std::ofstream(log, std::ios::trunc) << text;
     const auto r = bench({cfg, "--output", out, "--shard", "2/2"});
     ASSERT_EQ(r.code, 0) << r.out << r.err;
