@@ -38,6 +38,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <tuple>
 #include <cerrno>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -151,7 +152,7 @@ fig.savefig(out, dpi=110)
         std::optional<unsigned> runs;
         std::optional<double> time;
         std::optional<std::uint64_t> maxCells;
-        bool overwrite{false}, removeStale{false};
+        bool overwrite{false}, removeStale{false}, noPlots{false};
         unsigned shard{1}, shards{1};
     };
 
@@ -187,10 +188,12 @@ fig.savefig(out, dpi=110)
     };
 
     /** One query with every planner through ompl::tools::Benchmark: its log (only the runs that
-        finished, if interrupted: then Interrupted is rethrown) and its picture in \e dir. */
-    void runQuery(const terraplan::apps::BenchConfig &config, const terraplan::apps::Problem &problem,
-                  const terraplan::apps::BenchQuery &q, const BenchOptions &o, unsigned runsHere,
-                  const std::string &dir, Progress &progress)
+        finished, if interrupted: then Interrupted is rethrown) and its picture in \e dir. Returns
+        the picture's legend (the configurations whose best path it draws). */
+    std::vector<std::string> runQuery(const terraplan::apps::BenchConfig &config,
+                                      const terraplan::apps::Problem &problem, const terraplan::apps::BenchQuery &q,
+                                      const BenchOptions &o, unsigned runsHere, const std::string &dir,
+                                      Progress &progress)
     {
         using namespace terraplan;
         const std::string suffix = shardSuffix(o);
@@ -211,9 +214,13 @@ fig.savefig(out, dpi=110)
         bench.addExperimentParameter("shard", "VARCHAR", std::to_string(o.shard) + "/" + std::to_string(o.shards));
         // Each run's iteration budget (reset before every run), or-ed with Benchmark's time limit.
         const auto iterations = std::make_shared<apps::IterationLimit>(config.iterations);
+        // Runs are told apart by the planner object that made them, not by its name: a planner may
+        // rename itself (OMPL's BIT* calls itself kBITstar when k-nearest).
+        std::vector<const ompl::base::Planner *> configured;
         for (const auto &pc : config.planners)
         {
             auto planner = ompl_ext::PlannerRegistry::instance().allocate(pc.type, problem.si);
+            configured.push_back(planner.get());
             ompl_ext::applySettings(*planner, pc.settings);
             // A Ctrl-C ends the run in progress too (Benchmark makes the runs' own conditions).
             if (auto *guarded = dynamic_cast<ompl_ext::GuardedPlanner *>(planner.get()))
@@ -221,24 +228,45 @@ fig.savefig(out, dpi=110)
             planner->setName(pc.name);
             bench.addPlanner(planner);
         }
-        // Best path of each planner, for the picture.
-        std::map<std::string, std::pair<double, Points>> best;
+        // Best path of each configuration (index in config.planners), for the picture, with its
+        // run; with save_paths = all, every solution path (configuration, run, path).
+        struct Best
+        {
+            double cost;
+            Points points;
+            std::size_t run;
+        };
+        std::map<std::size_t, Best> best;
+        std::map<std::size_t, std::size_t> runsDone;
+        std::vector<std::tuple<std::size_t, std::size_t, Points>> allPaths;
+        auto pointsOf = [](const ompl::base::PathPtr &solution)
+        {
+            Points pts;
+            const auto *path = solution->as<ompl::geometric::PathGeometric>();
+            for (std::size_t i = 0; i < path->getStateCount(); ++i)
+            {
+                const auto *v = path->getState(i)->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+                pts.push_back({v[0], v[1]});
+            }
+            return pts;
+        };
         ompl_ext::recordRunProperties(
             bench,
             [&](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
             {
                 const auto &pdef = planner->getProblemDefinition();
+                const auto at = std::find(configured.begin(), configured.end(), planner.get());
+                if (at == configured.end())
+                    return;  // not one of ours (Benchmark runs only the planners added above)
+                const auto index = static_cast<std::size_t>(at - configured.begin());
                 if (config.iterations != 0)
                     run["iteration limit reached BOOLEAN"] = std::to_string(iterations->reached());
+                const std::size_t runIndex = runsDone[index]++;
+                if (config.savePaths == "all" && pdef->hasSolution())  // approximate ones too, as OMPL.app
+                    allPaths.emplace_back(index, runIndex, pointsOf(pdef->getSolutionPath()));
                 if (!pdef->hasExactSolution())
                     return;
-                const auto *path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-                Points pts;
-                for (std::size_t i = 0; i < path->getStateCount(); ++i)
-                {
-                    const auto *v = path->getState(i)->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-                    pts.push_back({v[0], v[1]});
-                }
+                const Points pts = pointsOf(pdef->getSolutionPath());
                 const auto score = problem.score(pts);
                 auto record = [&run](const char *key, double v)
                 {
@@ -250,10 +278,11 @@ fig.savefig(out, dpi=110)
                 record("path cost REAL", score.exact);
                 record("paper cost REAL", score.paper);
                 if (config.simplify)
-                    apps::recordSimplifiedRun(problem, *path, pdef->getGoal(), run);
-                auto &b = best[planner->getName()];
-                if (b.second.empty() || score.exact < b.first)
-                    b = {score.exact, pts};
+                    apps::recordSimplifiedRun(problem, *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>(),
+                                              pdef->getGoal(), run);
+                auto &b = best[index];
+                if (b.points.empty() || score.exact < b.cost)
+                    b = {score.exact, pts, runIndex};
             },
             [&]
             {
@@ -290,18 +319,35 @@ fig.savefig(out, dpi=110)
         ompl_ext::saveBenchmarkLog(bench, dir + "/logs/" + q.name + suffix + ".log");
 
         std::vector<apps::DrawnPath> drawn;
-        std::size_t index = 0;
-        for (const auto &pc : config.planners)
+        std::vector<std::string> legend;
+        for (std::size_t index = 0; index < config.planners.size(); ++index)
         {
-            const auto it = best.find(pc.name);
-            if (it != best.end())
-                drawn.push_back({it->second.second, plannerColour(pc.type, index), pc.name});
-            ++index;
+            const auto &pc = config.planners[index];
+            const auto it = best.find(index);
+            if (it == best.end())
+                continue;
+            drawn.push_back({it->second.points, plannerColour(pc.type, index), pc.name});
+            legend.push_back(pc.name);
+            if (config.savePaths == "shortest")
+                allPaths.emplace_back(index, it->second.run, it->second.points);
+        }
+        // OMPL.app's save_paths: EXPERIMENT_PLANNER_RUN.path, one state "x y" a line.
+        for (const auto &[index, run, points] : allPaths)
+        {
+            std::ostringstream text;
+            text << std::setprecision(17);
+            for (const auto &p : points)
+                text << p[0] << " " << p[1] << "\n";
+            fs::create_directories(dir + "/paths");
+            apps::writeFileBytes(dir + "/paths/" + q.name + suffix + "_geometric_" + config.planners[index].name + "_" +
+                                     std::to_string(run) + ".path",
+                                 text.str());
         }
         const auto shade = problem.dem ? maps::hillshadeMap(*problem.dem) : std::vector<std::uint8_t>();
         const std::string picture = dir + "/" + q.name + suffix + ".png";
         apps::writeFileBytes(picture, apps::encodePathImage(picture, *problem.roads, drawn, q.start, q.goal,
                                                             problem.dem ? &shade : nullptr));
+        return legend;
     }
 
     /** The experiments of every log in \e logs, by query (the log's experiment name). */
@@ -316,18 +362,27 @@ fig.savefig(out, dpi=110)
         return out;
     }
 
-    /** OMPL's database and plots from every log in the folder, then our summary picture. */
-    void statistics(const std::string &dir, const std::vector<std::string> &logs)
+    /** OMPL's database (and, with \e plots, its plots.pdf and our summary.png) from every log in
+        the folder. The tools run inside the folder on relative paths, so that statistics.txt,
+        which keeps what they print, names files as they are in the results folder (not the
+        working name OUT.running-PID or a temporary path). */
+    void statistics(const std::string &dir, const std::vector<std::string> &logs, bool plots)
     {
         std::string files;
         for (const auto &l : logs)
-            files += " " + quote(l);
-        const std::string db = dir + "/benchmark.db", out = quote(dir + "/statistics.txt");
-        if (runCommand("ompl_benchmark_statistics" + files + " -d " + quote(db) + " > " + out + " 2>&1") != 0)
+            files += " " + quote("logs/" + fs::path(l).filename().string());
+        const std::string in = "cd " + quote(dir) + " && ", out = " >> statistics.txt 2>&1";
+        terraplan::apps::writeFileBytes(dir + "/statistics.txt",
+                                        "# What ompl_benchmark_statistics" +
+                                            std::string(plots ? " and the summary plot script" : "") +
+                                            " printed while making this folder (paths relative to it).\n");
+        if (runCommand(in + "ompl_benchmark_statistics" + files + " -d benchmark.db" + out) != 0)
             throw std::runtime_error("ompl_benchmark_statistics could not read the logs (see its output in " + dir +
                                      "/statistics.txt)");
+        if (!plots)
+            return;
         // -p writes <database name>.pdf
-        if (runCommand("ompl_benchmark_statistics -d " + quote(db) + " -p >> " + out + " 2>&1") == 0 &&
+        if (runCommand(in + "ompl_benchmark_statistics -d benchmark.db -p" + out) == 0 &&
             fs::exists(dir + "/benchmark.pdf"))
             fs::rename(dir + "/benchmark.pdf", dir + "/plots.pdf");
         else
@@ -335,8 +390,7 @@ fig.savefig(out, dpi=110)
                       << "statistics.txt in the results)" << std::endl;
         terraplan::apps::throwIfInterrupted();
         terraplan::apps::writeFileBytes(dir + "/summary.py", SUMMARY_SCRIPT);
-        if (runCommand("/usr/bin/python3 " + quote(dir + "/summary.py") + " " + quote(db) + " " +
-                       quote(dir + "/summary.png") + " >> " + out + " 2>&1") != 0)
+        if (runCommand(in + "/usr/bin/python3 summary.py benchmark.db summary.png" + out) != 0)
             std::cerr << "terraplan: warning: no summary plot (needs Debian's python3-matplotlib; see "
                       << "statistics.txt in the results)" << std::endl;
         fs::remove(dir + "/summary.py");
@@ -358,6 +412,8 @@ fig.savefig(out, dpi=110)
             "runs", po::value<std::string>(), "override [benchmark] run_count")(
             "time", po::value<std::string>(), "override [benchmark] time_limit [s] (inf or more than 1e9: no limit)")(
             "max-cells", po::value<std::string>(), "override [problem] max_cells (largest raster accepted)")(
+            "no-plots", po::bool_switch(&o.noPlots),
+            "no plots.pdf and summary.png (the slow part of a short bench; [benchmark] plots = false)")(
             "help", "print this help");
         po::positional_options_description pos;
         pos.add("config", 1);
@@ -368,8 +424,8 @@ fig.savefig(out, dpi=110)
         if (help)
         {
             std::cout << "usage: terraplan bench CONFIG [--output DIR] [--overwrite] [--shard I/N] [--runs N] "
-                         "[--time S] [--max-cells N]\n"
-                      << desc;
+                         "[--time S] [--max-cells N] [--no-plots]\n"
+                      << desc << terraplan::apps::benchConfigFormat();
             if (!vm.count("help"))
                 throw std::invalid_argument("bench needs a CONFIG file");
         }
@@ -436,10 +492,17 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
     const std::string suffix = shardSuffix(o);
     Progress progress(config.queries.size() * config.planners.size() * runsHere);
     std::vector<BenchRow> rows;
+    std::string pictures;  // one line per picture: the planners it draws
     try
     {
         for (const auto &q : config.queries)
-            runQuery(config, problem, q, o, runsHere, folder.work(), progress);
+        {
+            const auto legend = runQuery(config, problem, q, o, runsHere, folder.work(), progress);
+            pictures += "picture " + q.name + suffix + ".png:";
+            for (const auto &name : legend)
+                pictures += " " + name;
+            pictures += legend.empty() ? " no planner solved\n" : "\n";
+        }
         throwIfInterrupted();
         // A shard adds to the folder: the other shards' logs and pictures join ours, and the
         // database, plots and table are made from all the logs.
@@ -449,8 +512,15 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
             rebuilt.push_back("logs/" + q.name + suffix + ".log");
             rebuilt.push_back(q.name + suffix + ".png");
         }
+        // This shard's saved paths replace those an earlier run of it left (other runs' indices).
+        std::error_code noPaths;
+        for (const auto &e : fs::directory_iterator(output + "/paths", noPaths))
+            for (const auto &q : config.queries)
+                if (e.path().filename().string().rfind(q.name + suffix + "_geometric_", 0) == 0)
+                    rebuilt.push_back("paths/" + e.path().filename().string());
         folder.inherit(rebuilt);
-        rows = writeBenchResults(config, folder.work(), folder.logs(), problem.model == "paper");
+        rows = writeBenchResults(config, folder.work(), folder.logs(), problem.model == "paper",
+                                 config.plots && !o.noPlots);
         throwIfInterrupted();
         folder.commit();
     }
@@ -464,20 +534,21 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
         return 128 + signal;
     }
 
-    std::cout << "results in " << output << "/ (logs/, benchmark.db, plots.pdf, table.csv, summary.png, one "
+    std::cout << "results in " << output << "/ (logs/, benchmark.db, "
+              << (config.plots && !o.noPlots ? "plots.pdf, summary.png, " : "") << "table.csv, one "
               << "picture per query" << (o.shards > 1 ? " and shard" : "") << ")\n"
-              << benchSummaryText(rows);
+              << benchSummaryText(rows) << pictures;
     return 0;
 }
 
 std::vector<terraplan::apps::BenchRow> terraplan::apps::writeBenchResults(const BenchConfig &config,
                                                                           const std::string &dir,
                                                                           const std::vector<std::string> &logs,
-                                                                          bool paperModel)
+                                                                          bool paperModel, bool plots)
 {
     auto rows = benchRows(config, readLogs(logs), paperModel);
     writeFileBytes(dir + "/table.csv", benchTableCsv(rows));
-    statistics(dir, logs);
+    statistics(dir, logs, plots);
     return rows;
 }
 

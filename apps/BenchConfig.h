@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,9 +27,14 @@ namespace terraplan
             std::string name;                   ///< as logged (several configurations of a type differ by it)
             std::string type;                   ///< registry name
             std::vector<std::string> settings;  ///< "param=value"
+            std::vector<int> lines;             ///< the config line of each setting (0: none)
+            int line{0};                        ///< the config line of its OMPL.app [planner] line (0: none)
+            std::string section;                ///< "planner.NAME", or "planner" (OMPL.app's form)
         };
 
-        /** \brief A benchmark experiment read from an INI config (OMPL.app style). */
+        /** \brief A benchmark experiment read from an INI config: terraplan's sections ([problem],
+            [query.NAME], [benchmark], [planner.NAME]) or OMPL.app's form ([problem] name, start.x,
+            ..., one [planner] section of lower-case names), or a mix. */
         struct BenchConfig
         {
             std::string file;
@@ -41,7 +47,10 @@ namespace terraplan
             std::uint32_t seed{1};
             std::uint64_t iterations{0};  ///< planner iterations per run (apps/Iterations.h); 0: no limit
             bool simplify{true};          ///< simplify each solution with the objective (apps/Simplify.h)
-            std::string output;           ///< results folder
+            std::string output;                   ///< results folder
+            bool plots{true};                     ///< plots.pdf and summary.png ([benchmark] plots; bench --no-plots)
+            std::string savePaths{"none"};        ///< none | all | shortest (OMPL.app's save_paths)
+            std::optional<double> costThreshold;  ///< OMPL.app's objective.threshold, in cost units
         };
 
         /** \brief Read and check a config. Relative paths in [problem] are relative to the config
@@ -49,6 +58,9 @@ namespace terraplan
             (std::invalid_argument). Map-level checks (files, queries on the map, planner
             parameters) are done by checkBenchConfig. */
         BenchConfig readBenchConfig(const std::string &path);
+
+        /** \brief The config format, both dialects, as bench --help prints it. */
+        const char *benchConfigFormat();
 
         /** \brief Check what needs the maps: the problem loads, every query lies on a free cell,
             every planner type exists and accepts its parameters. Returns the loaded problem. */

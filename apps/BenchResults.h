@@ -14,10 +14,12 @@ namespace terraplan
         /** \brief What `bench` makes from the logs once its runs are done, and `merge` from the
             shards' logs: table.csv, benchmark.db, plots.pdf, summary.png (and statistics.txt,
             the tools' output) in \e dir, from every log in \e logs (all shards of \e config).
-            \e paperModel: the table's ratio is taken in the paper model (cost = paper). Returns
+            \e paperModel: the table's ratio is taken in the paper model (cost = paper). \e plots:
+            plots.pdf and summary.png too (off: `--no-plots`, `plots = false`). Returns
             the table's rows. Throws Interrupted when a signal asked to stop. */
         std::vector<BenchRow> writeBenchResults(const BenchConfig &config, const std::string &dir,
-                                                const std::vector<std::string> &logs, bool paperModel);
+                                                const std::vector<std::string> &logs, bool paperModel,
+                                                bool plots);
 
         /** \brief The hash of a config file's bytes that a results folder's marker records
             (shards of one experiment have the same). */

@@ -2,21 +2,20 @@
 #define TERRAPLAN_APPS_BENCH_RUN_KEYS_H
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace terraplan
 {
     namespace apps
     {
-        /** \brief The [benchmark] key \e key (iterations) of \e file: a whole number from 1 to
-            MAX_ITERATIONS (apps/Iterations.h), or std::invalid_argument "FILE: [benchmark] KEY:
-            'V' is not a whole number from 1 to 4294967295". */
-        std::uint64_t iterationsKey(const std::string &file, const std::string &key, const std::string &value);
+        /** \brief The value of the [benchmark] key iterations: a whole number from 1 to
+            MAX_ITERATIONS (apps/Iterations.h); nothing if it is not one. */
+        std::optional<std::uint64_t> parseIterations(const std::string &value);
 
-        /** \brief The [benchmark] switch \e key (simplify) of \e file: true, on, yes, 1 or false,
-            off, no, 0; else std::invalid_argument "FILE: [benchmark] KEY: 'V' is not true or
-            false". */
-        bool switchKey(const std::string &file, const std::string &key, const std::string &value);
+        /** \brief The value of a [benchmark] switch (simplify, plots): true, on, yes, 1 or false,
+            off, no, 0; nothing otherwise. */
+        std::optional<bool> parseSwitch(const std::string &value);
     }  // namespace apps
 }  // namespace terraplan
 

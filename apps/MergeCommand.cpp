@@ -34,7 +34,7 @@ namespace
     {
         std::string output, config;
         std::vector<std::string> shards;  // the shards' results folders
-        bool overwrite{false}, removeStale{false};
+        bool overwrite{false}, removeStale{false}, noPlots{false};
     };
 
     MergeOptions parseOptions(const std::vector<std::string> &args, bool &help)
@@ -48,6 +48,7 @@ namespace
                            "replace the output if it is a results folder terraplan wrote (and holds nothing else)")(
             "remove-stale", po::bool_switch(&o.removeStale),
             "remove the folders OUT.running-PID left by killed runs into the same output")(
+            "no-plots", po::bool_switch(&o.noPlots), "no plots.pdf or summary.png (as the config's plots = false)")(
             "folders", po::value(&o.shards)->multitoken(), "the shards' results folders")("help", "print this help");
         po::positional_options_description pos;
         pos.add("folders", -1);
@@ -57,7 +58,7 @@ namespace
         help = vm.count("help") || o.shards.empty() || o.output.empty();
         if (help)
         {
-            std::cout << "usage: terraplan merge --output OUT SHARD_DIR... [--config CFG] [--overwrite]\n"
+            std::cout << "usage: terraplan merge --output OUT SHARD_DIR... [--config CFG] [--overwrite] [--no-plots]\n"
                          "Merges the results folders of the shards of one experiment (bench --shard I/N, "
                          "e.g. one per Slurm array task) into one.\n"
                       << desc;
@@ -312,7 +313,8 @@ int terraplan::apps::mergeCommand(const std::vector<std::string> &args)
             throwIfInterrupted();
         }
         folder.inherit(rebuilt);
-        rows = writeBenchResults(config, folder.work(), folder.logs(), config.problem.cost == "paper");
+        rows = writeBenchResults(config, folder.work(), folder.logs(), config.problem.cost == "paper",
+                                 config.plots && !o.noPlots);
         throwIfInterrupted();
         folder.commit();
     }

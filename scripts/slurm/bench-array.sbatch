@@ -32,4 +32,5 @@ fi
 terraplan=${TERRAPLAN:-$(command -v terraplan || echo "${SLURM_SUBMIT_DIR:-.}/build/apps/terraplan")}
 mkdir -p "$base"
 echo "terraplan bench on $(hostname): array job ${SLURM_ARRAY_JOB_ID:-?} task $SLURM_ARRAY_TASK_ID -> $base/task-$SLURM_ARRAY_TASK_ID"
-exec "$terraplan" bench "$cfg" --shard auto --output "$base/task-$SLURM_ARRAY_TASK_ID" "$@"
+# No plots per task: the merge job makes them once, from all the logs.
+exec "$terraplan" bench "$cfg" --shard auto --no-plots --output "$base/task-$SLURM_ARRAY_TASK_ID" "$@"

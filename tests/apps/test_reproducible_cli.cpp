@@ -290,7 +290,12 @@ TEST(ReproducibleCli, BenchRejectsBadIterationsAndSimplify)
         const std::string out = tempDir() + "/bench_bad";
         const auto r = runTerraplan({"bench", cfg, "--output", out});
         EXPECT_EQ(r.code, 2) << c.first << ": " << describe(r);
-        EXPECT_EQ(r.err, "terraplan: error: " + cfg + ": [benchmark] " + c.second + "\n") << c.first;
+        // "CFG:LINE: [benchmark] KEY: ...": the line of the key in the config.
+        const std::string head = "terraplan: error: " + cfg + ":", tail = ": [benchmark] " + c.second + "\n";
+        EXPECT_EQ(r.err.rfind(head, 0), 0u) << r.err;
+        ASSERT_GE(r.err.size(), tail.size()) << r.err;
+        EXPECT_EQ(r.err.substr(r.err.size() - tail.size()), tail) << c.first;
+        EXPECT_NE(r.err.find_first_of("0123456789", head.size()), std::string::npos) << r.err;
         EXPECT_FALSE(fs::exists(out)) << c.first;
     }
 }
