@@ -19,27 +19,7 @@ using terraplan::test::tempDir;
 
 namespace
 {
-    /** 30 x 20, paper colours: white (100) ground, green (1) road on row 4 and column 25, black
-        wall on column 12 below row 8. */
-    const std::string &benchMap()
-    {
-        static const std::string path = []
-        {
-            std::vector<std::uint8_t> px;
-            for (int y = 0; y < 20; ++y)
-                for (int x = 0; x < 30; ++x)
-                {
-                    std::array<std::uint8_t, 3> c{{255, 255, 255}};
-                    if (y == 4 || x == 25)
-                        c = {{0, 255, 0}};
-                    if (x == 12 && y > 8)
-                        c = {{0, 0, 0}};
-                    px.insert(px.end(), c.begin(), c.end());
-                }
-            return terraplan::test::writeImage("bench.png", 30, 20, 3, px);
-        }();
-        return path;
-    }
+    const std::string &benchMap() { return terraplan::test::benchRoadsImage(); }
 
     std::string config(const std::string &name, const std::string &extra = "", unsigned runs = 2,
                        const std::string &planners =

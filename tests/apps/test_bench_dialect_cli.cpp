@@ -97,21 +97,7 @@ namespace
     }
 
     /** 30 x 20 map of the paper's colours: a road on row 4 and column 25, a wall on column 12. */
-    std::string smallMap()
-    {
-        std::vector<std::uint8_t> px;
-        for (int y = 0; y < 20; ++y)
-            for (int x = 0; x < 30; ++x)
-            {
-                std::array<std::uint8_t, 3> c{{255, 255, 255}};
-                if (y == 4 || x == 25)
-                    c = {{0, 255, 0}};
-                if (x == 12 && y > 8)
-                    c = {{0, 0, 0}};
-                px.insert(px.end(), c.begin(), c.end());
-            }
-        return terraplan::test::writeImage("dialect_small.png", 30, 20, 3, px);
-    }
+    std::string smallMap() { return terraplan::test::benchRoadsImage(); }
 }  // namespace
 
 TEST(BenchDialectCli, NoPlotsKeepsTheDatabaseTableAndPicturesAndStatisticsNamesNoTemporaryPath)

@@ -15,6 +15,7 @@ namespace fs = std::filesystem;
 using terraplan::test::CliResult;
 using terraplan::test::readFile;
 using terraplan::test::runCli;
+using terraplan::test::runsPerPlanner;
 using terraplan::test::tempDir;
 
 namespace
@@ -66,15 +67,6 @@ namespace
         return runCli("env", all);
     }
 
-    /** (query, planner, runs) of every planner in a results database, one line each. */
-    std::string runsPerPlanner(const std::string &db)
-    {
-        return terraplan::test::sqlite(db,
-                                       "SELECT experiments.name, plannerConfigs.name, COUNT(*) FROM runs "
-                                       "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
-                                       "JOIN experiments ON runs.experimentid = experiments.id "
-                                       "GROUP BY 1, 2 ORDER BY 1, 2");
-    }
 
     std::size_t lines(const std::string &s)
     {

@@ -50,3 +50,12 @@ std::string terraplan::test::sqlite(const std::string &db, const std::string &qu
         out.pop_back();
     return out;
 }
+
+std::string terraplan::test::runsPerPlanner(const std::string &db)
+{
+    return sqlite(db,
+                  "SELECT experiments.name, plannerConfigs.name, COUNT(*) FROM runs "
+                  "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
+                  "JOIN experiments ON runs.experimentid = experiments.id "
+                  "GROUP BY 1, 2 ORDER BY 1, 2");
+}

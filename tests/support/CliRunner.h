@@ -28,6 +28,10 @@ namespace terraplan
             newlines dropped; a failing query fails the calling test. */
         std::string sqlite(const std::string &db, const std::string &query);
 
+        /** \brief (query, planner, runs) of every planner in a results database, one line each,
+            "query|planner|runs", sorted. */
+        std::string runsPerPlanner(const std::string &db);
+
         /** \brief Single-quoted for /bin/sh. */
         std::string shellQuoted(const std::string &s);
     }  // namespace test

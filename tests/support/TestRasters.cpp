@@ -75,6 +75,26 @@ std::string terraplan::test::writeImage(const std::string &name, int width, int 
     return path;
 }
 
+const std::string &terraplan::test::benchRoadsImage()
+{
+    static const std::string path = []
+    {
+        std::vector<std::uint8_t> px;
+        for (int y = 0; y < 20; ++y)
+            for (int x = 0; x < 30; ++x)
+            {
+                std::array<std::uint8_t, 3> c{{255, 255, 255}};
+                if (y == 4 || x == 25)
+                    c = {{0, 255, 0}};
+                if (x == 12 && y > 8)
+                    c = {{0, 0, 0}};
+                px.insert(px.end(), c.begin(), c.end());
+            }
+        return writeImage("bench.png", 30, 20, 3, px);
+    }();
+    return path;
+}
+
 std::string terraplan::test::writeFloatTiff(const std::string &name, int width, int height,
                                             const std::vector<float> &values, std::optional<double> noData,
                                             std::optional<std::array<double, 6>> geoTransform, int epsg)

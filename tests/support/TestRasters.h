@@ -26,6 +26,11 @@ namespace terraplan
         std::string writeImage(const std::string &name, int width, int height, int bands,
                                const std::vector<std::uint8_t> &pixels);
 
+        /** \brief The bench tests' map, written once per process: 30 x 20, paper colours, white
+            (100) ground, green (1) road on row 4 and column 25, black wall on column 12 below row
+            8. Returns its path. */
+        const std::string &benchRoadsImage();
+
         /** \brief Write a one-band Float32 GeoTIFF, optionally with nodata and a geotransform
             (and EPSG code; 0 = none). */
         std::string writeFloatTiff(const std::string &name, int width, int height, const std::vector<float> &values,
