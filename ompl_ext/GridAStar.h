@@ -22,8 +22,9 @@ namespace terraplan
             /** \brief An A* planner for \e si. */
             explicit GridAStar(const ompl::base::SpaceInformationPtr &si);
 
-            /** \brief Heuristic weight (1 = optimal). */
-            void setHeuristicWeight(double w) { heuristicWeight_ = w < 1.0 ? 1.0 : w; }
+            /** \brief Heuristic weight (1 = optimal; finite, >= 1: throws ompl::Exception otherwise,
+                and setParam() returns false). */
+            void setHeuristicWeight(double w);
             /** \brief Heuristic weight (1 = optimal). */
             double getHeuristicWeight() const { return heuristicWeight_; }
         };

@@ -5,10 +5,12 @@
 #include <terraplan/ompl_ext/StatusReason.h>
 
 #include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
 
 #include <atomic>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace terraplan
 {
@@ -29,7 +31,17 @@ namespace terraplan
             objective without one is searched through OMPL calls on lattice states instead
             (isValid, checkMotion, motionCost): slow but general. Goals given as states
             (GoalState, GoalStates) are their cells; any other goal region is every free cell
-            whose centre satisfies it.
+            whose centre satisfies it; A* guides a search to such a region (a GoalRegion) by
+            min edge cost per unit length x max(0, distanceGoal - threshold), admissible and
+            consistent because distanceGoal is the Euclidean distance to the region.
+
+            Life cycle (as OMPL's planners): solve() may be called again without clear(); it
+            searches again from every valid start state of the problem definition (those of the
+            earlier solves and any added since), returns the same solution on an unchanged problem
+            and does not add it to the problem definition a second time. getPlannerData() gives
+            the start and goal vertices and the solution's states and edges (weights: their
+            costs); with planner_data_tree also every closed cell's centre and the edge from its
+            parent (the search tree, for visualisation).
 
             Working memory: 5 bytes per cell (a flag byte with the parent direction, and a float
             upper bound of the best queued cost; exact costs stay doubles in the queue) plus the
@@ -45,10 +57,15 @@ namespace terraplan
             void clear() override;
             void getPlannerData(ompl::base::PlannerData &data) const override;
 
-            /** \brief Expansions between checks of the termination condition. */
-            void setCheckInterval(unsigned n) { checkInterval_ = n == 0 ? 1 : n; }
+            /** \brief Expansions between checks of the termination condition (>= 1; throws
+                ompl::Exception for 0, and setParam() returns false). */
+            void setCheckInterval(unsigned n);
             /** \brief Expansions between checks of the termination condition. */
             unsigned getCheckInterval() const { return checkInterval_; }
+            /** \brief Whether getPlannerData() adds the search tree (closed cells, parent edges). */
+            void setPlannerDataTree(bool on) { plannerDataTree_ = on; }
+            /** \brief Whether getPlannerData() adds the search tree. */
+            bool getPlannerDataTree() const { return plannerDataTree_; }
 
             /** \brief Cells expanded by the last solve(). */
             std::uint64_t expansions() const { return expansions_.load(); }
@@ -67,14 +84,24 @@ namespace terraplan
             double heuristicWeight_{1.0};
 
         private:
+            /** \brief Free the states of the planner data's search tree. */
+            void freeTreeStates() const;
+
             bool useHeuristic_;
             unsigned checkInterval_{4096};
+            bool plannerDataTree_{false};
             std::unique_ptr<detail::LatticeCells> cells_;  ///< the space's unit cells
             objectives::LatticeViewPtr lattice_;
             std::unique_ptr<detail::Workspace> ws_;
             std::atomic<std::uint64_t> expansions_{0};
             std::atomic<std::size_t> memoryBytes_{0};
-            std::string reason_;  ///< why the last solve() aborted
+            std::string reason_;           ///< why the last solve() aborted
+            std::vector<double> regionH_;  ///< per cell: distance to a goal region (A* on a GoalRegion)
+            bool searched_{false};         ///< whether ws_ holds the flags of the last search
+            std::vector<objectives::CellIndex> lastCells_;         ///< cells of the last solution
+            const ompl::base::State *lastStart_{nullptr};          ///< its start state
+            ompl::geometric::PathGeometricPtr lastPath_;           ///< the last solution
+            mutable std::vector<ompl::base::State *> treeStates_;  ///< planner data's tree, per closed cell
         };
     }  // namespace ompl_ext
 }  // namespace terraplan

@@ -5,6 +5,7 @@
 #include <terraplan/ompl_ext/StatusReason.h>
 
 #include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <atomic>
@@ -26,7 +27,7 @@ namespace terraplan
 
         /** \brief NIACO, an improved ant colony planner, on the 8-connected lattice of the space's
             cells with the objective's exact edge costs (the lattice view the grid planners use;
-            an objective without one makes setup() fail).
+            an objective without one makes setup() throw ompl::Exception).
 
             Frame: the Ant Colony System (ACS). Ant k at cell i moves to the unvisited neighbour j
             (edges(i), tabu excluded) with the pseudo-random proportional rule: with probability
@@ -77,7 +78,11 @@ namespace terraplan
               isolated expensive cells on the paper 3D query 3 left it at 1.87 x the optimum;
               with the refinement ~1.00 x). refine_radius 0 restores the plain colony.
             - Anytime: the best path so far is kept and returned (an exact solution: it reaches
-              the goal) when the iterations end or the termination condition fires.
+              the goal) when the iterations end or the termination condition fires. A solve()
+              without clear() on the same start and goal cells resumes the colony: its pheromone,
+              best path, evaporation rate and random streams carry on for another T iterations
+              (q0 and the deposit stay at the ends of their schedules), so the cost never gets
+              worse; an unimproved best path is not added to the problem definition again.
             Defaults [chosen, sized for ~1 s on 1024 x 1024 road maps]: ants 12, iterations 40,
             alpha 2, beta 3, q0 0.98 -> 0.7, rho 0.3 -> 0.05, local_rho 0.1, deposit 4,
             dead_penalty 0.1, refine_radius 8,
@@ -111,51 +116,52 @@ namespace terraplan
             ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
             /** \brief Forget the last run (calls Planner::clear()). */
             void clear() override;
-            /** \brief Planner data: the run's figures as properties. */
+            /** \brief Planner data: start, goal and best-path vertices and edges (weights: their
+                costs), the run's figures as properties. */
             void getPlannerData(ompl::base::PlannerData &data) const override;
 
             /** \brief Ants per iteration. */
-            void setAnts(unsigned n) { ants_ = n == 0 ? 1 : n; }
+            void setAnts(unsigned n);
             /** \brief Ants per iteration. */
             unsigned getAnts() const { return ants_; }
             /** \brief Iterations T per solve (also the length of the q0 and deposit schedules). */
-            void setIterations(unsigned n) { iterations_ = n == 0 ? 1 : n; }
+            void setIterations(unsigned n);
             /** \brief Iterations T per solve. */
             unsigned getIterations() const { return iterations_; }
             /** \brief Pheromone exponent. */
-            void setAlpha(double a) { alpha_ = a; }
+            void setAlpha(double a);
             /** \brief Pheromone exponent. */
             double getAlpha() const { return alpha_; }
             /** \brief Heuristic exponent. */
-            void setBeta(double b) { beta_ = b; }
+            void setBeta(double b);
             /** \brief Heuristic exponent. */
             double getBeta() const { return beta_; }
             /** \brief Greedy-choice probability at the first iteration. */
-            void setQ0Start(double q) { q0Start_ = q; }
+            void setQ0Start(double q);
             /** \brief Greedy-choice probability at the first iteration. */
             double getQ0Start() const { return q0Start_; }
             /** \brief Greedy-choice probability at the last iteration. */
-            void setQ0End(double q) { q0End_ = q; }
+            void setQ0End(double q);
             /** \brief Greedy-choice probability at the last iteration. */
             double getQ0End() const { return q0End_; }
             /** \brief Evaporation rate at the first iteration. */
-            void setRhoStart(double r) { rhoStart_ = r; }
+            void setRhoStart(double r);
             /** \brief Evaporation rate at the first iteration. */
             double getRhoStart() const { return rhoStart_; }
             /** \brief Floor of the evaporation rate. */
-            void setRhoMin(double r) { rhoMin_ = r; }
+            void setRhoMin(double r);
             /** \brief Floor of the evaporation rate. */
             double getRhoMin() const { return rhoMin_; }
             /** \brief ACS local update rate xi. */
-            void setLocalRho(double r) { localRho_ = r; }
+            void setLocalRho(double r);
             /** \brief ACS local update rate xi. */
             double getLocalRho() const { return localRho_; }
             /** \brief Deposit scale Q (in units of tau0 C_greedy). */
-            void setDeposit(double q) { deposit_ = q; }
+            void setDeposit(double q);
             /** \brief Deposit scale Q. */
             double getDeposit() const { return deposit_; }
             /** \brief Factor on the pheromone of a cell an ant backtracked out of (1: no penalty). */
-            void setDeadPenalty(double f) { deadPenalty_ = f; }
+            void setDeadPenalty(double f);
             /** \brief Factor on the pheromone of a dead-end cell. */
             double getDeadPenalty() const { return deadPenalty_; }
             /** \brief Corridor half-width [cells] of the refinement of a new best path (0: off). */
@@ -167,7 +173,7 @@ namespace terraplan
             /** \brief Steps per ant (0: automatic). */
             unsigned getStepCap() const { return stepCap_; }
             /** \brief Worker threads for the ants of an iteration (the result does not depend on it). */
-            void setThreads(unsigned n) { threads_ = n == 0 ? 1 : n; }
+            void setThreads(unsigned n);
             /** \brief Worker threads. */
             unsigned getThreads() const { return threads_; }
             /** \brief Seed of the next solves (0: draw one from ompl::RNG per solve). */
@@ -218,7 +224,8 @@ namespace terraplan
             std::atomic<std::uint64_t> antsDone_{0};
             std::atomic<double> bestCost_;
             std::atomic<std::size_t> memoryBytes_{0};
-            std::string reason_;  ///< why the last solve() aborted
+            std::string reason_;                          ///< why the last solve() aborted
+            ompl::geometric::PathGeometricPtr lastPath_;  ///< the last solution added
         };
     }  // namespace ompl_ext
 }  // namespace terraplan

@@ -1,19 +1,34 @@
 #include <terraplan/ompl_ext/GridPlanner.h>
 
+#include <terraplan/ompl_ext/src/CheckedParam.h>
 #include <terraplan/ompl_ext/src/GridSearch.h>
 #include <terraplan/ompl_ext/src/LatticeQuery.h>
 #include <terraplan/ompl_ext/src/OmplLatticeKernel.h>
 
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace
 {
     using terraplan::objectives::CellIndex;
+
+    /** A lower bound of a kernel's cost per unit of Euclidean length [cost / state-space unit]:
+        an orthogonal edge (length 1) costs at least hOrth, a diagonal one (length sqrt 2) at
+        least hDiag. */
+    template <class Kernel>
+    double costPerUnitLength(const Kernel &k)
+    {
+        return std::max(0.0, std::min(k.hOrth, k.hDiag / std::sqrt(2.0)));
+    }
 }  // namespace
 
 terraplan::ompl_ext::GridPlanner::GridPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name,
@@ -28,13 +43,33 @@ terraplan::ompl_ext::GridPlanner::GridPlanner(const ompl::base::SpaceInformation
     specs_.directed = true;
     specs_.multithreaded = false;
     specs_.recognizedGoal = ompl::base::GOAL_ANY;
-    declareParam<unsigned>("check_interval", this, &GridPlanner::setCheckInterval, &GridPlanner::getCheckInterval,
-                           "1:1:1000000");
+    detail::declareCheckedParam<unsigned>(params_, "check_interval", this, &GridPlanner::setCheckInterval,
+                                          &GridPlanner::getCheckInterval, "1:1:1000000");
+    detail::declareCheckedParam<bool>(params_, "planner_data_tree", this, &GridPlanner::setPlannerDataTree,
+                                      &GridPlanner::getPlannerDataTree, "0,1");
     addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(expansions()); });
     addPlannerProgressProperty("working memory bytes INTEGER", [this] { return std::to_string(memoryBytes()); });
 }
 
-terraplan::ompl_ext::GridPlanner::~GridPlanner() = default;
+terraplan::ompl_ext::GridPlanner::~GridPlanner()
+{
+    freeTreeStates();
+}
+
+void terraplan::ompl_ext::GridPlanner::setCheckInterval(unsigned n)
+{
+    if (n == 0)
+        throw ompl::Exception(getName() + ": check_interval must be at least 1");
+    checkInterval_ = n;
+}
+
+void terraplan::ompl_ext::GridPlanner::freeTreeStates() const
+{
+    for (ompl::base::State *s : treeStates_)
+        if (s)
+            si_->freeState(s);
+    treeStates_.clear();
+}
 
 void terraplan::ompl_ext::GridPlanner::setup()
 {
@@ -67,6 +102,11 @@ void terraplan::ompl_ext::GridPlanner::clear()
 {
     ompl::base::Planner::clear();
     expansions_ = 0;
+    searched_ = false;
+    lastCells_.clear();
+    lastStart_ = nullptr;
+    lastPath_.reset();
+    freeTreeStates();
     // The working arrays stay allocated (they are reset at the start of every solve) so that
     // repeated benchmark runs measure the search, not the page faults of a fresh allocation.
 }
@@ -75,6 +115,8 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::solve(const ompl::ba
 {
     reason_.clear();
     checkValidity();
+    freeTreeStates();
+    searched_ = false;
     const std::string &name = getName();
     if (!pdef_->hasOptimizationObjective())
     {
@@ -86,7 +128,9 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::solve(const ompl::ba
     detail::Query q;
     q.width = cells_->width;
     q.height = cells_->height;
-    const auto starts = detail::startCells(pis_, *cells_, lattice_.get(), name);
+    // Every start state of the problem, also on a second solve() (PlannerInputStates hands each
+    // out once only, which made a second solve() without clear() fail with INVALID_START).
+    const auto starts = detail::startCells(si_, *pdef_, *cells_, lattice_.get(), name);
     if (starts.empty())
     {
         OMPL_ERROR("%s: no valid start state", name.c_str());
@@ -94,16 +138,29 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::solve(const ompl::ba
     }
     for (const auto &s : starts)
         q.starts.push_back(s.first);
-    const auto goals = detail::goalCells(si_, pdef_->getGoal().get(), *cells_, lattice_.get());
+    const ompl::base::Goal *goal = pdef_->getGoal().get();
+    const auto goals = detail::goalCells(si_, goal, *cells_, lattice_.get(), useHeuristic_ ? &regionH_ : nullptr);
     if (goals.empty())
     {
-        OMPL_ERROR("%s: no valid goal (goal states outside the lattice or on blocked cells)", name.c_str());
+        OMPL_ERROR("%s: %s", name.c_str(), detail::noGoalMessage(goal).c_str());
         return ompl::base::PlannerStatus::INVALID_GOAL;
     }
     for (const auto &g : goals)
         q.goals.push_back(g.first);
 
     q.useHeuristic = useHeuristic_ && q.goals.size() <= detail::MAX_HEURISTIC_GOALS;
+    if (useHeuristic_ && !q.useHeuristic && !regionH_.empty() && lattice_)
+    {
+        // A goal region of many cells: the distance to it [cells] times the least cost per unit
+        // length (with few goal cells the octile distance to them is the better bound).
+        const double rate = std::visit([](const auto &k) { return costPerUnitLength(k); }, lattice_->kernel());
+        for (double &v : regionH_)
+            v *= rate;
+        q.cellHeuristic = regionH_.data();
+        q.useHeuristic = true;
+    }
+    else
+        std::vector<double>().swap(regionH_);
     if (useHeuristic_ && !q.useHeuristic)
         OMPL_INFORM("%s: %zu goal cells; searching without a heuristic", name.c_str(), q.goals.size());
     q.heuristicWeight = heuristicWeight_;
@@ -117,8 +174,9 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::solve(const ompl::ba
         r = detail::search(
             detail::OmplLatticeKernel(si_, *opt, cells_->width, cells_->height, cells_->lowX, cells_->lowY), q, *ws_,
             ptc);
+    searched_ = true;
     expansions_ = r.expansions;
-    memoryBytes_ = ws_->bytes();
+    memoryBytes_ = ws_->bytes() + regionH_.capacity() * sizeof(double);
 
     if (r.outcome == detail::Outcome::TERMINATED)
     {
@@ -134,23 +192,107 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::solve(const ompl::ba
         return ompl::base::PlannerStatus::ABORT;
     }
 
-    const auto cells = detail::tracePath(*ws_, cells_->width, r.goal);
+    auto cells = detail::tracePath(*ws_, cells_->width, r.goal);
     const ompl::base::State *startState = nullptr;
     for (const auto &s : starts)
         if (s.first == cells.front())
+        {
             startState = s.second;
+            break;
+        }
+    // The same answer as the last solve(), still held by the problem definition: not added twice.
+    if (lastPath_ && cells == lastCells_ && startState == lastStart_)
+        for (const auto &sol : pdef_->getSolutions())
+            if (sol.path_ == lastPath_)
+                return ompl::base::PlannerStatus::EXACT_SOLUTION;
     const auto path = detail::latticePath(si_, *cells_, cells, startState, goals);
+    // Lattice edges are valid by construction; checking the few segments of the answer is cheap,
+    // proves it, and makes the benchmark's "valid segment fraction" report the truth (1).
+    for (std::size_t i = 1; i < path->getStateCount(); ++i)
+        if (!si_->checkMotion(path->getState(i - 1), path->getState(i)))
+            OMPL_ERROR("%s: segment %zu of the lattice path is not a valid motion", name.c_str(), i - 1);
     const ompl::base::Cost cost = path->cost(opt);
     ompl::base::PlannerSolution psol(path);
     psol.setPlannerName(name);
     psol.setOptimized(opt, cost, opt->isSatisfied(cost));
     pdef_->addSolutionPath(psol);
+    lastCells_ = std::move(cells);
+    lastStart_ = startState;
+    lastPath_ = path;
     return ompl::base::PlannerStatus::EXACT_SOLUTION;
 }
 
 void terraplan::ompl_ext::GridPlanner::getPlannerData(ompl::base::PlannerData &data) const
 {
-    ompl::base::Planner::getPlannerData(data);
+    namespace ob = ompl::base;
+    ob::Planner::getPlannerData(data);
     data.properties["expansions INTEGER"] = std::to_string(expansions());
     data.properties["working memory bytes INTEGER"] = std::to_string(memoryBytes());
+    const ob::OptimizationObjectivePtr opt =
+        pdef_ && pdef_->hasOptimizationObjective() ? pdef_->getOptimizationObjective() : nullptr;
+    const auto edgeCost = [&](const ob::State *a, const ob::State *b)
+    { return opt ? opt->motionCost(a, b) : ob::Cost(si_->distance(a, b)); };
+
+    // The solution: its first state is the start vertex, its last the goal vertex.
+    const ob::State *pathStart = nullptr;
+    if (lastPath_)
+    {
+        const std::size_t n = lastPath_->getStateCount();
+        data.addStartVertex(ob::PlannerDataVertex(lastPath_->getState(0)));
+        data.addGoalVertex(ob::PlannerDataVertex(lastPath_->getState(n - 1)));
+        for (std::size_t i = 1; i < n; ++i)
+            data.addEdge(ob::PlannerDataVertex(lastPath_->getState(i - 1)),
+                         ob::PlannerDataVertex(lastPath_->getState(i)), ob::PlannerDataEdge(),
+                         edgeCost(lastPath_->getState(i - 1), lastPath_->getState(i)));
+        pathStart = lastStart_;
+    }
+    // The other start states and the goal states (all of them when there is no solution).
+    if (pdef_)
+    {
+        for (unsigned i = 0; i < pdef_->getStartStateCount(); ++i)
+            if (pdef_->getStartState(i) != pathStart)
+                data.addStartVertex(ob::PlannerDataVertex(pdef_->getStartState(i)));
+        if (!lastPath_ && pdef_->getGoal())
+        {
+            const ob::Goal *goal = pdef_->getGoal().get();
+            if (const auto *gs = dynamic_cast<const ob::GoalState *>(goal))
+                data.addGoalVertex(ob::PlannerDataVertex(gs->getState()));
+            else if (const auto *gss = dynamic_cast<const ob::GoalStates *>(goal))
+                for (std::size_t i = 0; i < gss->getStateCount(); ++i)
+                    data.addGoalVertex(ob::PlannerDataVertex(gss->getState(i)));
+        }
+    }
+    if (!plannerDataTree_ || !searched_ || ws_->cells != cells_->size())
+        return;
+    // The search tree: every closed cell's centre, and the edge from its parent.
+    const std::size_t n = cells_->size();
+    const std::uint8_t *flags = ws_->flags.get();
+    if (treeStates_.empty())
+    {
+        treeStates_.assign(n, nullptr);
+        for (CellIndex c = 0; c < n; ++c)
+            if (flags[c] & detail::CLOSED)
+            {
+                treeStates_[c] = si_->allocState();
+                cells_->centre(c, treeStates_[c]);
+            }
+    }
+    const long w = cells_->width;
+    for (CellIndex c = 0; c < n; ++c)
+    {
+        if (!(flags[c] & detail::CLOSED))
+            continue;
+        const ob::PlannerDataVertex v(treeStates_[c], 1);
+        if (flags[c] & detail::START)
+        {
+            data.addVertex(v);
+            continue;
+        }
+        const int d = flags[c] & detail::DIR_MASK;
+        const CellIndex p =
+            static_cast<CellIndex>(static_cast<long>(c) - (objectives::LATTICE_DY[d] * w + objectives::LATTICE_DX[d]));
+        const double cost = lattice_ ? std::visit([&](const auto &k) { return k.edge(p, c, d); }, lattice_->kernel())
+                                     : edgeCost(treeStates_[p], treeStates_[c]).value();
+        data.addEdge(ob::PlannerDataVertex(treeStates_[p], 1), v, ob::PlannerDataEdge(), ob::Cost(cost));
+    }
 }

@@ -110,6 +110,10 @@ namespace terraplan
                 std::vector<CellIndex> starts;
                 std::vector<CellIndex> goals;  ///< cells flagged GOAL
                 bool useHeuristic{false};
+                /** Per cell, an admissible and consistent lower bound of the cost to the goal
+                    (a goal region's), used instead of the kernel's heuristic to the goal cells;
+                    null: the kernel's. */
+                const double *cellHeuristic{nullptr};
                 double heuristicWeight{1.0};
                 unsigned checkInterval{4096};  ///< expansions between termination checks
             };
@@ -213,15 +217,19 @@ namespace terraplan
 
                 // Heuristic to the nearest goal cell (goals are few, see GridPlanner).
                 std::vector<std::pair<int, int>> goalXY;
-                if (informed)
+                if (informed && !q.cellHeuristic)
                     for (CellIndex g : q.goals)
                         goalXY.emplace_back(static_cast<int>(g % w), static_cast<int>(g / w));
                 const double hw = q.heuristicWeight;
                 // Locals, not the vector: kept in registers across the byte stores to flags.
                 const std::pair<int, int> *const goal0 = goalXY.data();
                 const std::size_t goalCount = goalXY.size();
-                auto h = [&, goal0, goalCount](int x, int y)
+                const double *const cellH = q.cellHeuristic;
+                auto h = [&, goal0, goalCount, cellH](int x, int y)
                 {
+                    if (informed && cellH)
+                        return hw *
+                               cellH[static_cast<CellIndex>(y) * static_cast<CellIndex>(w) + static_cast<CellIndex>(x)];
                     if (!informed || goalCount == 0)
                         return 0.0;
                     double best = k.heuristic(x, y, goal0[0].first, goal0[0].second);

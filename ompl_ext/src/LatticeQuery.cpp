@@ -1,10 +1,12 @@
 #include <terraplan/ompl_ext/src/LatticeQuery.h>
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace
@@ -53,14 +55,15 @@ bool terraplan::ompl_ext::detail::latticeCellsOf(const ompl::base::SpaceInformat
 }
 
 std::vector<terraplan::ompl_ext::detail::Endpoint> terraplan::ompl_ext::detail::startCells(
-    ompl::base::PlannerInputStates &pis, const LatticeCells &cells, const objectives::LatticeView *lattice,
-    const std::string &planner)
+    const ompl::base::SpaceInformationPtr &si, const ompl::base::ProblemDefinition &pdef, const LatticeCells &cells,
+    const objectives::LatticeView *lattice, const std::string &planner)
 {
     std::vector<Endpoint> starts;
-    while (const ompl::base::State *st = pis.nextStart())
+    for (unsigned i = 0; i < pdef.getStartStateCount(); ++i)
     {
+        const ompl::base::State *st = pdef.getStartState(i);
         CellIndex c = 0;
-        if (cells.cellOf(st, c) && (!lattice || lattice->isFree(c)))
+        if (si->satisfiesBounds(st) && si->isValid(st) && cells.cellOf(st, c) && (!lattice || lattice->isFree(c)))
             starts.emplace_back(c, st);
         else
             OMPL_WARN("%s: start state outside the lattice or on a blocked cell", planner.c_str());
@@ -68,9 +71,20 @@ std::vector<terraplan::ompl_ext::detail::Endpoint> terraplan::ompl_ext::detail::
     return starts;
 }
 
+bool terraplan::ompl_ext::detail::goalIsStates(const ompl::base::Goal *goal)
+{
+    return dynamic_cast<const ompl::base::GoalState *>(goal) || dynamic_cast<const ompl::base::GoalStates *>(goal);
+}
+
+std::string terraplan::ompl_ext::detail::noGoalMessage(const ompl::base::Goal *goal)
+{
+    return goalIsStates(goal) ? "no valid goal (goal states outside the lattice or on blocked cells)"
+                              : "no valid goal (no free cell's centre lies in the goal region)";
+}
+
 std::vector<terraplan::ompl_ext::detail::Endpoint> terraplan::ompl_ext::detail::goalCells(
     const ompl::base::SpaceInformationPtr &si, const ompl::base::Goal *goal, const LatticeCells &cells,
-    const objectives::LatticeView *lattice)
+    const objectives::LatticeView *lattice, std::vector<double> *regionDistance)
 {
     std::vector<const ompl::base::State *> states;
     if (const auto *gs = dynamic_cast<const ompl::base::GoalState *>(goal))
@@ -79,8 +93,10 @@ std::vector<terraplan::ompl_ext::detail::Endpoint> terraplan::ompl_ext::detail::
         for (std::size_t i = 0; i < gss->getStateCount(); ++i)
             states.push_back(gss->getState(i));
 
+    if (regionDistance)
+        regionDistance->clear();
     std::vector<Endpoint> goals;
-    if (!states.empty())
+    if (!states.empty() || goalIsStates(goal))
     {
         for (const ompl::base::State *g : states)
         {
@@ -90,12 +106,17 @@ std::vector<terraplan::ompl_ext::detail::Endpoint> terraplan::ompl_ext::detail::
         }
         return goals;
     }
+    const auto *region = dynamic_cast<const ompl::base::GoalRegion *>(goal);
+    if (region && regionDistance)
+        regionDistance->assign(cells.size(), 0.0);
     ompl::base::ScopedState<> centre(si);
     for (CellIndex c = 0; c < cells.size(); ++c)
     {
         if (lattice && !lattice->isFree(c))
             continue;
         cells.centre(c, centre.get());
+        if (region && regionDistance)
+            (*regionDistance)[c] = std::max(0.0, region->distanceGoal(centre.get()) - region->getThreshold());
         if (si->isValid(centre.get()) && goal->isSatisfied(centre.get()))
             goals.emplace_back(c, nullptr);
     }

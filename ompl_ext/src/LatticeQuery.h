@@ -43,15 +43,30 @@ namespace terraplan
             /** A query's cell and the state it came from (null for goal-region cells). */
             using Endpoint = std::pair<CellIndex, const ompl::base::State *>;
 
-            /** Every valid start state inside the cells on a free cell (\e lattice may be null:
-                then every cell counts as free); warns about the others. */
-            std::vector<Endpoint> startCells(ompl::base::PlannerInputStates &pis, const LatticeCells &cells,
+            /** Every valid start state of \e pdef inside the cells on a free cell (\e lattice may be
+                null: then every cell counts as free); warns about the others. All of them at every
+                call, not only those PlannerInputStates has not handed out yet: a second solve()
+                re-plans from the start states of the first and any added since. */
+            std::vector<Endpoint> startCells(const ompl::base::SpaceInformationPtr &si,
+                                             const ompl::base::ProblemDefinition &pdef, const LatticeCells &cells,
                                              const objectives::LatticeView *lattice, const std::string &planner);
 
             /** Goals given as states (GoalState, GoalStates) are their cells; any other goal is
-                every free cell whose centre is valid and satisfies it. */
+                every free cell whose centre is valid and satisfies it. For a GoalRegion that is
+                not a set of states, \e regionDistance (if given) receives per cell
+                max(0, distanceGoal(centre) - threshold): a lower bound of the Euclidean distance
+                from the centre to any state satisfying the goal [state-space units]; left empty
+                for other goals. */
             std::vector<Endpoint> goalCells(const ompl::base::SpaceInformationPtr &si, const ompl::base::Goal *goal,
-                                            const LatticeCells &cells, const objectives::LatticeView *lattice);
+                                            const LatticeCells &cells, const objectives::LatticeView *lattice,
+                                            std::vector<double> *regionDistance = nullptr);
+
+            /** Whether \e goal is given as states (GoalState, GoalStates). */
+            bool goalIsStates(const ompl::base::Goal *goal);
+
+            /** The log line of a goal without goal cells: states outside the lattice or blocked,
+                or a region in which no free cell's centre lies. */
+            std::string noGoalMessage(const ompl::base::Goal *goal);
 
             /** The path of a cell sequence: the actual start state when it is off its cell's centre,
                 the centres (collinear runs merged: the same cells are crossed either way), the

@@ -1,11 +1,16 @@
 #include <terraplan/ompl_ext/NIACO.h>
 
+#include <terraplan/ompl_ext/src/CheckedParam.h>
 #include <terraplan/ompl_ext/src/GridSearch.h>
 #include <terraplan/ompl_ext/src/LatticeQuery.h>
 
 #include <ompl/base/OptimizationObjective.h>
 
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/goals/GoalStates.h>
+#include <ompl/util/Exception.h>
 #include <ompl/util/String.h>
 
 #include <algorithm>
@@ -116,6 +121,19 @@ struct terraplan::ompl_ext::NIACO::Workspace
     std::vector<CellIndex> goals;                 ///< the goal cells
     terraplan::ompl_ext::detail::Workspace grid;  ///< the search's 5 bytes per cell and queue
     std::vector<CellIndex> refined;               ///< the corridor's cheapest path
+
+    /** What a later solve() without clear() continues from (with tau and best). */
+    struct Colony
+    {
+        bool valid{false};  ///< a colony ran: tau and best hold its pheromone and best path
+        CellIndex start{0};
+        std::vector<CellIndex> goals;
+        double bestCost{0.0}, greedyCost{0.0};
+        double rho{0.0};       ///< evaporation rate of the next iteration
+        std::uint64_t t{0};    ///< the next iteration's number, counted over all solves
+        std::uint64_t cap{0};  ///< steps per ant
+        std::uint64_t seed{0};
+    } colony;
 
     std::size_t bytes() const
     {
@@ -354,27 +372,110 @@ terraplan::ompl_ext::NIACO::NIACO(const ompl::base::SpaceInformationPtr &si)
     specs_.directed = true;
     specs_.multithreaded = true;
     specs_.recognizedGoal = ompl::base::GOAL_ANY;
-    declareParam<unsigned>("ants", this, &NIACO::setAnts, &NIACO::getAnts, "1:1:1000");
-    declareParam<unsigned>("iterations", this, &NIACO::setIterations, &NIACO::getIterations, "1:1:100000");
-    declareParam<double>("alpha", this, &NIACO::setAlpha, &NIACO::getAlpha, "0.:0.1:10.");
-    declareParam<double>("beta", this, &NIACO::setBeta, &NIACO::getBeta, "0.:0.5:20.");
-    declareParam<double>("q0_start", this, &NIACO::setQ0Start, &NIACO::getQ0Start, "0.:0.01:1.");
-    declareParam<double>("q0_end", this, &NIACO::setQ0End, &NIACO::getQ0End, "0.:0.01:1.");
-    declareParam<double>("rho_start", this, &NIACO::setRhoStart, &NIACO::getRhoStart, "0.:0.01:1.");
-    declareParam<double>("rho_min", this, &NIACO::setRhoMin, &NIACO::getRhoMin, "0.:0.01:1.");
-    declareParam<double>("local_rho", this, &NIACO::setLocalRho, &NIACO::getLocalRho, "0.:0.01:1.");
-    declareParam<double>("deposit", this, &NIACO::setDeposit, &NIACO::getDeposit, "0.:0.5:1000.");
-    declareParam<double>("dead_penalty", this, &NIACO::setDeadPenalty, &NIACO::getDeadPenalty, "0.:0.05:1.");
-    declareParam<unsigned>("refine_radius", this, &NIACO::setRefineRadius, &NIACO::getRefineRadius, "0:1:64");
-    declareParam<unsigned>("step_cap", this, &NIACO::setStepCap, &NIACO::getStepCap, "0:1000:100000000");
-    declareParam<unsigned>("threads", this, &NIACO::setThreads, &NIACO::getThreads, "1:1:64");
-    declareParam<unsigned>("seed", this, &NIACO::setSeed, &NIACO::getSeed, "0:1:4294967295");
+    detail::declareCheckedParam<unsigned>(params_, "ants", this, &NIACO::setAnts, &NIACO::getAnts, "1:1:1000");
+    detail::declareCheckedParam<unsigned>(params_, "iterations", this, &NIACO::setIterations, &NIACO::getIterations,
+                                          "1:1:100000");
+    detail::declareCheckedParam<double>(params_, "alpha", this, &NIACO::setAlpha, &NIACO::getAlpha, "0.:0.1:10.");
+    detail::declareCheckedParam<double>(params_, "beta", this, &NIACO::setBeta, &NIACO::getBeta, "0.:0.5:20.");
+    detail::declareCheckedParam<double>(params_, "q0_start", this, &NIACO::setQ0Start, &NIACO::getQ0Start,
+                                        "0.:0.01:1.");
+    detail::declareCheckedParam<double>(params_, "q0_end", this, &NIACO::setQ0End, &NIACO::getQ0End, "0.:0.01:1.");
+    detail::declareCheckedParam<double>(params_, "rho_start", this, &NIACO::setRhoStart, &NIACO::getRhoStart,
+                                        "0.:0.01:1.");
+    detail::declareCheckedParam<double>(params_, "rho_min", this, &NIACO::setRhoMin, &NIACO::getRhoMin, "0.:0.01:1.");
+    detail::declareCheckedParam<double>(params_, "local_rho", this, &NIACO::setLocalRho, &NIACO::getLocalRho,
+                                        "0.:0.01:1.");
+    detail::declareCheckedParam<double>(params_, "deposit", this, &NIACO::setDeposit, &NIACO::getDeposit,
+                                        "0.:0.5:1000.");
+    detail::declareCheckedParam<double>(params_, "dead_penalty", this, &NIACO::setDeadPenalty, &NIACO::getDeadPenalty,
+                                        "0.:0.05:1.");
+    detail::declareCheckedParam<unsigned>(params_, "refine_radius", this, &NIACO::setRefineRadius,
+                                          &NIACO::getRefineRadius, "0:1:64");
+    detail::declareCheckedParam<unsigned>(params_, "step_cap", this, &NIACO::setStepCap, &NIACO::getStepCap,
+                                          "0:1000:100000000");
+    detail::declareCheckedParam<unsigned>(params_, "threads", this, &NIACO::setThreads, &NIACO::getThreads, "1:1:64");
+    detail::declareCheckedParam<unsigned>(params_, "seed", this, &NIACO::setSeed, &NIACO::getSeed, "0:1:4294967295");
     addPlannerProgressProperty("best cost REAL", [this] { return ompl::toString(bestCost()); });
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations()); });
     addPlannerProgressProperty("ants INTEGER", [this] { return std::to_string(antsWalked()); });
 }
 
 terraplan::ompl_ext::NIACO::~NIACO() = default;
+
+void terraplan::ompl_ext::NIACO::setAnts(unsigned n)
+{
+    if (n < 1)
+        throw ompl::Exception(getName() + ": ants must be at least 1");
+    ants_ = n;
+}
+
+void terraplan::ompl_ext::NIACO::setIterations(unsigned n)
+{
+    if (n < 1)
+        throw ompl::Exception(getName() + ": iterations must be at least 1");
+    iterations_ = n;
+}
+
+void terraplan::ompl_ext::NIACO::setAlpha(double a)
+{
+    detail::requireRange("alpha", a, 0.0, std::numeric_limits<double>::max());
+    alpha_ = a;
+}
+
+void terraplan::ompl_ext::NIACO::setBeta(double b)
+{
+    detail::requireRange("beta", b, 0.0, std::numeric_limits<double>::max());
+    beta_ = b;
+}
+
+void terraplan::ompl_ext::NIACO::setQ0Start(double q)
+{
+    detail::requireRange("q0_start", q, 0.0, 1.0);
+    q0Start_ = q;
+}
+
+void terraplan::ompl_ext::NIACO::setQ0End(double q)
+{
+    detail::requireRange("q0_end", q, 0.0, 1.0);
+    q0End_ = q;
+}
+
+void terraplan::ompl_ext::NIACO::setRhoStart(double r)
+{
+    detail::requireRange("rho_start", r, 0.0, 1.0);
+    rhoStart_ = r;
+}
+
+void terraplan::ompl_ext::NIACO::setRhoMin(double r)
+{
+    detail::requireRange("rho_min", r, 0.0, 1.0);
+    rhoMin_ = r;
+}
+
+void terraplan::ompl_ext::NIACO::setLocalRho(double r)
+{
+    detail::requireRange("local_rho", r, 0.0, 1.0);
+    localRho_ = r;
+}
+
+void terraplan::ompl_ext::NIACO::setDeposit(double q)
+{
+    detail::requireRange("deposit", q, 0.0, std::numeric_limits<double>::max());
+    deposit_ = q;
+}
+
+void terraplan::ompl_ext::NIACO::setDeadPenalty(double f)
+{
+    detail::requireRange("dead_penalty", f, 0.0, 1.0);
+    deadPenalty_ = f;
+}
+
+void terraplan::ompl_ext::NIACO::setThreads(unsigned n)
+{
+    if (n < 1)
+        throw ompl::Exception(getName() + ": threads must be at least 1");
+    threads_ = n;
+}
 
 void terraplan::ompl_ext::NIACO::setup()
 {
@@ -394,12 +495,15 @@ void terraplan::ompl_ext::NIACO::setup()
             : nullptr;
     if (!lo)
     {
-        OMPL_ERROR(
-            "%s: the optimization objective has no lattice view (use RoadCostObjective or "
-            "WeightedSlopeObjective)",
-            getName().c_str());
         setup_ = false;
-        return;
+        // Refused up front (once, clearly) rather than an ABORT of every solve(): the colony's
+        // ants evaluate millions of edges, too many for OMPL calls per edge.
+        throw ompl::Exception(getName() + ": the optimization objective (" +
+                              (pdef_ && pdef_->hasOptimizationObjective()
+                                   ? pdef_->getOptimizationObjective()->getDescription()
+                                   : std::string("none")) +
+                              ") has no lattice view; NIACO needs one (RoadCostObjective or WeightedSlopeObjective); "
+                              "GridDijkstra and GridAStar search any objective");
     }
     auto view = lo->latticeView();
     if (!view || view->width() != width_ || view->height() != height_ || cells.lowX != 0.0 || cells.lowY != 0.0)
@@ -417,6 +521,8 @@ void terraplan::ompl_ext::NIACO::clear()
     iterationsDone_ = 0;
     antsDone_ = 0;
     bestCost_ = std::numeric_limits<double>::infinity();
+    ws_->colony.valid = false;
+    lastPath_.reset();
     // The arrays stay allocated (reset per solve): benchmark runs measure the colony, not page faults.
 }
 
@@ -442,11 +548,10 @@ ompl::base::PlannerStatus terraplan::ompl_ext::NIACO::solve(const ompl::base::Pl
     const auto &opt = pdef_->getOptimizationObjective();
     iterationsDone_ = 0;
     antsDone_ = 0;
-    bestCost_ = std::numeric_limits<double>::infinity();
 
-    // Start: the first valid start state on a free cell.
+    // Start: the first valid start state on a free cell (of all the problem's, on every solve).
     const detail::LatticeCells cells = this->cells();
-    const auto starts = detail::startCells(pis_, cells, lattice_.get(), name);
+    const auto starts = detail::startCells(si_, *pdef_, cells, lattice_.get(), name);
     if (starts.empty())
     {
         OMPL_ERROR("%s: no valid start state", name.c_str());
@@ -462,7 +567,7 @@ ompl::base::PlannerStatus terraplan::ompl_ext::NIACO::solve(const ompl::base::Pl
     const auto goalCells = detail::goalCells(si_, pdef_->getGoal().get(), cells, lattice_.get());
     if (goalCells.empty())
     {
-        OMPL_ERROR("%s: no valid goal (goal states outside the lattice or on blocked cells)", name.c_str());
+        OMPL_ERROR("%s: %s", name.c_str(), detail::noGoalMessage(pdef_->getGoal().get()).c_str());
         return ompl::base::PlannerStatus::INVALID_GOAL;
     }
     std::vector<std::pair<int, int>> goalXY;
@@ -522,10 +627,22 @@ ompl::base::PlannerStatus terraplan::ompl_ext::NIACO::solve(const ompl::base::Pl
         return ompl::base::PlannerStatus::ABORT;
     }
 
+    // A solve() without clear() on the same start and goal cells continues the colony: its
+    // pheromone, best path, schedules and random streams (iteration numbers go on counting).
+    auto &colony = ws.colony;
+    const bool resume = colony.valid && colony.start == start && colony.goals == ws.goals && ws.tau.size() == n &&
+                        !ws.best.empty() && ws.best.front() == start;
+    if (!resume)
+    {
+        colony.valid = false;
+        bestCost_ = std::numeric_limits<double>::infinity();
+        lastPath_.reset();
+    }
     const std::uint64_t seed =
-        seed_ != 0 ? mix64(seed_)
-                   : (static_cast<std::uint64_t>(rng_.uniformInt(0, std::numeric_limits<int>::max())) << 32) ^
-                         static_cast<std::uint64_t>(rng_.uniformInt(0, std::numeric_limits<int>::max()));
+        resume       ? colony.seed
+        : seed_ != 0 ? mix64(seed_)
+                     : (static_cast<std::uint64_t>(rng_.uniformInt(0, std::numeric_limits<int>::max())) << 32) ^
+                           static_cast<std::uint64_t>(rng_.uniformInt(0, std::numeric_limits<int>::max()));
     const unsigned threads = std::max(1u, std::min(threads_, ants_));
     ws.workers.resize(threads);
     for (auto &w : ws.workers)
@@ -535,8 +652,10 @@ ompl::base::PlannerStatus terraplan::ompl_ext::NIACO::solve(const ompl::base::Pl
             w.generation = 0;
         }
     ws.ants.resize(ants_);
-    ws.tau.assign(n, 1.0f);  // tau / tau0, so tau0 = 1 whatever the map's size and costs
+    if (!resume)
+        ws.tau.assign(n, 1.0f);  // tau / tau0, so tau0 = 1 whatever the map's size and costs
     std::atomic<bool> stop{false};
+    bool improvedAny = !resume;
 
     const bool solved = std::visit(
         [&](const auto &kernel)
@@ -546,19 +665,27 @@ ompl::base::PlannerStatus terraplan::ompl_ext::NIACO::solve(const ompl::base::Pl
                 kernel, ws.flags.data(), ws.tau.data(), ws.hop.data(), width_, goalXY, alpha_, beta_);
             // The greedy first ant (q0 = 1, uniform pheromone): C_greedy for tau0, the first
             // best path, and the automatic step cap. Tabu and backtracking make it a depth-first
-            // search, so it reaches the goal within 2 n_reach steps.
-            auto &first = ws.ants[0];
-            walker.walk(ws.workers[0], first, start, 1.0, SplitMix(seed, ~0ULL, 0), 2 * nReach + 2, ptc, stop);
-            ++antsDone_;
-            if (!first.reached)
-                return false;
-            ws.best = first.path;
-            double bestCost = first.cost;
-            const double greedyCost = first.cost;
+            // search, so it reaches the goal within 2 n_reach steps. A resumed colony has them.
+            double bestCost = colony.bestCost;
+            double greedyCost = colony.greedyCost;
+            std::uint64_t cap = colony.cap;
             const int radius = static_cast<int>(refineRadius_);
+            if (!resume)
+            {
+                auto &first = ws.ants[0];
+                walker.walk(ws.workers[0], first, start, 1.0, SplitMix(seed, ~0ULL, 0), 2 * nReach + 2, ptc, stop);
+                ++antsDone_;
+                if (!first.reached)
+                    return false;
+                ws.best = first.path;
+                bestCost = first.cost;
+                greedyCost = first.cost;
+                cap = stepCap_ != 0 ? stepCap_ : 3 * first.steps + 1000;
+                colony = Workspace::Colony{true, start, ws.goals, bestCost, greedyCost, rhoStart_, 0, cap, seed};
+            }
             if (radius > 0)
             {
-                ws.refined.reserve(std::min<std::size_t>(nReach + 1, 4 * first.path.size() + 1024));
+                ws.refined.reserve(std::min<std::size_t>(nReach + 1, 4 * ws.best.size() + 1024));
             }
             // Corridor refinement of a new best path [ours]: see the class comment.
             const auto refineBest = [&]
@@ -572,10 +699,11 @@ ompl::base::PlannerStatus terraplan::ompl_ext::NIACO::solve(const ompl::base::Pl
                     ws.best.swap(ws.refined);
                 }
             };
-            refineBest();
+            if (!resume)
+                refineBest();
             bestCost_ = bestCost;
-            const std::uint64_t cap = stepCap_ != 0 ? stepCap_ : 3 * first.steps + 1000;
-            const std::size_t reserve = std::min<std::size_t>(nReach + 1, 4 * first.path.size() + 1024);
+            colony.bestCost = bestCost;
+            const std::size_t reserve = std::min<std::size_t>(nReach + 1, 4 * ws.best.size() + 1024);
             for (auto &a : ws.ants)
             {
                 a.path.reserve(reserve);
@@ -583,15 +711,18 @@ ompl::base::PlannerStatus terraplan::ompl_ext::NIACO::solve(const ompl::base::Pl
             }
             ws.best.reserve(reserve);
 
+            // T iterations per solve; a resumed colony's schedules stay at their ends (t >= T).
             const unsigned T = iterations_;
-            double rho = rhoStart_;
+            double rho = colony.rho;
             std::vector<std::thread> pool;
             pool.reserve(threads);
-            for (unsigned t = 0; t < T && !stop; ++t)
+            const std::uint64_t tEnd = colony.t + T;
+            for (std::uint64_t t = colony.t; t < tEnd && !stop; ++t)
             {
                 if (ptc())
                     break;
-                const double q0 = T > 1 ? q0Start_ + (q0End_ - q0Start_) * double(t) / double(T - 1) : q0Start_;
+                const double ts = double(std::min<std::uint64_t>(t, T - 1));  // the schedules' t
+                const double q0 = T > 1 ? q0Start_ + (q0End_ - q0Start_) * ts / double(T - 1) : q0Start_;
                 for (auto &a : ws.ants)
                     a.walked = false;
                 const auto work = [&](unsigned tid)
@@ -621,8 +752,12 @@ ompl::base::PlannerStatus terraplan::ompl_ext::NIACO::solve(const ompl::base::Pl
                     }
                 }
                 if (improved)
+                {
                     refineBest();
+                    improvedAny = true;
+                }
                 bestCost_ = bestCost;
+                colony.bestCost = bestCost;
                 if (stop)
                     break;  // a partial iteration updates no pheromone
 
@@ -644,11 +779,13 @@ ompl::base::PlannerStatus terraplan::ompl_ext::NIACO::solve(const ompl::base::Pl
                 for (const auto &a : ws.ants)
                     for (const CellIndex c : a.dead)
                         tau[c] = std::max(TAU_DEAD_MIN, deadKeep * tau[c]);
-                const double dtau = deposit_ * (1.0 - double(t) / (2.0 * T)) * greedyCost / bestCost;
+                const double dtau = deposit_ * (1.0 - ts / (2.0 * T)) * greedyCost / bestCost;
                 const float add = static_cast<float>(rho * dtau);
                 for (std::size_t i = 1; i < ws.best.size(); ++i)
                     tau[ws.best[i]] += add;
                 rho = std::max(rhoMin_, RHO_DECAY * rho);
+                colony.rho = rho;
+                colony.t = t + 1;
                 ++iterationsDone_;
             }
             return true;
@@ -662,12 +799,25 @@ ompl::base::PlannerStatus terraplan::ompl_ext::NIACO::solve(const ompl::base::Pl
         return ompl::base::PlannerStatus::TIMEOUT;
     }
 
+    // No better path than the one the problem definition already holds from us: not added twice.
+    if (!improvedAny && lastPath_)
+        for (const auto &sol : pdef_->getSolutions())
+            if (sol.path_ == lastPath_)
+            {
+                OMPL_INFORM("%s: best cost %g unchanged after %llu more iterations", name.c_str(), bestCost(),
+                            static_cast<unsigned long long>(iterations()));
+                return ompl::base::PlannerStatus::EXACT_SOLUTION;
+            }
     const auto path = detail::latticePath(si_, cells, ws.best, startState, goalCells);
+    for (std::size_t i = 1; i < path->getStateCount(); ++i)  // the truth for "valid segment fraction"
+        if (!si_->checkMotion(path->getState(i - 1), path->getState(i)))
+            OMPL_ERROR("%s: segment %zu of the lattice path is not a valid motion", name.c_str(), i - 1);
     const ompl::base::Cost cost = path->cost(opt);
     ompl::base::PlannerSolution psol(path);
     psol.setPlannerName(name);
     psol.setOptimized(opt, cost, opt->isSatisfied(cost));
     pdef_->addSolutionPath(psol);
+    lastPath_ = path;
     OMPL_INFORM("%s: best cost %g after %llu iterations, %llu ants", name.c_str(), cost.value(),
                 static_cast<unsigned long long>(iterations()), static_cast<unsigned long long>(antsWalked()));
     return ompl::base::PlannerStatus::EXACT_SOLUTION;
@@ -675,7 +825,40 @@ ompl::base::PlannerStatus terraplan::ompl_ext::NIACO::solve(const ompl::base::Pl
 
 void terraplan::ompl_ext::NIACO::getPlannerData(ompl::base::PlannerData &data) const
 {
-    ompl::base::Planner::getPlannerData(data);
+    namespace ob = ompl::base;
+    ob::Planner::getPlannerData(data);
+    const ob::State *pathStart = nullptr;
+    if (lastPath_ && lastPath_->getStateCount() > 0)
+    {
+        const ob::OptimizationObjectivePtr opt =
+            pdef_ && pdef_->hasOptimizationObjective() ? pdef_->getOptimizationObjective() : nullptr;
+        const std::size_t n = lastPath_->getStateCount();
+        data.addStartVertex(ob::PlannerDataVertex(lastPath_->getState(0)));
+        data.addGoalVertex(ob::PlannerDataVertex(lastPath_->getState(n - 1)));
+        for (std::size_t i = 1; i < n; ++i)
+        {
+            const ob::State *a = lastPath_->getState(i - 1), *b = lastPath_->getState(i);
+            data.addEdge(ob::PlannerDataVertex(a), ob::PlannerDataVertex(b), ob::PlannerDataEdge(),
+                         opt ? opt->motionCost(a, b) : ob::Cost(si_->distance(a, b)));
+        }
+        pathStart = lastPath_->getState(0);
+    }
+    if (pdef_)
+    {
+        // Start states the solution does not begin at (all of them, and the goal states, without one).
+        for (unsigned i = 0; i < pdef_->getStartStateCount(); ++i)
+            if (!pathStart || si_->distance(pdef_->getStartState(i), pathStart) > 0.0)
+                data.addStartVertex(ob::PlannerDataVertex(pdef_->getStartState(i)));
+        if (!lastPath_ && pdef_->getGoal())
+        {
+            const ob::Goal *goal = pdef_->getGoal().get();
+            if (const auto *gs = dynamic_cast<const ob::GoalState *>(goal))
+                data.addGoalVertex(ob::PlannerDataVertex(gs->getState()));
+            else if (const auto *gss = dynamic_cast<const ob::GoalStates *>(goal))
+                for (std::size_t i = 0; i < gss->getStateCount(); ++i)
+                    data.addGoalVertex(ob::PlannerDataVertex(gss->getState(i)));
+        }
+    }
     data.properties["iterations INTEGER"] = std::to_string(iterations());
     data.properties["ants INTEGER"] = std::to_string(antsWalked());
     data.properties["best cost REAL"] = ompl::toString(bestCost());

@@ -9,6 +9,7 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <gtest/gtest.h>
@@ -180,7 +181,17 @@ TEST_F(NIACOTest, ObjectiveWithoutLatticeViewFailsSetup)
     p.pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(p.si));
     terraplan::ompl_ext::NIACO planner(p.si);
     planner.setProblemDefinition(p.pdef);
-    planner.setup();
+    // One clear exception from setup() (it used to log twice and return "Unknown status").
+    try
+    {
+        planner.setup();
+        ADD_FAILURE() << "setup() accepted an objective without a lattice view";
+    }
+    catch (const ompl::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("no lattice view"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("Path Length"), std::string::npos) << e.what();
+    }
     EXPECT_FALSE(planner.isSetup());
-    EXPECT_NE(planner.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_THROW(planner.solve(1.0), ompl::Exception);
 }

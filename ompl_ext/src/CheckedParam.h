@@ -1,0 +1,70 @@
+#ifndef TERRAPLAN_OMPL_EXT_SRC_CHECKED_PARAM_H
+#define TERRAPLAN_OMPL_EXT_SRC_CHECKED_PARAM_H
+
+// Planner parameters that refuse out-of-range values. OMPL 1.5.2's SpecificParam calls the
+// setter and returns true whatever it does with the value; ours throw ompl::Exception for a
+// value outside their range, which this parameter turns into false and a logged reason (so
+// setParam("heuristic_weight", "0.5") fails instead of silently becoming 1).
+
+#include <ompl/base/GenericParam.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <utility>
+
+namespace terraplan
+{
+    namespace ompl_ext
+    {
+        namespace detail
+        {
+            /** A SpecificParam whose setValue() returns false (logging why) when the setter throws
+                ompl::Exception or the value does not parse. */
+            template <class T>
+            class CheckedParam : public ompl::base::SpecificParam<T>
+            {
+            public:
+                using ompl::base::SpecificParam<T>::SpecificParam;
+
+                bool setValue(const std::string &value) override
+                {
+                    try
+                    {
+                        return ompl::base::SpecificParam<T>::setValue(value);
+                    }
+                    catch (const ompl::Exception &e)
+                    {
+                        OMPL_ERROR("Parameter '%s' rejects '%s': %s", this->getName().c_str(), value.c_str(), e.what());
+                        return false;
+                    }
+                }
+            };
+
+            /** Declare on \e params a parameter \e name of \e planner (member setter and getter), with
+                OMPL's range hint \e range; values the setter refuses make setParam() return false. */
+            template <class T, class P, class Setter, class Getter>
+            void declareCheckedParam(ompl::base::ParamSet &params, const std::string &name, P *planner, Setter setter,
+                                     Getter getter, const std::string &range)
+            {
+                auto p = std::make_shared<CheckedParam<T>>(
+                    name, [planner, setter](T v) { (planner->*setter)(v); },
+                    [planner, getter] { return (planner->*getter)(); });
+                p->setRangeSuggestion(range);
+                params.add(p);
+            }
+
+            /** Throw ompl::Exception naming \e what unless lo <= v <= hi (NaN refused). */
+            inline void requireRange(const char *what, double v, double lo, double hi)
+            {
+                if (!(v >= lo && v <= hi))
+                    throw ompl::Exception(std::string(what) + " must be in [" + std::to_string(lo) + ", " +
+                                          std::to_string(hi) + "], got " + std::to_string(v));
+            }
+        }  // namespace detail
+    }      // namespace ompl_ext
+}  // namespace terraplan
+
+#endif
