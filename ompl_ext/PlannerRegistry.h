@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,30 +24,34 @@ namespace terraplan
 
         /** \brief Planner names -> allocators: terraplan's grid planners and OMPL's geometric
             planners, by the names OMPL gives them (RRTstar, RRTConnect, ...; RRTsharp for OMPL's
-            "RRT#"). Allocated planners carry the registry name. */
+            "RRT#"). Allocated planners carry the registry name. User code registers its own
+            planners on the one instance (PlannerRegistry::instance().add("Mine", allocator)):
+            allocate(), names() and applySettings() then know them like ours. Thread-safe. */
         class PlannerRegistry
         {
         public:
-            /** \brief The registry with every planner terraplan knows. */
-            static const PlannerRegistry &instance();
+            /** \brief The registry with every planner terraplan knows, and those user code added. */
+            static PlannerRegistry &instance();
 
             /** \brief All planner names, sorted. */
             std::vector<std::string> names() const;
             /** \brief Whether \e name is registered. */
-            bool has(const std::string &name) const { return allocators_.count(name) != 0; }
+            bool has(const std::string &name) const;
             /** \brief A new planner, wrapped in a GuardedPlanner (an exception out of solve() is
                 PlannerStatus::CRASH; plannerAs<T>() reaches the concrete planner); throws
                 RegistryError naming the valid planners. */
             ompl::base::PlannerPtr allocate(const std::string &name, const ompl::base::SpaceInformationPtr &si) const;
 
-            /** \brief Add (or replace) a planner. */
-            void add(const std::string &name, ompl::base::PlannerAllocator alloc)
-            {
-                allocators_[name] = std::move(alloc);
-            }
+            /** \brief Add (or replace) a planner. \e name must be non-empty without '.', '=' or
+                white space (settings are "Planner.param=value"), \e alloc non-empty; throws
+                RegistryError otherwise. */
+            void add(const std::string &name, ompl::base::PlannerAllocator alloc);
+            /** \brief Remove a planner; false if \e name was not registered. */
+            bool remove(const std::string &name);
 
         private:
             PlannerRegistry();
+            mutable std::mutex mutex_;
             std::map<std::string, ompl::base::PlannerAllocator> allocators_;
         };
 

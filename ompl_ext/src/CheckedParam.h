@@ -10,7 +10,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
 
-#include <cmath>
+#include <exception>
 #include <memory>
 #include <string>
 #include <utility>
@@ -22,7 +22,8 @@ namespace terraplan
         namespace detail
         {
             /** A SpecificParam whose setValue() returns false (logging why) when the setter throws
-                ompl::Exception or the value does not parse. */
+                ompl::Exception or the value does not parse (OMPL 1.5.2 throws std::runtime_error
+                "Failed converting string to real number" for "abc", "nan" or "inf"). */
             template <class T>
             class CheckedParam : public ompl::base::SpecificParam<T>
             {
@@ -35,7 +36,7 @@ namespace terraplan
                     {
                         return ompl::base::SpecificParam<T>::setValue(value);
                     }
-                    catch (const ompl::Exception &e)
+                    catch (const std::exception &e)  // the setter's ompl::Exception, or OMPL's parse error
                     {
                         OMPL_ERROR("Parameter '%s' rejects '%s': %s", this->getName().c_str(), value.c_str(), e.what());
                         return false;

@@ -97,14 +97,38 @@ terraplan::ompl_ext::PlannerRegistry::PlannerRegistry()
     add("SST", alloc<og::SST>());
 }
 
-const terraplan::ompl_ext::PlannerRegistry &terraplan::ompl_ext::PlannerRegistry::instance()
+terraplan::ompl_ext::PlannerRegistry &terraplan::ompl_ext::PlannerRegistry::instance()
 {
-    static const PlannerRegistry registry;
+    static PlannerRegistry registry;
     return registry;
+}
+
+void terraplan::ompl_ext::PlannerRegistry::add(const std::string &name, ompl::base::PlannerAllocator alloc)
+{
+    if (name.empty() || name.find_first_of(".= \t\n") != std::string::npos)
+        throw RegistryError("planner name '" + name +
+                            "' cannot be registered: it must be non-empty, without '.', '=' or white space");
+    if (!alloc)
+        throw RegistryError("planner '" + name + "' cannot be registered without an allocator");
+    const std::lock_guard<std::mutex> lock(mutex_);
+    allocators_[name] = std::move(alloc);
+}
+
+bool terraplan::ompl_ext::PlannerRegistry::remove(const std::string &name)
+{
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return allocators_.erase(name) != 0;
+}
+
+bool terraplan::ompl_ext::PlannerRegistry::has(const std::string &name) const
+{
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return allocators_.count(name) != 0;
 }
 
 std::vector<std::string> terraplan::ompl_ext::PlannerRegistry::names() const
 {
+    const std::lock_guard<std::mutex> lock(mutex_);
     std::vector<std::string> out;
     for (const auto &kv : allocators_)
         out.push_back(kv.first);
@@ -114,10 +138,18 @@ std::vector<std::string> terraplan::ompl_ext::PlannerRegistry::names() const
 ompl::base::PlannerPtr terraplan::ompl_ext::PlannerRegistry::allocate(const std::string &name,
                                                                       const ompl::base::SpaceInformationPtr &si) const
 {
-    const auto it = allocators_.find(name);
-    if (it == allocators_.end())
+    ompl::base::PlannerAllocator alloc;
+    {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        const auto it = allocators_.find(name);
+        if (it != allocators_.end())
+            alloc = it->second;
+    }
+    if (!alloc)
         throw RegistryError("unknown planner '" + name + "'; valid planners: " + joined(names()));
-    auto inner = it->second(si);
+    auto inner = alloc(si);
+    if (!inner)
+        throw RegistryError("the allocator of planner '" + name + "' returned no planner");
     inner->setName(name);  // OMPL calls RRTsharp "RRT#": logs and settings use the registry name
     // Every planner, ours too (a huge map's bad_alloc), runs guarded: an exception out of solve()
     // is a CRASH status, never std::terminate in a Benchmark's run thread.

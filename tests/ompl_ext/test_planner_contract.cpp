@@ -7,7 +7,10 @@
 #include "tests/support/TestRasters.h"
 
 #include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <gtest/gtest.h>
@@ -124,5 +127,170 @@ TYPED_TEST(PlannerContract, InvalidStartAndGoal)
         ob::PlannerPtr planner = std::make_shared<TypeParam>(p->si);
         planner->setProblemDefinition(p->pdef);
         EXPECT_EQ(planner->solve(this->budget()), ob::PlannerStatus::INVALID_GOAL);
+    }
+}
+
+// Life cycle (issue 11, section 1): as OMPL's own planners, a second solve() without clear()
+// continues or re-plans; it never fails for want of start states.
+
+namespace
+{
+    template <class P>
+    constexpr bool isGrid()
+    {
+        return std::is_same<P, terraplan::ompl_ext::GridDijkstra>::value ||
+               std::is_same<P, terraplan::ompl_ext::GridAStar>::value;
+    }
+    constexpr double COST_TOLERANCE = 1e-9;
+}  // namespace
+
+TYPED_TEST(PlannerContract, SolveTwiceWithoutClear)
+{
+    auto p = this->problem();
+    ob::PlannerPtr planner = std::make_shared<TypeParam>(p->si);
+    planner->setProblemDefinition(p->pdef);
+    planner->setup();
+    ASSERT_EQ(planner->solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
+    const double first = p->solutionCost();
+    const std::size_t solutions = p->pdef->getSolutionCount();
+    const auto firstPath = p->pdef->getSolutionPath();
+    ASSERT_EQ(planner->solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(p->pdef->getSolutionPath()->template as<ompl::geometric::PathGeometric>()->check());
+    EXPECT_LE(p->solutionCost(), first + COST_TOLERANCE);  // anytime: never worse
+    if (isGrid<TypeParam>())
+    {
+        // An unchanged problem: the same exact solution, not added a second time.
+        EXPECT_EQ(p->solutionCost(), first);
+        EXPECT_EQ(p->pdef->getSolutionCount(), solutions);
+        EXPECT_EQ(p->pdef->getSolutionPath(), firstPath);
+    }
+}
+
+TYPED_TEST(PlannerContract, SolveAfterATimeoutContinues)
+{
+    auto p = this->problem();
+    ob::PlannerPtr planner = std::make_shared<TypeParam>(p->si);
+    if (planner->params().hasParam("check_interval"))
+    {
+        ASSERT_TRUE(planner->params().setParam("check_interval", "1"));
+    }
+    planner->setProblemDefinition(p->pdef);
+    planner->setup();
+    EXPECT_NE(planner->solve(ob::plannerAlwaysTerminatingCondition()), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(planner->solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(p->pdef->getSolutionPath()->template as<ompl::geometric::PathGeometric>()->check());
+    EXPECT_TRUE(std::isfinite(p->solutionCost()));
+}
+
+TYPED_TEST(PlannerContract, AddAStartStateBetweenSolves)
+{
+    auto p = this->problem();
+    ob::PlannerPtr planner = std::make_shared<TypeParam>(p->si);
+    planner->setProblemDefinition(p->pdef);
+    planner->setup();
+    ASSERT_EQ(planner->solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
+    const double first = p->solutionCost();
+    // A second start beyond the wall, near the goal.
+    ob::ScopedState<> near(p->si);
+    near[0] = 20.5;
+    near[1] = 1.5;
+    p->pdef->addStartState(near);
+    ASSERT_EQ(planner->solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
+    const auto *path = p->pdef->getSolutionPath()->template as<ompl::geometric::PathGeometric>();
+    EXPECT_TRUE(path->check());
+    EXPECT_LE(p->solutionCost(), first + COST_TOLERANCE);
+    if constexpr (isGrid<TypeParam>())
+    {
+        // The optimum over both starts: from the new one, as a planner given only it finds.
+        EXPECT_EQ(p->si->distance(path->getState(0), near.get()), 0.0);
+        auto q = this->problem(20.5, 1.5, 28.5, 1.5);
+        TypeParam fresh(q->si);
+        fresh.setProblemDefinition(q->pdef);
+        ASSERT_EQ(fresh.solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_NEAR(p->solutionCost(), q->solutionCost(), COST_TOLERANCE);
+        EXPECT_LT(p->solutionCost(), first);
+    }
+}
+
+TYPED_TEST(PlannerContract, PlannerDataHasStartAndGoal)
+{
+    auto p = this->problem();
+    ob::PlannerPtr planner = std::make_shared<TypeParam>(p->si);
+    planner->setProblemDefinition(p->pdef);
+    planner->setup();
+    ASSERT_EQ(planner->solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
+    ob::PlannerData data(p->si);
+    planner->getPlannerData(data);
+    ASSERT_GE(data.numStartVertices(), 1u);
+    ASSERT_GE(data.numGoalVertices(), 1u);
+    EXPECT_GE(data.numEdges(), 1u);
+    bool startFound = false;
+    for (unsigned i = 0; i < data.numStartVertices(); ++i)
+        startFound = startFound || p->si->distance(data.getStartVertex(i).getState(), p->pdef->getStartState(0)) == 0.0;
+    EXPECT_TRUE(startFound);
+    bool goalSatisfied = false;
+    for (unsigned i = 0; i < data.numGoalVertices(); ++i)
+        goalSatisfied = goalSatisfied || p->pdef->getGoal()->isSatisfied(data.getGoalVertex(i).getState());
+    EXPECT_TRUE(goalSatisfied);
+    if (!std::is_same<TypeParam, ompl::geometric::RRTstar>::value)
+    {
+        // Ours: the solution's states and edges, the edges weighted by their costs.
+        const auto *path = p->pdef->getSolutionPath()->template as<ompl::geometric::PathGeometric>();
+        EXPECT_EQ(data.numVertices(), path->getStateCount());
+        EXPECT_EQ(data.numEdges(), path->getStateCount() - 1);
+        double sum = 0.0;
+        for (unsigned v = 0; v < data.numVertices(); ++v)
+        {
+            std::vector<unsigned> out;
+            data.getEdges(v, out);
+            for (unsigned w : out)
+            {
+                ob::Cost c;
+                ASSERT_TRUE(data.getEdgeWeight(v, w, &c));
+                sum += c.value();
+            }
+        }
+        EXPECT_NEAR(sum, p->solutionCost(), 1e-9 * p->solutionCost());
+    }
+}
+
+TYPED_TEST(PlannerContract, BadParameterRejected)
+{
+    auto p = this->problem();
+    ob::PlannerPtr planner = std::make_shared<TypeParam>(p->si);
+    // Values OMPL 1.5.2's ParamSet would pass to the setter (which clamped them silently), and
+    // one that does not parse. OMPL's RRTstar is only held to the last.
+    std::vector<std::pair<std::string, std::string>> bad;
+    if (std::is_same<TypeParam, ompl::geometric::RRTstar>::value)
+        bad = {{"range", "abc"}};
+    else if (isGrid<TypeParam>())
+        bad = {{"check_interval", "0"}, {"check_interval", "abc"}};
+    else
+        bad = {{"ants", "0"},      {"iterations", "0"}, {"threads", "0"},  {"q0_start", "1.5"},
+               {"q0_end", "-0.1"}, {"rho_start", "2"},  {"rho_min", "-1"}, {"local_rho", "nan"},
+               {"alpha", "-1"},    {"beta", "inf"},     {"deposit", "-3"}, {"dead_penalty", "1.01"},
+               {"ants", "many"}};
+    if (std::is_same<TypeParam, terraplan::ompl_ext::GridAStar>::value)
+    {
+        bad.emplace_back("heuristic_weight", "0.5");
+        bad.emplace_back("heuristic_weight", "nan");
+    }
+    for (const auto &kv : bad)
+    {
+        std::string before, after;
+        ASSERT_TRUE(planner->params().getParam(kv.first, before)) << kv.first;
+        bool accepted = true;
+        try
+        {
+            accepted = planner->params().setParam(kv.first, kv.second);
+        }
+        catch (const std::exception &)  // OMPL's ParamSet throws for a value it cannot parse
+        {
+            EXPECT_TRUE((std::is_same<TypeParam, ompl::geometric::RRTstar>::value)) << "ours return false";
+            accepted = false;
+        }
+        EXPECT_FALSE(accepted) << kv.first << " = " << kv.second;
+        ASSERT_TRUE(planner->params().getParam(kv.first, after));
+        EXPECT_EQ(after, before) << kv.first << " changed by a rejected value";
     }
 }
