@@ -43,7 +43,8 @@ terraplan_test(test_ompl_ext
   ompl_ext/test_guarded_planner.cpp
   ompl_ext/test_every_planner.cpp
   ompl_ext/test_terrain_planning.cpp
-  ompl_ext/test_search_queues.cpp)
+  ompl_ext/test_search_queues.cpp
+  ompl_ext/test_life_cycle.cpp)
 
 # The command line, run as a user runs it.
 terraplan_test(test_apps apps/test_plan_cli.cpp apps/test_bench_cli.cpp apps/test_limits_cli.cpp

@@ -141,3 +141,114 @@ TEST(GridPlanner, WeightedAStarIsBoundedAndExtrasAreReported)
     EXPECT_LE(p.solutionCost(), 2.0 * optimum + 1e-9);
     EXPECT_GE(p.solutionCost(), optimum - 1e-9);
 }
+
+namespace
+{
+    /** A disc goal region: states within \e radius of (cx, cy) [pixels]. */
+    class Disc : public ob::GoalRegion
+    {
+    public:
+        Disc(const ob::SpaceInformationPtr &si, double cx, double cy, double radius)
+            : ob::GoalRegion(si), cx_(cx), cy_(cy)
+        {
+            setThreshold(radius);
+        }
+        double distanceGoal(const ob::State *s) const override
+        {
+            const auto *v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+            return std::hypot(v[0] - cx_, v[1] - cy_);
+        }
+
+    private:
+        double cx_, cy_;
+    };
+}  // namespace
+
+TEST(GridPlanner, AStarOnGoalRegionsHasDijkstrasCost)
+{
+    // Region goals of many cells (beyond MAX_HEURISTIC_GOALS): A* is guided by w_min x the
+    // Euclidean distance to the region, admissible for the lattice cost, so the cost is
+    // Dijkstra's exactly, in both cost models (random weights: the guidance is weak here).
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    int compared = 0;
+    for (unsigned seed = 1; seed <= 6; ++seed)
+        for (const auto model : {to::CostModel::EXACT, to::CostModel::PAPER})
+        {
+            std::mt19937 rng(seed);
+            const auto map = terraplan::test::randomMap(rng, 120, 40, 0.15, seed % 2 == 0);
+            PlanningProblem p(map, model, 2.5, 20.5, 110.5, 20.5);
+            const double radius = 3.0 + seed;  // 29 to 149 goal cells
+            double cost[2];
+            std::uint64_t expansions[2];
+            bool solved = true;
+            for (int which = 0; which < 2 && solved; ++which)
+            {
+                p.pdef->clearSolutionPaths();
+                p.pdef->setGoal(std::make_shared<Disc>(p.si, 110.5, 20.5, radius));
+                std::shared_ptr<te::GridPlanner> planner;
+                if (which == 0)
+                    planner = std::make_shared<te::GridDijkstra>(p.si);
+                else
+                    planner = std::make_shared<te::GridAStar>(p.si);
+                planner->setProblemDefinition(p.pdef);
+                solved = planner->solve(10.0) == ob::PlannerStatus::EXACT_SOLUTION;
+                cost[which] = p.pdef->getSolutionPath() ? p.solutionCost() : 0.0;
+                if (model == to::CostModel::PAPER && solved)
+                    cost[which] = p.pdef->getSolutions().front().cost_.value();  // the lattice cost searched
+                expansions[which] = planner->expansions();
+            }
+            if (!solved)
+                continue;
+            ++compared;
+            EXPECT_DOUBLE_EQ(cost[1], cost[0]) << "seed " << seed;
+            EXPECT_LE(expansions[1], expansions[0]) << "seed " << seed;
+        }
+    EXPECT_GE(compared, 6);
+}
+
+TEST(GridPlanner, AStarExpandsFewerCellsOnAFarGoalRegion)
+{
+    // A 200 x 60 map of weight 1 with a short wall across the straight line, the start at the
+    // left, a disc region at the far right: Dijkstra floods the map, A* heads for the region.
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    std::vector<std::string> art(60, std::string(200, '.'));
+    for (int y = 24; y < 37; ++y)
+        art[y][100] = '#';
+    PlanningProblem p(mapFromArt(art), to::CostModel::EXACT, 5.5, 30.5, 190.5, 30.5);
+    double cost[2];
+    std::uint64_t expansions[2];
+    for (int which = 0; which < 2; ++which)
+    {
+        p.pdef->clearSolutionPaths();
+        p.pdef->setGoal(std::make_shared<Disc>(p.si, 190.5, 30.5, 6.0));  // over 100 goal cells
+        std::shared_ptr<te::GridPlanner> planner;
+        if (which == 0)
+            planner = std::make_shared<te::GridDijkstra>(p.si);
+        else
+            planner = std::make_shared<te::GridAStar>(p.si);
+        planner->setProblemDefinition(p.pdef);
+        ASSERT_EQ(planner->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+        cost[which] = p.solutionCost();
+        expansions[which] = planner->expansions();
+    }
+    EXPECT_DOUBLE_EQ(cost[1], cost[0]);
+    EXPECT_LT(2 * expansions[1], expansions[0]) << "A* " << expansions[1] << ", Dijkstra " << expansions[0];
+    std::printf("goal region 200 x 60: Dijkstra %llu expansions, A* %llu\n",
+                static_cast<unsigned long long>(expansions[0]), static_cast<unsigned long long>(expansions[1]));
+}
+
+TEST(GridPlanner, GoalRegionWithoutACellCentreSaysSo)
+{
+    terraplan::test::LogCapture capture;
+    ompl::msg::useOutputHandler(&capture);
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    PlanningProblem p(mapFromArt({"......", "......"}), to::CostModel::EXACT, 0.5, 0.5, 5.5, 1.5);
+    p.pdef->setGoal(std::make_shared<Disc>(p.si, 3.0, 1.0, 0.3));  // around a cell corner
+    te::GridAStar planner(p.si);
+    planner.setProblemDefinition(p.pdef);
+    EXPECT_EQ(planner.solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+    ompl::msg::restorePreviousOutputHandler();
+    EXPECT_NE(capture.text().find("no free cell's centre lies in the goal region"), std::string::npos)
+        << capture.text();
+    EXPECT_EQ(capture.text().find("goal states"), std::string::npos) << capture.text();
+}
