@@ -11,7 +11,9 @@
 #include <ompl/util/Exception.h>
 
 #include <exception>
+#include <limits>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -57,12 +59,20 @@ namespace terraplan
                 params.add(p);
             }
 
-            /** Throw ompl::Exception naming \e what unless lo <= v <= hi (NaN refused). */
+            /** Throw ompl::Exception naming \e what unless lo <= v <= hi (NaN refused; hi =
+                the largest double: no upper bound but infinity). */
             inline void requireRange(const char *what, double v, double lo, double hi)
             {
-                if (!(v >= lo && v <= hi))
-                    throw ompl::Exception(std::string(what) + " must be in [" + std::to_string(lo) + ", " +
-                                          std::to_string(hi) + "], got " + std::to_string(v));
+                if (v >= lo && v <= hi)
+                    return;
+                std::ostringstream m;
+                m << what << " must be ";
+                if (hi == std::numeric_limits<double>::max())
+                    m << "finite and at least " << lo;
+                else
+                    m << "in [" << lo << ", " << hi << "]";
+                m << ", got " << v;
+                throw ompl::Exception(m.str());
             }
         }  // namespace detail
     }      // namespace ompl_ext
