@@ -190,18 +190,33 @@ TYPED_TEST(PlannerContract, AddAStartStateBetweenSolves)
     planner->setup();
     ASSERT_EQ(planner->solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
     const double first = p->solutionCost();
-    // A second start beyond the wall, near the goal.
+    // A worse start (a corner further from the gap): the first start still gives the best path,
+    // so a planner that forgot the start states it had already taken does worse.
+    ob::ScopedState<> corner(p->si);
+    corner[0] = 0.5;
+    corner[1] = 0.5;
+    p->pdef->addStartState(corner);
+    p->pdef->clearSolutionPaths();  // so that the cost read is this solve's
+    ASSERT_EQ(planner->solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(p->pdef->getSolutionPath()->template as<ompl::geometric::PathGeometric>()->check());
+    EXPECT_LE(p->solutionCost(), first + COST_TOLERANCE);
+    if (isGrid<TypeParam>())
+    {
+        EXPECT_EQ(p->solutionCost(), first);
+    }
+    // A better start beyond the wall, near the goal.
     ob::ScopedState<> near(p->si);
     near[0] = 20.5;
     near[1] = 1.5;
     p->pdef->addStartState(near);
+    p->pdef->clearSolutionPaths();
     ASSERT_EQ(planner->solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
     const auto *path = p->pdef->getSolutionPath()->template as<ompl::geometric::PathGeometric>();
     EXPECT_TRUE(path->check());
     EXPECT_LE(p->solutionCost(), first + COST_TOLERANCE);
     if constexpr (isGrid<TypeParam>())
     {
-        // The optimum over both starts: from the new one, as a planner given only it finds.
+        // The optimum over the three starts: from the new one, as a planner given only it finds.
         EXPECT_EQ(p->si->distance(path->getState(0), near.get()), 0.0);
         auto q = this->problem(20.5, 1.5, 28.5, 1.5);
         TypeParam fresh(q->si);
