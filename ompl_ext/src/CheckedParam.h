@@ -23,7 +23,21 @@ namespace terraplan
     {
         namespace detail
         {
-            /** A SpecificParam whose setValue() returns false (logging why) when the setter throws
+            /** Why the last CheckedParam of this thread refused a value, and whether it should
+                only record that (applySettings, which throws with the reason) instead of logging. */
+            struct ParamRejection
+            {
+                std::string reason;
+                bool quiet{false};
+            };
+            inline ParamRejection &paramRejection()
+            {
+                thread_local ParamRejection r;
+                return r;
+            }
+
+            /** A SpecificParam whose setValue() returns false (logging why at warning level, or
+                only recording it in paramRejection() when that is quiet) when the setter throws
                 ompl::Exception or the value does not parse (OMPL 1.5.2 throws std::runtime_error
                 "Failed converting string to real number" for "abc", "nan" or "inf"). */
             template <class T>
@@ -40,7 +54,11 @@ namespace terraplan
                     }
                     catch (const std::exception &e)  // the setter's ompl::Exception, or OMPL's parse error
                     {
-                        OMPL_ERROR("Parameter '%s' rejects '%s': %s", this->getName().c_str(), value.c_str(), e.what());
+                        auto &r = paramRejection();
+                        r.reason = e.what();
+                        if (!r.quiet)
+                            OMPL_WARN("Parameter '%s' rejects '%s': %s", this->getName().c_str(), value.c_str(),
+                                      e.what());
                         return false;
                     }
                 }

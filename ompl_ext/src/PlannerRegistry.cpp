@@ -4,6 +4,7 @@
 #include <terraplan/ompl_ext/GridDijkstra.h>
 #include <terraplan/ompl_ext/GuardedPlanner.h>
 #include <terraplan/ompl_ext/NIACO.h>
+#include <terraplan/ompl_ext/src/CheckedParam.h>
 
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
@@ -186,6 +187,9 @@ std::size_t terraplan::ompl_ext::applySettings(ompl::base::Planner &planner, con
                                 "'; its parameters: " + joined(names));
         }
         bool accepted = false;
+        // Our parameters refuse out-of-range values; the reason goes into the error, not the log.
+        auto &rejection = detail::paramRejection();
+        rejection = detail::ParamRejection{std::string(), true};
         try
         {
             accepted = params.setParam(key, value);
@@ -194,10 +198,14 @@ std::size_t terraplan::ompl_ext::applySettings(ompl::base::Planner &planner, con
         {
             // OMPL 1.5.2's ParamSet throws (e.g. "Failed converting string to real number") for
             // a value it cannot parse instead of returning false.
+            rejection = detail::ParamRejection{};
             throw RegistryError("setting '" + s + "': " + e.what());
         }
+        const std::string reason = rejection.reason;
+        rejection = detail::ParamRejection{};
         if (!accepted)
-            throw RegistryError("planner " + planner.getName() + " rejected " + key + " = '" + value + "'");
+            throw RegistryError("planner " + planner.getName() + " rejected " + key + " = '" + value + "'" +
+                                (reason.empty() ? "" : ": " + reason));
         ++applied;
     }
     return applied;

@@ -61,3 +61,32 @@ TEST(PlannerRegistry, SettingsGoThroughTheParamSet)
     auto astar = te::PlannerRegistry::instance().allocate("GridAStar", si);
     EXPECT_THROW(te::applySettings(*astar, {"check_interval=abc"}), te::RegistryError);
 }
+
+TEST(PlannerRegistry, OutOfRangeSettingsAreRejectedWithTheReason)
+{
+    // What `terraplan plan --set` turns into exit code 2 and one error line.
+    const auto map = terraplan::test::mapFromArt({"...."});
+    const auto si = terraplan::state_spaces::makeRoadSpaceInformation(map);
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"GridAStar", "GridAStar.heuristic_weight=0.5"},
+        {"GridDijkstra", "check_interval=0"},
+        {"NIACO", "NIACO.q0_start=1.5"}};
+    for (const auto &c : cases)
+    {
+        auto planner = te::PlannerRegistry::instance().allocate(c.first, si);
+        try
+        {
+            te::applySettings(*planner, {c.second});
+            ADD_FAILURE() << c.second << " accepted";
+        }
+        catch (const te::RegistryError &e)
+        {
+            const std::string m = e.what();
+            EXPECT_NE(m.find("rejected"), std::string::npos) << m;
+            EXPECT_NE(m.find("must be"), std::string::npos) << m;  // says why
+        }
+    }
+    // In range: accepted.
+    auto astar = te::PlannerRegistry::instance().allocate("GridAStar", si);
+    EXPECT_EQ(te::applySettings(*astar, {"heuristic_weight=1", "check_interval=1", "planner_data_tree=1"}), 3u);
+}
