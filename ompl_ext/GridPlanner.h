@@ -98,10 +98,11 @@ namespace terraplan
             std::string reason_;           ///< why the last solve() aborted
             std::vector<double> regionH_;  ///< per cell: distance to a goal region (A* on a GoalRegion)
             bool searched_{false};         ///< whether ws_ holds the flags of the last search
-            std::vector<objectives::CellIndex> lastCells_;         ///< cells of the last solution
-            const ompl::base::State *lastStart_{nullptr};          ///< its start state
-            ompl::geometric::PathGeometricPtr lastPath_;           ///< the last solution
-            mutable std::vector<ompl::base::State *> treeStates_;  ///< planner data's tree, per closed cell
+            std::vector<objectives::CellIndex> lastCells_;               ///< cells of the last solution
+            const ompl::base::State *lastStart_{nullptr};                ///< its start state
+            ompl::geometric::PathGeometricPtr lastPath_;                 ///< the last solution
+            const ompl::base::ProblemDefinition *lastProblem_{nullptr};  ///< the problem it solves
+            mutable std::vector<ompl::base::State *> treeStates_;        ///< planner data's tree, per closed cell
         };
     }  // namespace ompl_ext
 }  // namespace terraplan

@@ -219,6 +219,7 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::solve(const ompl::ba
     lastCells_ = std::move(cells);
     lastStart_ = startState;
     lastPath_ = path;
+    lastProblem_ = pdef_.get();
     return ompl::base::PlannerStatus::EXACT_SOLUTION;
 }
 
@@ -235,7 +236,8 @@ void terraplan::ompl_ext::GridPlanner::getPlannerData(ompl::base::PlannerData &d
 
     // The solution: its first state is the start vertex, its last the goal vertex.
     const ob::State *pathStart = nullptr;
-    if (lastPath_)
+    const bool solved = lastPath_ && lastProblem_ == pdef_.get();  // not a solution of an earlier problem
+    if (solved)
     {
         const std::size_t n = lastPath_->getStateCount();
         data.addStartVertex(ob::PlannerDataVertex(lastPath_->getState(0)));
@@ -252,7 +254,7 @@ void terraplan::ompl_ext::GridPlanner::getPlannerData(ompl::base::PlannerData &d
         for (unsigned i = 0; i < pdef_->getStartStateCount(); ++i)
             if (pdef_->getStartState(i) != pathStart)
                 data.addStartVertex(ob::PlannerDataVertex(pdef_->getStartState(i)));
-        if (!lastPath_ && pdef_->getGoal())
+        if (!solved && pdef_->getGoal())
         {
             const ob::Goal *goal = pdef_->getGoal().get();
             if (const auto *gs = dynamic_cast<const ob::GoalState *>(goal))

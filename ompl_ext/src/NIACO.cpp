@@ -125,7 +125,9 @@ struct terraplan::ompl_ext::NIACO::Workspace
     /** What a later solve() without clear() continues from (with tau and best). */
     struct Colony
     {
-        bool valid{false};  ///< a colony ran: tau and best hold its pheromone and best path
+        bool valid{false};             ///< a colony ran: tau and best hold its pheromone and best path
+        const void *problem{nullptr};  ///< for this problem definition
+        const void *lattice{nullptr};  ///< and this lattice view (the objective's costs)
         CellIndex start{0};
         std::vector<CellIndex> goals;
         double bestCost{0.0}, greedyCost{0.0};
@@ -481,6 +483,7 @@ void terraplan::ompl_ext::NIACO::setup()
 {
     ompl::base::Planner::setup();
     lattice_.reset();
+    ws_->colony.valid = false;  // a new objective or space: the colony's pheromone means nothing
     detail::LatticeCells cells;
     if (!detail::latticeCellsOf(si_, getName(), cells))
     {
@@ -630,8 +633,9 @@ ompl::base::PlannerStatus terraplan::ompl_ext::NIACO::solve(const ompl::base::Pl
     // A solve() without clear() on the same start and goal cells continues the colony: its
     // pheromone, best path, schedules and random streams (iteration numbers go on counting).
     auto &colony = ws.colony;
-    const bool resume = colony.valid && colony.start == start && colony.goals == ws.goals && ws.tau.size() == n &&
-                        !ws.best.empty() && ws.best.front() == start;
+    const bool resume = colony.valid && colony.problem == pdef_.get() && colony.lattice == lattice_.get() &&
+                        colony.start == start && colony.goals == ws.goals && ws.tau.size() == n && !ws.best.empty() &&
+                        ws.best.front() == start;
     if (!resume)
     {
         colony.valid = false;
@@ -681,7 +685,8 @@ ompl::base::PlannerStatus terraplan::ompl_ext::NIACO::solve(const ompl::base::Pl
                 bestCost = first.cost;
                 greedyCost = first.cost;
                 cap = stepCap_ != 0 ? stepCap_ : 3 * first.steps + 1000;
-                colony = Workspace::Colony{true, start, ws.goals, bestCost, greedyCost, rhoStart_, 0, cap, seed};
+                colony = Workspace::Colony{
+                    true, pdef_.get(), lattice_.get(), start, ws.goals, bestCost, greedyCost, rhoStart_, 0, cap, seed};
             }
             if (radius > 0)
             {
@@ -828,7 +833,8 @@ void terraplan::ompl_ext::NIACO::getPlannerData(ompl::base::PlannerData &data) c
     namespace ob = ompl::base;
     ob::Planner::getPlannerData(data);
     const ob::State *pathStart = nullptr;
-    if (lastPath_ && lastPath_->getStateCount() > 0)
+    const bool solved = lastPath_ && lastPath_->getStateCount() > 0 && ws_->colony.problem == pdef_.get();
+    if (solved)
     {
         const ob::OptimizationObjectivePtr opt =
             pdef_ && pdef_->hasOptimizationObjective() ? pdef_->getOptimizationObjective() : nullptr;
@@ -849,7 +855,7 @@ void terraplan::ompl_ext::NIACO::getPlannerData(ompl::base::PlannerData &data) c
         for (unsigned i = 0; i < pdef_->getStartStateCount(); ++i)
             if (!pathStart || si_->distance(pdef_->getStartState(i), pathStart) > 0.0)
                 data.addStartVertex(ob::PlannerDataVertex(pdef_->getStartState(i)));
-        if (!lastPath_ && pdef_->getGoal())
+        if (!solved && pdef_->getGoal())
         {
             const ob::Goal *goal = pdef_->getGoal().get();
             if (const auto *gs = dynamic_cast<const ob::GoalState *>(goal))

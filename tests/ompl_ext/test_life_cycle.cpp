@@ -260,3 +260,37 @@ TEST(LifeCycle, UserCodeRegistersItsOwnPlanner)
     EXPECT_FALSE(registry.remove("MyConnect"));
     EXPECT_THROW(registry.allocate("MyConnect", p->si), te::RegistryError);
 }
+
+TEST(LifeCycle, NIACODoesNotResumeAcrossProblems)
+{
+    // Same map, start and goal, another cost model: the colony's pheromone and best cost mean
+    // nothing there, so the planner starts afresh (as a new planner with the same seed does).
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    std::mt19937 rng(11);
+    const auto map = terraplan::test::randomMap(rng, 60, 40, 0.15, true);
+    PlanningProblem exact(map, to::CostModel::EXACT, 0.5, 0.5, 59.5, 39.5);
+    PlanningProblem paper(map, to::CostModel::PAPER, 0.5, 0.5, 59.5, 39.5);
+    auto configure = [](te::NIACO &n)
+    {
+        n.setSeed(3);
+        n.setIterations(3);
+        n.setRefineRadius(0);
+    };
+    te::NIACO planner(exact.si);
+    configure(planner);
+    planner.setProblemDefinition(exact.pdef);
+    planner.setup();
+    if (planner.solve(60.0) != ob::PlannerStatus::EXACT_SOLUTION)
+        GTEST_SKIP() << "random map has no path";
+    planner.setProblemDefinition(paper.pdef);
+    planner.setup();
+    ASSERT_EQ(planner.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+    te::NIACO fresh(paper.si);
+    configure(fresh);
+    auto again = std::make_shared<PlanningProblem>(map, to::CostModel::PAPER, 0.5, 0.5, 59.5, 39.5);
+    fresh.setProblemDefinition(again->pdef);
+    fresh.setup();
+    ASSERT_EQ(fresh.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(paper.solutionCost(), again->solutionCost());
+    EXPECT_EQ(planner.bestCost(), fresh.bestCost());
+}
