@@ -62,7 +62,9 @@ namespace terraplan
             void setCheckInterval(unsigned n);
             /** \brief Expansions between checks of the termination condition. */
             unsigned getCheckInterval() const { return checkInterval_; }
-            /** \brief Whether getPlannerData() adds the search tree (closed cells, parent edges). */
+            /** \brief Whether getPlannerData() adds the search tree (closed cells, parent edges;
+                their states belong to the planner until the next solve() or clear(), as an OMPL
+                planner's tree does). */
             void setPlannerDataTree(bool on) { plannerDataTree_ = on; }
             /** \brief Whether getPlannerData() adds the search tree. */
             bool getPlannerDataTree() const { return plannerDataTree_; }
