@@ -42,7 +42,9 @@ namespace terraplan
             ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
             /** \brief Sets the problem of both. */
             void setProblemDefinition(const ompl::base::ProblemDefinitionPtr &pdef) override;
-            /** \brief Sets up the inner planner; set up when it is. */
+            /** \brief Sets up the inner planner; set up when it is. An exception out of the inner
+                setup() (NIACO's for an objective without a lattice view) leaves both not set up;
+                the solve() that follows sets up again and returns CRASH with its message. */
             void setup() override;
             /** \brief Clears both, and the last crash. */
             void clear() override;

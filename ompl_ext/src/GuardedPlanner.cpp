@@ -70,7 +70,18 @@ void terraplan::ompl_ext::GuardedPlanner::setup()
 {
     inner_->setName(getName());
     if (!inner_->isSetup())
-        inner_->setup();
+    {
+        try
+        {
+            inner_->setup();
+        }
+        catch (const std::exception &e)
+        {
+            // Reported once, as the CRASH of the next solve() (whose checkValidity() sets up again):
+            // a SimpleSetup or Benchmark calling setup() first is not ended by it.
+            OMPL_DEBUG("%s: setup failed: %s", getName().c_str(), e.what());
+        }
+    }
     if (!isSetup())
         ompl::base::Planner::setup();
     setup_ = inner_->isSetup();

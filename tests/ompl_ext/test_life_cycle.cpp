@@ -10,6 +10,7 @@
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
@@ -293,4 +294,21 @@ TEST(LifeCycle, NIACODoesNotResumeAcrossProblems)
     ASSERT_EQ(fresh.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(paper.solutionCost(), again->solutionCost());
     EXPECT_EQ(planner.bestCost(), fresh.bestCost());
+}
+
+TEST(LifeCycle, RegistryNIACOWithoutALatticeViewCrashesWithTheReason)
+{
+    // Through the registry (GuardedPlanner), NIACO's refusal of an objective without a lattice
+    // view is a CRASH status naming it, not an exception out of setup() (SimpleSetup, Benchmark).
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    PlanningProblem p(terraplan::test::mapFromArt({"....", "...."}), to::CostModel::EXACT, 0.5, 0.5, 3.5, 1.5);
+    p.pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(p.si));
+    auto planner = te::PlannerRegistry::instance().allocate("NIACO", p.si);
+    planner->setProblemDefinition(p.pdef);
+    EXPECT_NO_THROW(planner->setup());
+    EXPECT_FALSE(planner->isSetup());
+    EXPECT_EQ(planner->solve(1.0), ob::PlannerStatus::CRASH);
+    const auto *reason = dynamic_cast<const te::StatusReason *>(planner.get());
+    ASSERT_NE(reason, nullptr);
+    EXPECT_NE(reason->statusReason().find("no lattice view"), std::string::npos) << reason->statusReason();
 }
