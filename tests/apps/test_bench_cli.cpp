@@ -19,7 +19,10 @@ using terraplan::test::tempDir;
 
 namespace
 {
-    const std::string &benchMap() { return terraplan::test::benchRoadsImage(); }
+    const std::string &benchMap()
+    {
+        return terraplan::test::benchRoadsImage();
+    }
 
     std::string config(const std::string &name, const std::string &extra = "", unsigned runs = 2,
                        const std::string &planners =

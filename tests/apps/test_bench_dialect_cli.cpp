@@ -97,7 +97,10 @@ namespace
     }
 
     /** 30 x 20 map of the paper's colours: a road on row 4 and column 25, a wall on column 12. */
-    std::string smallMap() { return terraplan::test::benchRoadsImage(); }
+    std::string smallMap()
+    {
+        return terraplan::test::benchRoadsImage();
+    }
 }  // namespace
 
 TEST(BenchDialectCli, NoPlotsKeepsTheDatabaseTableAndPicturesAndStatisticsNamesNoTemporaryPath)

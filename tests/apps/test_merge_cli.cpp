@@ -67,7 +67,6 @@ namespace
         return runCli("env", all);
     }
 
-
     std::size_t lines(const std::string &s)
     {
         return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));

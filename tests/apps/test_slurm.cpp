@@ -49,7 +49,6 @@ namespace
         return s.substr(0, s.find(';'));  // sbatch --parsable: "id" or "id;cluster"
     }
 
-
     /** Every file in \e dir, for a failure message. */
     std::string contents(const std::string &dir)
     {

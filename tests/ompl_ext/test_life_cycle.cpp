@@ -6,6 +6,7 @@
 #include <terraplan/ompl_ext/NIACO.h>
 #include <terraplan/ompl_ext/PlannerRegistry.h>
 #include "tests/ompl_ext/PlanningProblem.h"
+#include "tests/support/CliRunner.h"
 #include "tests/support/TestRasters.h"
 
 #include <ompl/base/PlannerData.h>
@@ -17,6 +18,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <random>
 
 // --- the README example, verbatim (README "Using it from your own OMPL program") ---------
@@ -84,6 +86,30 @@ TEST(LifeCycle, ReadmeExampleSolvesTwiceAndReadsPlannerData)
     EXPECT_EQ(r.starts, 1u);
     EXPECT_EQ(r.goals, 1u);
     EXPECT_GT(r.vertices, 100u);  // the search tree: far more than the path's states
+}
+
+// The README shows the code above, between the markers, as it is here (line breaks aside).
+TEST(LifeCycle, ReadmeCarriesTheTestedExample)
+{
+    const auto squeezed = [](const std::string &text)
+    {
+        std::string out;
+        for (const char c : text)
+            if (!std::isspace(static_cast<unsigned char>(c)))
+                out += c;
+        return out;
+    };
+    const std::string source =
+        terraplan::test::readFile(std::string(TERRAPLAN_SOURCE_DIR) + "/tests/ompl_ext/test_life_cycle.cpp");
+    const std::string open = "// README >>>", close = "// README <<<";
+    const auto from = source.find(open), to = source.find(close);
+    ASSERT_NE(from, std::string::npos);
+    ASSERT_NE(to, std::string::npos);
+    const std::string example = squeezed(source.substr(from + open.size(), to - from - open.size()));
+    ASSERT_GT(example.size(), 500u);
+    const std::string readme = squeezed(terraplan::test::readFile(std::string(TERRAPLAN_SOURCE_DIR) + "/README.md"));
+    EXPECT_NE(readme.find(example), std::string::npos)
+        << "README.md's \"Planner life cycle\" snippet differs from the tested code in test_life_cycle.cpp";
 }
 
 namespace
