@@ -15,6 +15,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 namespace terraplan
@@ -50,6 +51,7 @@ namespace terraplan
                 {
                     try
                     {
+                        checkText(value);
                         return ompl::base::SpecificParam<T>::setValue(value);
                     }
                     catch (const std::exception &e)  // the setter's ompl::Exception, or OMPL's parse error
@@ -60,6 +62,23 @@ namespace terraplan
                             OMPL_WARN("Parameter '%s' rejects '%s': %s", this->getName().c_str(), value.c_str(),
                                       e.what());
                         return false;
+                    }
+                }
+
+            private:
+                /** What OMPL 1.5.2's conversions let through wrongly: "-1" for an unsigned becomes
+                    4294967295 (std::stoul wraps), and a bool takes any number ("2" is true). */
+                static void checkText(const std::string &value)
+                {
+                    if constexpr (std::is_same_v<T, bool>)
+                    {
+                        if (value != "0" && value != "1" && value != "true" && value != "false")
+                            throw ompl::Exception("'" + value + "' is not 0, 1, true or false");
+                    }
+                    else if constexpr (std::is_unsigned_v<T>)
+                    {
+                        if (value.empty() || value.find_first_not_of("0123456789") != std::string::npos)
+                            throw ompl::Exception("'" + value + "' is not a whole number >= 0");
                     }
                 }
             };

@@ -279,12 +279,13 @@ TYPED_TEST(PlannerContract, BadParameterRejected)
     if (std::is_same<TypeParam, ompl::geometric::RRTstar>::value)
         bad = {{"range", "abc"}};
     else if (isGrid<TypeParam>())
-        bad = {{"check_interval", "0"}, {"check_interval", "abc"}};
+        bad = {{"check_interval", "0"},       {"check_interval", "abc"},      {"check_interval", "-1"},
+               {"planner_data_tree", "2"}, {"planner_data_tree", "yes"}};
     else
         bad = {{"ants", "0"},      {"iterations", "0"}, {"threads", "0"},  {"q0_start", "1.5"},
                {"q0_end", "-0.1"}, {"rho_start", "2"},  {"rho_min", "-1"}, {"local_rho", "nan"},
                {"alpha", "-1"},    {"beta", "inf"},     {"deposit", "-3"}, {"dead_penalty", "1.01"},
-               {"ants", "many"}};
+               {"ants", "many"},   {"ants", "-1"},      {"seed", "-5"},    {"threads", "+2"}};
     if (std::is_same<TypeParam, terraplan::ompl_ext::GridAStar>::value)
     {
         bad.emplace_back("heuristic_weight", "0.5");
