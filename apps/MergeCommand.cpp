@@ -293,6 +293,7 @@ int terraplan::apps::mergeCommand(const std::vector<std::string> &args)
     const Phase merging("merging shards into " + o.output);
     const Plan plan = planMerge(o);
     const BenchConfig config = readBenchConfig(plan.config);
+    const bool plots = config.plots && !o.noPlots;
     if (std::system("command -v ompl_benchmark_statistics > /dev/null 2>&1") != 0)
         throw std::runtime_error("ompl_benchmark_statistics not found (Debian package ompl-demos)");
 
@@ -313,8 +314,7 @@ int terraplan::apps::mergeCommand(const std::vector<std::string> &args)
             throwIfInterrupted();
         }
         folder.inherit(rebuilt);
-        rows = writeBenchResults(config, folder.work(), folder.logs(), config.problem.cost == "paper",
-                                 config.plots && !o.noPlots);
+        rows = writeBenchResults(config, folder.work(), folder.logs(), config.problem.cost == "paper", plots);
         throwIfInterrupted();
         folder.commit();
     }
@@ -326,8 +326,8 @@ int terraplan::apps::mergeCommand(const std::vector<std::string> &args)
     }
     std::cout << "merged " << plan.shards << " shard" << (plan.shards > 1 ? "s" : "") << " of " << plan.config
               << " from " << o.shards.size() << " folder" << (o.shards.size() > 1 ? "s" : "") << " into " << o.output
-              << "/ (logs/, benchmark.db, plots.pdf, table.csv, summary.png, one picture per query"
-              << (plan.shards > 1 ? " and shard" : "") << ")\n"
+              << "/ (logs/, benchmark.db, " << (plots ? "plots.pdf, summary.png, " : "")
+              << "table.csv, one picture per query" << (plan.shards > 1 ? " and shard" : "") << ")\n"
               << benchSummaryText(rows);
     return 0;
 }
