@@ -11,6 +11,7 @@ terraplan_library(ompl_ext
     src/NIACO.cpp
     src/PathSimplification.cpp
     src/PlannerRegistry.cpp
+    src/SolutionPlannerData.cpp
     src/StatusReason.cpp
   HEADERS
     BenchmarkGlue.h

@@ -1,6 +1,7 @@
 #include <terraplan/ompl_ext/GridPlanner.h>
 
 #include <terraplan/ompl_ext/src/CheckedParam.h>
+#include <terraplan/ompl_ext/src/SolutionPlannerData.h>
 #include <terraplan/ompl_ext/src/GridSearch.h>
 #include <terraplan/ompl_ext/src/LatticeQuery.h>
 #include <terraplan/ompl_ext/src/OmplLatticeKernel.h>
@@ -234,36 +235,9 @@ void terraplan::ompl_ext::GridPlanner::getPlannerData(ompl::base::PlannerData &d
     const auto edgeCost = [&](const ob::State *a, const ob::State *b)
     { return opt ? opt->motionCost(a, b) : ob::Cost(si_->distance(a, b)); };
 
-    // The solution: its first state is the start vertex, its last the goal vertex.
-    const ob::State *pathStart = nullptr;
-    const bool solved = lastPath_ && lastProblem_ == pdef_.get();  // not a solution of an earlier problem
-    if (solved)
-    {
-        const std::size_t n = lastPath_->getStateCount();
-        data.addStartVertex(ob::PlannerDataVertex(lastPath_->getState(0)));
-        data.addGoalVertex(ob::PlannerDataVertex(lastPath_->getState(n - 1)));
-        for (std::size_t i = 1; i < n; ++i)
-            data.addEdge(ob::PlannerDataVertex(lastPath_->getState(i - 1)),
-                         ob::PlannerDataVertex(lastPath_->getState(i)), ob::PlannerDataEdge(),
-                         edgeCost(lastPath_->getState(i - 1), lastPath_->getState(i)));
-        pathStart = lastStart_;
-    }
-    // The other start states and the goal states (all of them when there is no solution).
-    if (pdef_)
-    {
-        for (unsigned i = 0; i < pdef_->getStartStateCount(); ++i)
-            if (pdef_->getStartState(i) != pathStart)
-                data.addStartVertex(ob::PlannerDataVertex(pdef_->getStartState(i)));
-        if (!solved && pdef_->getGoal())
-        {
-            const ob::Goal *goal = pdef_->getGoal().get();
-            if (const auto *gs = dynamic_cast<const ob::GoalState *>(goal))
-                data.addGoalVertex(ob::PlannerDataVertex(gs->getState()));
-            else if (const auto *gss = dynamic_cast<const ob::GoalStates *>(goal))
-                for (std::size_t i = 0; i < gss->getStateCount(); ++i)
-                    data.addGoalVertex(ob::PlannerDataVertex(gss->getState(i)));
-        }
-    }
+    // The solution (not one of an earlier problem), the other starts, the goals without one.
+    const bool solved = lastPath_ && lastProblem_ == pdef_.get();
+    detail::addSolutionPlannerData(data, *si_, pdef_, solved ? lastPath_.get() : nullptr);
     if (!plannerDataTree_ || !searched_ || ws_->cells != cells_->size())
         return;
     // The search tree: every closed cell's centre, and the edge from its parent.

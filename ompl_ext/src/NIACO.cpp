@@ -1,6 +1,7 @@
 #include <terraplan/ompl_ext/NIACO.h>
 
 #include <terraplan/ompl_ext/src/CheckedParam.h>
+#include <terraplan/ompl_ext/src/SolutionPlannerData.h>
 #include <terraplan/ompl_ext/src/GridSearch.h>
 #include <terraplan/ompl_ext/src/LatticeQuery.h>
 
@@ -832,39 +833,8 @@ void terraplan::ompl_ext::NIACO::getPlannerData(ompl::base::PlannerData &data) c
 {
     namespace ob = ompl::base;
     ob::Planner::getPlannerData(data);
-    const ob::State *pathStart = nullptr;
     const bool solved = lastPath_ && lastPath_->getStateCount() > 0 && ws_->colony.problem == pdef_.get();
-    if (solved)
-    {
-        const ob::OptimizationObjectivePtr opt =
-            pdef_ && pdef_->hasOptimizationObjective() ? pdef_->getOptimizationObjective() : nullptr;
-        const std::size_t n = lastPath_->getStateCount();
-        data.addStartVertex(ob::PlannerDataVertex(lastPath_->getState(0)));
-        data.addGoalVertex(ob::PlannerDataVertex(lastPath_->getState(n - 1)));
-        for (std::size_t i = 1; i < n; ++i)
-        {
-            const ob::State *a = lastPath_->getState(i - 1), *b = lastPath_->getState(i);
-            data.addEdge(ob::PlannerDataVertex(a), ob::PlannerDataVertex(b), ob::PlannerDataEdge(),
-                         opt ? opt->motionCost(a, b) : ob::Cost(si_->distance(a, b)));
-        }
-        pathStart = lastPath_->getState(0);
-    }
-    if (pdef_)
-    {
-        // Start states the solution does not begin at (all of them, and the goal states, without one).
-        for (unsigned i = 0; i < pdef_->getStartStateCount(); ++i)
-            if (!pathStart || si_->distance(pdef_->getStartState(i), pathStart) > 0.0)
-                data.addStartVertex(ob::PlannerDataVertex(pdef_->getStartState(i)));
-        if (!solved && pdef_->getGoal())
-        {
-            const ob::Goal *goal = pdef_->getGoal().get();
-            if (const auto *gs = dynamic_cast<const ob::GoalState *>(goal))
-                data.addGoalVertex(ob::PlannerDataVertex(gs->getState()));
-            else if (const auto *gss = dynamic_cast<const ob::GoalStates *>(goal))
-                for (std::size_t i = 0; i < gss->getStateCount(); ++i)
-                    data.addGoalVertex(ob::PlannerDataVertex(gss->getState(i)));
-        }
-    }
+    detail::addSolutionPlannerData(data, *si_, pdef_, solved ? lastPath_.get() : nullptr);
     data.properties["iterations INTEGER"] = std::to_string(iterations());
     data.properties["ants INTEGER"] = std::to_string(antsWalked());
     data.properties["best cost REAL"] = ompl::toString(bestCost());

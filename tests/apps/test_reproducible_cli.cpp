@@ -10,7 +10,6 @@
 #include <csignal>
 #include <filesystem>
 #include <map>
-#include <regex>
 #include <spawn.h>
 #include <string>
 #include <sys/wait.h>
@@ -70,17 +69,34 @@ namespace
         return runTerraplan(args);
     }
 
-    /** The fields of a one-line JSON object of numbers, strings and nulls. */
+    /** The fields of a one-line JSON object of numbers, strings and nulls ("key": value). No
+        std::regex: GCC 12's <regex> trips -Wmaybe-uninitialized in the sanitizer build. */
     std::map<std::string, std::string> jsonFields(const std::string &text)
     {
         std::map<std::string, std::string> f;
-        static const std::regex field("\"([a-z_]+)\": (\"[^\"]*\"|[^,}]+)");
-        for (auto it = std::sregex_iterator(text.begin(), text.end(), field); it != std::sregex_iterator(); ++it)
+        std::size_t at = 0;
+        while ((at = text.find('"', at)) != std::string::npos)
         {
-            std::string v = (*it)[2];
-            if (v.size() >= 2 && v.front() == '"')
-                v = v.substr(1, v.size() - 2);
-            f[(*it)[1]] = v;
+            const std::size_t keyEnd = text.find('"', at + 1);
+            if (keyEnd == std::string::npos || text.compare(keyEnd + 1, 2, ": ") != 0)
+                break;
+            const std::string key = text.substr(at + 1, keyEnd - at - 1);
+            const std::size_t v = keyEnd + 3;
+            std::size_t end;
+            if (v < text.size() && text[v] == '"')
+            {
+                end = text.find('"', v + 1);
+                f[key] = text.substr(v + 1, end - v - 1);
+                at = end == std::string::npos ? end : end + 1;
+            }
+            else
+            {
+                end = text.find_first_of(",}", v);
+                f[key] = text.substr(v, end - v);
+                at = end;
+            }
+            if (at == std::string::npos)
+                break;
         }
         return f;
     }

@@ -45,8 +45,17 @@ protected:
     {
         return std::make_shared<terraplan::test::PlanningProblem>(contractMap(), to::CostModel::EXACT, sx, sy, gx, gy);
     }
-    /** Enough time for any planner here to solve this small map. */
-    static double budget() { return std::is_same<P, ompl::geometric::RRTstar>::value ? 0.5 : 10.0; }
+    /** Solve with enough time for any planner here on this small map. RRTstar (which refines
+        until its time is up) stops at its first exact solution, so that a loaded machine or a
+        sanitizer build cannot leave it with an approximate one; ours get 10 s. */
+    static ob::PlannerStatus solveOnce(const ob::PlannerPtr &planner)
+    {
+        if (std::is_same<P, ompl::geometric::RRTstar>::value)
+            return planner->solve(ob::plannerOrTerminationCondition(
+                ob::timedPlannerTerminationCondition(60.0),
+                ob::exactSolnPlannerTerminationCondition(planner->getProblemDefinition())));
+        return planner->solve(10.0);
+    }
 };
 
 using PlannerTypes = ::testing::Types<terraplan::ompl_ext::GridDijkstra, terraplan::ompl_ext::GridAStar,
@@ -59,7 +68,7 @@ TYPED_TEST(PlannerContract, SolveClearSolveAgain)
     ob::PlannerPtr planner = std::make_shared<TypeParam>(p->si);
     planner->setProblemDefinition(p->pdef);
     planner->setup();
-    ASSERT_EQ(planner->solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(this->solveOnce(planner), ob::PlannerStatus::EXACT_SOLUTION);
     const double first = p->solutionCost();
     EXPECT_TRUE(std::isfinite(first));
     auto *path = p->pdef->getSolutionPath()->template as<ompl::geometric::PathGeometric>();
@@ -67,7 +76,7 @@ TYPED_TEST(PlannerContract, SolveClearSolveAgain)
     // Through the gap: the path visits row 8 at the wall's column.
     planner->clear();
     p->pdef->clearSolutionPaths();
-    ASSERT_EQ(planner->solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(this->solveOnce(planner), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(p->pdef->getSolutionPath()->template as<ompl::geometric::PathGeometric>()->check());
     if (!std::is_same<TypeParam, ompl::geometric::RRTstar>::value &&
         !std::is_same<TypeParam, terraplan::ompl_ext::NIACO>::value)  // NIACO draws a seed per solve
@@ -79,7 +88,7 @@ TYPED_TEST(PlannerContract, SolveClearSolveAgain)
     planner->clear();
     planner->setProblemDefinition(q->pdef);
     planner->setup();
-    ASSERT_EQ(planner->solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(this->solveOnce(planner), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(q->pdef->getSolutionPath()->template as<ompl::geometric::PathGeometric>()->check());
 }
 
@@ -119,14 +128,14 @@ TYPED_TEST(PlannerContract, InvalidStartAndGoal)
         auto p = this->problem(14.5, 2.5, 28.5, 1.5);  // start on the wall
         ob::PlannerPtr planner = std::make_shared<TypeParam>(p->si);
         planner->setProblemDefinition(p->pdef);
-        EXPECT_EQ(planner->solve(this->budget()), ob::PlannerStatus::INVALID_START);
+        EXPECT_EQ(this->solveOnce(planner), ob::PlannerStatus::INVALID_START);
     }
     if (!std::is_same<TypeParam, ompl::geometric::RRTstar>::value)  // RRT* only samples its goal
     {
         auto p = this->problem(1.5, 1.5, 14.5, 5.5);  // goal on the wall
         ob::PlannerPtr planner = std::make_shared<TypeParam>(p->si);
         planner->setProblemDefinition(p->pdef);
-        EXPECT_EQ(planner->solve(this->budget()), ob::PlannerStatus::INVALID_GOAL);
+        EXPECT_EQ(this->solveOnce(planner), ob::PlannerStatus::INVALID_GOAL);
     }
 }
 
@@ -150,11 +159,11 @@ TYPED_TEST(PlannerContract, SolveTwiceWithoutClear)
     ob::PlannerPtr planner = std::make_shared<TypeParam>(p->si);
     planner->setProblemDefinition(p->pdef);
     planner->setup();
-    ASSERT_EQ(planner->solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(this->solveOnce(planner), ob::PlannerStatus::EXACT_SOLUTION);
     const double first = p->solutionCost();
     const std::size_t solutions = p->pdef->getSolutionCount();
     const auto firstPath = p->pdef->getSolutionPath();
-    ASSERT_EQ(planner->solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(this->solveOnce(planner), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(p->pdef->getSolutionPath()->template as<ompl::geometric::PathGeometric>()->check());
     EXPECT_LE(p->solutionCost(), first + COST_TOLERANCE);  // anytime: never worse
     if (isGrid<TypeParam>())
@@ -177,7 +186,7 @@ TYPED_TEST(PlannerContract, SolveAfterATimeoutContinues)
     planner->setProblemDefinition(p->pdef);
     planner->setup();
     EXPECT_NE(planner->solve(ob::plannerAlwaysTerminatingCondition()), ob::PlannerStatus::EXACT_SOLUTION);
-    ASSERT_EQ(planner->solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(this->solveOnce(planner), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(p->pdef->getSolutionPath()->template as<ompl::geometric::PathGeometric>()->check());
     EXPECT_TRUE(std::isfinite(p->solutionCost()));
 }
@@ -188,7 +197,7 @@ TYPED_TEST(PlannerContract, AddAStartStateBetweenSolves)
     ob::PlannerPtr planner = std::make_shared<TypeParam>(p->si);
     planner->setProblemDefinition(p->pdef);
     planner->setup();
-    ASSERT_EQ(planner->solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(this->solveOnce(planner), ob::PlannerStatus::EXACT_SOLUTION);
     const double first = p->solutionCost();
     // A worse start (a corner further from the gap): the first start still gives the best path,
     // so a planner that forgot the start states it had already taken does worse.
@@ -197,7 +206,7 @@ TYPED_TEST(PlannerContract, AddAStartStateBetweenSolves)
     corner[1] = 0.5;
     p->pdef->addStartState(corner);
     p->pdef->clearSolutionPaths();  // so that the cost read is this solve's
-    ASSERT_EQ(planner->solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(this->solveOnce(planner), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(p->pdef->getSolutionPath()->template as<ompl::geometric::PathGeometric>()->check());
     EXPECT_LE(p->solutionCost(), first + COST_TOLERANCE);
     if (isGrid<TypeParam>())
@@ -210,7 +219,7 @@ TYPED_TEST(PlannerContract, AddAStartStateBetweenSolves)
     near[1] = 1.5;
     p->pdef->addStartState(near);
     p->pdef->clearSolutionPaths();
-    ASSERT_EQ(planner->solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(this->solveOnce(planner), ob::PlannerStatus::EXACT_SOLUTION);
     const auto *path = p->pdef->getSolutionPath()->template as<ompl::geometric::PathGeometric>();
     EXPECT_TRUE(path->check());
     EXPECT_LE(p->solutionCost(), first + COST_TOLERANCE);
@@ -221,7 +230,7 @@ TYPED_TEST(PlannerContract, AddAStartStateBetweenSolves)
         auto q = this->problem(20.5, 1.5, 28.5, 1.5);
         TypeParam fresh(q->si);
         fresh.setProblemDefinition(q->pdef);
-        ASSERT_EQ(fresh.solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
+        ASSERT_EQ(fresh.solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);  // a grid planner
         EXPECT_NEAR(p->solutionCost(), q->solutionCost(), COST_TOLERANCE);
         EXPECT_LT(p->solutionCost(), first);
     }
@@ -233,7 +242,7 @@ TYPED_TEST(PlannerContract, PlannerDataHasStartAndGoal)
     ob::PlannerPtr planner = std::make_shared<TypeParam>(p->si);
     planner->setProblemDefinition(p->pdef);
     planner->setup();
-    ASSERT_EQ(planner->solve(this->budget()), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(this->solveOnce(planner), ob::PlannerStatus::EXACT_SOLUTION);
     ob::PlannerData data(p->si);
     planner->getPlannerData(data);
     ASSERT_GE(data.numStartVertices(), 1u);
@@ -279,8 +288,11 @@ TYPED_TEST(PlannerContract, BadParameterRejected)
     if (std::is_same<TypeParam, ompl::geometric::RRTstar>::value)
         bad = {{"range", "abc"}};
     else if (isGrid<TypeParam>())
-        bad = {{"check_interval", "0"},       {"check_interval", "abc"},      {"check_interval", "-1"},
-               {"planner_data_tree", "2"}, {"planner_data_tree", "yes"}};
+        bad = {{"check_interval", "0"},
+               {"check_interval", "abc"},
+               {"check_interval", "-1"},
+               {"planner_data_tree", "2"},
+               {"planner_data_tree", "yes"}};
     else
         bad = {{"ants", "0"},      {"iterations", "0"}, {"threads", "0"},  {"q0_start", "1.5"},
                {"q0_end", "-0.1"}, {"rho_start", "2"},  {"rho_min", "-1"}, {"local_rho", "nan"},
