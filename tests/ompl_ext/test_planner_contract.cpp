@@ -15,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace ob = ompl::base;
 namespace to = terraplan::objectives;
 
@@ -46,14 +48,15 @@ protected:
         return std::make_shared<terraplan::test::PlanningProblem>(contractMap(), to::CostModel::EXACT, sx, sy, gx, gy);
     }
     /** Solve with enough time for any planner here on this small map. RRTstar (which refines
-        until its time is up) stops at its first exact solution, so that a loaded machine or a
+        until its time is up) stops once it has a solution (its best cost is finite: it adds the
+        solution to the problem definition only on return), so that a loaded machine or a
         sanitizer build cannot leave it with an approximate one; ours get 10 s. */
     static ob::PlannerStatus solveOnce(const ob::PlannerPtr &planner)
     {
-        if (std::is_same<P, ompl::geometric::RRTstar>::value)
+        if (const auto *rrt = dynamic_cast<const ompl::geometric::RRTstar *>(planner.get()))
             return planner->solve(ob::plannerOrTerminationCondition(
                 ob::timedPlannerTerminationCondition(60.0),
-                ob::exactSolnPlannerTerminationCondition(planner->getProblemDefinition())));
+                ob::PlannerTerminationCondition([rrt] { return std::isfinite(rrt->bestCost().value()); })));
         return planner->solve(10.0);
     }
 };
