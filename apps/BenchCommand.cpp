@@ -156,10 +156,9 @@ fig.savefig(out, dpi=110)
         unsigned shard{1}, shards{1};
     };
 
-    /** ".shard-I-of-N" in the names of a shard's logs and pictures, "" when not sharded. */
     std::string shardSuffix(const BenchOptions &o)
     {
-        return o.shards > 1 ? ".shard-" + std::to_string(o.shard) + "-of-" + std::to_string(o.shards) : "";
+        return terraplan::apps::shardSuffix(o.shard, o.shards);
     }
 
     /** The run's progress on stderr: runs done of total, elapsed and remaining. */
@@ -555,4 +554,9 @@ std::vector<terraplan::apps::BenchRow> terraplan::apps::writeBenchResults(const 
 std::string terraplan::apps::configFileHash(const std::string &path)
 {
     return fileHash(path);
+}
+
+std::string terraplan::apps::shardSuffix(unsigned shard, unsigned shards)
+{
+    return shards > 1 ? ".shard-" + std::to_string(shard) + "-of-" + std::to_string(shards) : "";
 }

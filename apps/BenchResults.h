@@ -18,8 +18,11 @@ namespace terraplan
             plots.pdf and summary.png too (off: `--no-plots`, `plots = false`). Returns
             the table's rows. Throws Interrupted when a signal asked to stop. */
         std::vector<BenchRow> writeBenchResults(const BenchConfig &config, const std::string &dir,
-                                                const std::vector<std::string> &logs, bool paperModel,
-                                                bool plots);
+                                                const std::vector<std::string> &logs, bool paperModel, bool plots);
+
+        /** \brief ".shard-I-of-N" in the names of a shard's logs and pictures, "" when not
+            sharded (N = 1). */
+        std::string shardSuffix(unsigned shard, unsigned shards);
 
         /** \brief The hash of a config file's bytes that a results folder's marker records
             (shards of one experiment have the same). */

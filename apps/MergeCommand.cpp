@@ -93,11 +93,6 @@ namespace
         return LogName{stem.substr(0, at), static_cast<unsigned>(*i), static_cast<unsigned>(*n)};
     }
 
-    std::string suffix(unsigned shard, unsigned shards)
-    {
-        return shards > 1 ? ".shard-" + std::to_string(shard) + "-of-" + std::to_string(shards) : "";
-    }
-
     std::string bytes(const std::string &path)
     {
         std::ifstream in(path, std::ios::binary);
@@ -207,7 +202,8 @@ namespace
                 }
                 logOf[key] = path;
                 plan.files[rel] = path;
-                const std::string picture = name->query + suffix(name->shard, plan.shards) + ".png";
+                const std::string picture =
+                    name->query + terraplan::apps::shardSuffix(name->shard, plan.shards) + ".png";
                 if (markers[k].files.count(picture))
                     plan.files[picture] = (fs::path(dir) / picture).string();
             }
