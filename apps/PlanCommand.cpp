@@ -15,6 +15,7 @@
 #include <terraplan/objectives/LatticeView.h>
 #include <terraplan/ompl_ext/GridPlanner.h>
 #include <terraplan/ompl_ext/GuardedPlanner.h>
+#include <terraplan/ompl_ext/PlannerFigures.h>
 #include <terraplan/ompl_ext/PlannerRegistry.h>
 #include <terraplan/ompl_ext/StatusReason.h>
 #include <terraplan/state_spaces/RasterProblem.h>
@@ -240,7 +241,7 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     if (const auto *lattice = dynamic_cast<const objectives::LatticeObjective *>(opt.get()))
         lattice->latticeView();
 
-    const std::size_t heapBefore = mallinfo2().uordblks;
+    const std::size_t heapBefore = ompl_ext::heapInUse();
     const auto t0 = std::chrono::steady_clock::now();
     // A time-checking termination condition (solve(double) adds a watchdog thread whose sleep
     // steps would be timed too).
@@ -253,16 +254,12 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
         std::cerr << "terraplan: warning: the time limit ended the search before " << o.iterations
                   << " iterations: the path depends on this machine's speed (raise --time, or leave it out)"
                   << std::endl;
-    const std::size_t heapAfter = mallinfo2().uordblks;
+    const std::size_t heapAfter = ompl_ext::heapInUse();
 
     // The planner's own memory: what it reports, else its heap growth during solve().
-    std::size_t memory = heapAfter > heapBefore ? heapAfter - heapBefore : 0;
-    std::optional<std::uint64_t> expansions;
-    if (const auto *grid = ompl_ext::plannerAs<ompl_ext::GridPlanner>(*planner))
-    {
-        memory = grid->memoryBytes();
-        expansions = grid->expansions();
-    }
+    const ompl_ext::PlannerFigures figures = ompl_ext::plannerFigures(*planner, heapBefore, heapAfter);
+    const std::size_t memory = figures.memoryBytes;
+    const std::optional<std::uint64_t> expansions = figures.expansions;
 
     if (const int signal = interruptSignal())
     {

@@ -12,10 +12,11 @@ namespace terraplan
     {
         /** \brief Adds terraplan's per-run properties to an ompl::tools::Benchmark, which records no
             objective cost and only the whole process's memory by itself:
-            - "planner memory bytes INTEGER": the planner's own working memory (GridPlanner reports
-              it; for other planners, the growth of the C heap during the run, i.e. the tree or
-              graph it keeps);
-            - "expansions INTEGER" for grid planners;
+            - "planner memory bytes INTEGER": the planner's own working memory, as plannerFigures()
+              gives it (GridPlanner and NIACO report it; for other planners, the growth of the C
+              heap during the run, i.e. the tree or graph it keeps);
+            - "expansions INTEGER" for grid planners, "iterations INTEGER" and "ants INTEGER" for
+              NIACO;
             - whatever \e extra adds (e.g. "path cost REAL", "paper cost REAL"), called after each
               run with the planner (its problem definition holds the solution).
             \e progress, if given, is called after each run, \e beforeRun before each run (an

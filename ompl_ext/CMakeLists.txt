@@ -10,6 +10,7 @@ terraplan_library(ompl_ext
     src/LatticeQuery.cpp
     src/NIACO.cpp
     src/PathSimplification.cpp
+    src/PlannerFigures.cpp
     src/PlannerRegistry.cpp
     src/SolutionPlannerData.cpp
     src/StatusReason.cpp
@@ -22,6 +23,7 @@ terraplan_library(ompl_ext
     GuardedPlanner.h
     NIACO.h
     PathSimplification.h
+    PlannerFigures.h
     PlannerRegistry.h
     StatusReason.h
   PUBLIC_DEPS terraplan_objectives terraplan_ompl)

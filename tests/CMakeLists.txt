@@ -45,13 +45,15 @@ terraplan_test(test_ompl_ext
   ompl_ext/test_terrain_planning.cpp
   ompl_ext/test_search_queues.cpp
   ompl_ext/test_path_simplification.cpp
-  ompl_ext/test_life_cycle.cpp)
+  ompl_ext/test_life_cycle.cpp
+  ompl_ext/test_planner_figures.cpp)
 
 # The command line, run as a user runs it.
 terraplan_test(test_apps apps/test_plan_cli.cpp apps/test_bench_cli.cpp apps/test_limits_cli.cpp
                apps/test_planners_cli.cpp apps/test_messages_cli.cpp apps/test_command_line.cpp
                apps/test_reproducible_cli.cpp
                apps/test_bench_dialect_cli.cpp
+               apps/test_plan_figures_cli.cpp
                ${PROJECT_SOURCE_DIR}/apps/CommandLine.cpp
                ${PROJECT_SOURCE_DIR}/apps/RunLimits.cpp)
 target_compile_definitions(test_apps PRIVATE TERRAPLAN_BINARY="$<TARGET_FILE:terraplan_app>")

@@ -1,13 +1,10 @@
 #include <terraplan/ompl_ext/BenchmarkGlue.h>
 
-#include <terraplan/ompl_ext/GridPlanner.h>
-#include <terraplan/ompl_ext/GuardedPlanner.h>
-#include <terraplan/ompl_ext/NIACO.h>
+#include <terraplan/ompl_ext/PlannerFigures.h>
 
 #include <ompl/config.h>
 
 #include <fstream>
-#include <malloc.h>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -23,25 +20,19 @@ void terraplan::ompl_ext::recordRunProperties(
         {
             if (beforeRun)
                 beforeRun();
-            *heapBefore = mallinfo2().uordblks;
+            *heapBefore = heapInUse();
         });
     benchmark.setPostRunEvent(
         [heapBefore, extra, progress](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
         {
-            const std::size_t heapAfter = mallinfo2().uordblks;
-            std::size_t memory = heapAfter > *heapBefore ? heapAfter - *heapBefore : 0;
-            if (const auto *grid = plannerAs<GridPlanner>(*planner))
-            {
-                memory = grid->memoryBytes();
-                run["expansions INTEGER"] = std::to_string(grid->expansions());
-            }
-            else if (const auto *niaco = plannerAs<NIACO>(*planner))
-            {
-                memory = niaco->memoryBytes();
-                run["iterations INTEGER"] = std::to_string(niaco->iterations());
-                run["ants INTEGER"] = std::to_string(niaco->antsWalked());
-            }
-            run["planner memory bytes INTEGER"] = std::to_string(memory);
+            const PlannerFigures figures = plannerFigures(*planner, *heapBefore, heapInUse());
+            if (figures.expansions)
+                run["expansions INTEGER"] = std::to_string(*figures.expansions);
+            if (figures.iterations)
+                run["iterations INTEGER"] = std::to_string(*figures.iterations);
+            if (figures.ants)
+                run["ants INTEGER"] = std::to_string(*figures.ants);
+            run["planner memory bytes INTEGER"] = std::to_string(figures.memoryBytes);
             if (extra)
                 extra(planner, run);
             if (progress)
