@@ -6,6 +6,10 @@ add_executable(terraplan_app
   Iterations.cpp
   ResultsFolder.cpp
   BenchCommand.cpp
+  BenchPicture.cpp
+  BenchProgress.cpp
+  BenchResults.cpp
+  BenchRun.cpp
   BenchConfig.cpp
   BenchRunKeys.cpp
   CommandLine.cpp
@@ -15,9 +19,11 @@ add_executable(terraplan_app
   Phase.cpp
   Problem.cpp
   PlanCommand.cpp
+  PlotSummary.cpp
   Query.cpp
   RunLimits.cpp
   Simplify.cpp
+  ShellCommand.cpp
   SlurmShard.cpp
   SynthCommand.cpp
   Version.cpp
@@ -29,3 +35,11 @@ target_include_directories(terraplan_app PRIVATE ${PROJECT_SOURCE_DIR})  # "apps
 target_compile_definitions(terraplan_app PRIVATE TERRAPLAN_VERSION="${PROJECT_VERSION}")
 terraplan_warnings(terraplan_app)
 install(TARGETS terraplan_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The summary plot script (bench, merge) is found from the executable: <bindir>/<data_from_bin>/
+# plot_summary.py, where it is installed and where the build tree's copy sits next to the build
+# tree's executable (this folder), so no absolute path is compiled in and the install relocates.
+file(RELATIVE_PATH data_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/terraplan)
+configure_file(${PROJECT_SOURCE_DIR}/scripts/plot_summary.py ${CMAKE_CURRENT_BINARY_DIR}/${data_from_bin}/plot_summary.py
+               COPYONLY)
+target_compile_definitions(terraplan_app PRIVATE TERRAPLAN_DATA_FROM_BIN="${data_from_bin}")
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_summary.py DESTINATION ${CMAKE_INSTALL_DATADIR}/terraplan)

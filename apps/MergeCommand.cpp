@@ -290,8 +290,7 @@ int terraplan::apps::mergeCommand(const std::vector<std::string> &args)
     const Plan plan = planMerge(o);
     const BenchConfig config = readBenchConfig(plan.config);
     const bool plots = config.plots && !o.noPlots;
-    if (std::system("command -v ompl_benchmark_statistics > /dev/null 2>&1") != 0)
-        throw std::runtime_error("ompl_benchmark_statistics not found (Debian package ompl-demos)");
+    requireBenchmarkStatistics();
 
     // The merged folder is one of this experiment's N shards' folders: a later shard run
     // into it adds to it, and it adds to an existing folder of the same experiment.

@@ -1,0 +1,75 @@
+#include "apps/BenchPicture.h"
+
+#include "apps/AtomicFile.h"
+#include "apps/PathImage.h"
+#include <terraplan/maps/ElevationMapIO.h>
+
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+    /** OMPL.app's save_paths files: EXPERIMENT_PLANNER_RUN.path, one state "x y" a line. */
+    void writeSavedPaths(const terraplan::apps::BenchConfig &config, const std::string &stem, const std::string &dir,
+                         const std::vector<terraplan::apps::SavedPath> &saved)
+    {
+        for (const auto &[index, run, points] : saved)
+        {
+            std::ostringstream text;
+            text << std::setprecision(17);
+            for (const auto &p : points)
+                text << p[0] << " " << p[1] << "\n";
+            fs::create_directories(dir + "/paths");
+            terraplan::apps::writeFileBytes(dir + "/paths/" + stem + "_geometric_" + config.planners[index].name + "_" +
+                                                std::to_string(run) + ".path",
+                                            text.str());
+        }
+    }
+}  // namespace
+
+std::array<int, 3> terraplan::apps::plannerColour(const std::string &type, std::size_t index)
+{
+    if (type == "GridAStar")
+        return {{230, 80, 0}};  // blue
+    if (type == "GridDijkstra")
+        return {{0, 190, 255}};  // gold
+    if (type == "RRTstar")
+        return {{30, 30, 220}};  // red
+    if (type == "RRTConnect")
+        return {{90, 0, 150}};  // dark red: both are red in the paper, but in different tables
+    if (type == "NIACO")
+        return {{250, 206, 135}};  // light blue
+    static const std::array<int, 3> others[] = {{{180, 0, 180}}, {{0, 140, 0}},  {{0, 100, 200}},
+                                                {{120, 120, 0}}, {{60, 60, 60}}, {{200, 100, 255}}};
+    return others[index % (sizeof(others) / sizeof(others[0]))];
+}
+
+std::vector<std::string> terraplan::apps::writeQueryPicture(const BenchConfig &config, const Problem &problem,
+                                                            const BenchQuery &query, const std::string &suffix,
+                                                            const std::string &dir,
+                                                            const std::map<std::size_t, BestPath> &best,
+                                                            std::vector<SavedPath> saved)
+{
+    std::vector<DrawnPath> drawn;
+    std::vector<std::string> legend;
+    for (std::size_t index = 0; index < config.planners.size(); ++index)
+    {
+        const auto &pc = config.planners[index];
+        const auto it = best.find(index);
+        if (it == best.end())
+            continue;
+        drawn.push_back({it->second.points, plannerColour(pc.type, index), pc.name});
+        legend.push_back(pc.name);
+        if (config.savePaths == "shortest")
+            saved.push_back({index, it->second.run, it->second.points});
+    }
+    writeSavedPaths(config, query.name + suffix, dir, saved);
+    const auto shade = problem.dem ? maps::hillshadeMap(*problem.dem) : std::vector<std::uint8_t>();
+    const std::string picture = dir + "/" + query.name + suffix + ".png";
+    writeFileBytes(picture, encodePathImage(picture, *problem.roads, drawn, query.start, query.goal,
+                                            problem.dem ? &shade : nullptr));
+    return legend;
+}
