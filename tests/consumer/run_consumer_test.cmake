@@ -110,3 +110,22 @@ step("run installed terraplan" ${prefix}/bin/terraplan plan
 if(NOT step_output MATCHES "GridAStar\n" OR NOT step_output MATCHES "RRTstar\n")
   message(FATAL_ERROR "run installed terraplan: planner list lacks GridAStar or RRTstar:\n${step_output}")
 endif()
+
+# The installed bench finds its summary plot script (share/terraplan/plot_summary.py, located
+# from the executable) and makes summary.png: a tiny bench, one planner, one run.
+if(EXISTS /usr/bin/python3 AND NOT EXISTS ${prefix}/share/terraplan/plot_summary.py)
+  message(FATAL_ERROR "install: ${prefix}/share/terraplan/plot_summary.py is missing")
+endif()
+find_program(OMPL_STATISTICS ompl_benchmark_statistics)
+execute_process(COMMAND /usr/bin/python3 -c "import matplotlib" RESULT_VARIABLE no_matplotlib OUTPUT_QUIET ERROR_QUIET)
+if(OMPL_STATISTICS AND no_matplotlib EQUAL 0)
+  file(WRITE ${work}/tiny.cfg "[problem]\nmap = ${SOURCE_DIR}/maps/data/demo_roads.png\n"
+             "legend = ${SOURCE_DIR}/maps/data/demo_roads.legend\n[query.q]\nstart = 8,30\ngoal = 190,30\n"
+             "[benchmark]\ntime_limit = 5\nrun_count = 1\n[planner.GridAStar]\n")
+  step("installed terraplan bench with plots" ${prefix}/bin/terraplan bench ${work}/tiny.cfg --output ${work}/bench)
+  if(NOT EXISTS ${work}/bench/summary.png OR NOT step_output MATCHES "summary.png")
+    message(FATAL_ERROR "installed terraplan bench: no summary.png in ${work}/bench:\n${step_output}")
+  endif()
+else()
+  message(STATUS "installed terraplan bench with plots: skipped (no ompl_benchmark_statistics or matplotlib)")
+endif()
