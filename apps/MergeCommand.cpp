@@ -114,27 +114,34 @@ namespace
         std::map<std::string, std::string> files;  // name in the merged folder -> source path
     };
 
-    Plan planMerge(const MergeOptions &o)
+    /** One folder's marker, which must say it holds complete results. */
+    terraplan::apps::ResultsMarker completeMarker(const std::string &dir)
     {
-        Plan plan;
-        std::string first;  // the folder the others are compared with
+        std::error_code ec;
+        if (!fs::is_directory(dir, ec))
+            throw std::invalid_argument("shard folder " + escapeText(dir) +
+                                        (fs::exists(dir, ec) ? " is not a folder" : " does not exist"));
+        auto m = terraplan::apps::readResultsMarker(dir);
+        if (!m.valid)
+            throw std::invalid_argument("shard folder " + escapeText(dir) + " holds no terraplan results (no " +
+                                        terraplan::apps::RESULTS_MARKER + " marker)");
+        if (m.state != "complete")
+            throw std::invalid_argument("shard folder " + escapeText(dir) + " holds no complete results (state " +
+                                        escapeText(m.state) +
+                                        (m.state == "partial" ? ": the shard was interrupted; run it again"
+                                                              : ": the shard is still running, or was killed") +
+                                        ")");
+        return m;
+    }
+
+    /** The shards' markers (in o.shards' order), checked: complete, one experiment. Fills the
+        plan's config, its hash and shard count from the first folder, \e first. */
+    std::vector<terraplan::apps::ResultsMarker> readMarkers(const MergeOptions &o, Plan &plan, std::string &first)
+    {
         std::vector<terraplan::apps::ResultsMarker> markers;
         for (const auto &dir : o.shards)
         {
-            std::error_code ec;
-            if (!fs::is_directory(dir, ec))
-                throw std::invalid_argument("shard folder " + escapeText(dir) +
-                                            (fs::exists(dir, ec) ? " is not a folder" : " does not exist"));
-            auto m = terraplan::apps::readResultsMarker(dir);
-            if (!m.valid)
-                throw std::invalid_argument("shard folder " + escapeText(dir) + " holds no terraplan results (no " +
-                                            terraplan::apps::RESULTS_MARKER + " marker)");
-            if (m.state != "complete")
-                throw std::invalid_argument("shard folder " + escapeText(dir) + " holds no complete results (state " +
-                                            escapeText(m.state) +
-                                            (m.state == "partial" ? ": the shard was interrupted; run it again"
-                                                                  : ": the shard is still running, or was killed") +
-                                            ")");
+            auto m = completeMarker(dir);
             if (first.empty())
             {
                 first = dir;
@@ -151,8 +158,13 @@ namespace
                     "); merge the folders of the shards 1/N .. N/N of one config");
             markers.push_back(std::move(m));
         }
+        return markers;
+    }
 
-        // The config: named by the shards (as given to them, so from the same folder), or given.
+    /** The config: named by the shards (as given to them, so from the same folder), or given;
+        its bytes must be those the shards ran. */
+    terraplan::apps::BenchConfig checkedConfig(const MergeOptions &o, Plan &plan, const std::string &first)
+    {
         if (!o.config.empty())
             plan.config = o.config;
         std::error_code ec;
@@ -166,13 +178,21 @@ namespace
             throw std::invalid_argument(escapeText(plan.config) + " is not the config the shards in " +
                                         escapeText(first) +
                                         " ran (its bytes differ); give the shards' own config with --config");
-        const auto config = terraplan::apps::readBenchConfig(plan.config);
+        return terraplan::apps::readBenchConfig(plan.config);
+    }
+
+    using LogOf = std::map<std::pair<std::string, unsigned>, std::string>;  // (query, shard) -> path
+
+    /** Every log once (an identical copy in two folders is one log), with its picture, into
+        plan.files; the logs by query and shard. */
+    LogOf collectLogs(const MergeOptions &o, const std::vector<terraplan::apps::ResultsMarker> &markers,
+                      const terraplan::apps::BenchConfig &config, Plan &plan)
+    {
         std::set<std::string> queries;
         for (const auto &q : config.queries)
             queries.insert(q.name);
-
-        // Every log once (an identical copy in two folders is one log).
-        std::map<std::pair<std::string, unsigned>, std::string> logOf;  // (query, shard) -> path
+        std::error_code ec;
+        LogOf logOf;
         for (std::size_t k = 0; k < o.shards.size(); ++k)
         {
             const std::string &dir = o.shards[k];
@@ -208,8 +228,12 @@ namespace
                     plan.files[picture] = (fs::path(dir) / picture).string();
             }
         }
+        return logOf;
+    }
 
-        // Every shard of every query.
+    /** Throws unless every shard of every query has its log. */
+    void checkEveryShard(const terraplan::apps::BenchConfig &config, const Plan &plan, const LogOf &logOf)
+    {
         std::string missing;
         std::size_t count = 0;
         for (unsigned i = 1; i <= plan.shards; ++i)
@@ -239,8 +263,11 @@ namespace
                                         " missing from the folders given; run " + (count == 1 ? "it" : "them") +
                                         " (bench --shard I/" + std::to_string(plan.shards) +
                                         ") or give the folders that hold " + (count == 1 ? "it" : "them"));
+    }
 
-        // One experiment also means one time limit and the run counts of one --runs.
+    /** One experiment also means one time limit and the run counts of one --runs. */
+    void checkOneExperiment(const terraplan::apps::BenchConfig &config, const Plan &plan, const LogOf &logOf)
+    {
         for (const auto &q : config.queries)
         {
             double time = 0;
@@ -276,6 +303,17 @@ namespace
                 }
             }
         }
+    }
+
+    Plan planMerge(const MergeOptions &o)
+    {
+        Plan plan;
+        std::string first;  // the folder the others are compared with
+        const auto markers = readMarkers(o, plan, first);
+        const auto config = checkedConfig(o, plan, first);
+        const LogOf logOf = collectLogs(o, markers, config, plan);
+        checkEveryShard(config, plan, logOf);
+        checkOneExperiment(config, plan, logOf);
         return plan;
     }
 }  // namespace
