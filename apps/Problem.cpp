@@ -7,7 +7,7 @@
 #include <terraplan/objectives/RoadCostObjective.h>
 #include <terraplan/objectives/WeightedSlopeObjective.h>
 #include <terraplan/state_spaces/RoadSpace.h>
-#include <terraplan/state_spaces/TerrainSpace.h>
+#include <terraplan/state_spaces/TerrainSpaceInformation.h>
 
 #include <cmath>
 #include <new>

@@ -9,7 +9,7 @@
 #include <terraplan/maps/TerrainRoads.h>
 #include <terraplan/objectives/WeightedSlopeObjective.h>
 #include <terraplan/state_spaces/RasterProblem.h>
-#include <terraplan/state_spaces/TerrainSpace.h>
+#include <terraplan/state_spaces/TerrainSpaceInformation.h>
 
 #include <string>
 #include <vector>

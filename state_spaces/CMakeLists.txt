@@ -8,7 +8,7 @@ terraplan_library(state_spaces
     src/RoadSpace.cpp
     src/RoadValidityChecker.cpp
     src/TerrainMotionValidator.cpp
-    src/TerrainSpace.cpp
+    src/TerrainSpaceInformation.cpp
     src/TerrainStateSpace.cpp
   HEADERS
     RasterMotionValidator.h
@@ -18,6 +18,6 @@ terraplan_library(state_spaces
     RoadSpace.h
     RoadValidityChecker.h
     TerrainMotionValidator.h
-    TerrainSpace.h
+    TerrainSpaceInformation.h
     TerrainStateSpace.h
   PUBLIC_DEPS terraplan_maps terraplan_ompl)

@@ -12,7 +12,7 @@
 #include <terraplan/state_spaces/RasterProblem.h>
 #include <terraplan/state_spaces/RasterStateSpace.h>
 #include <terraplan/state_spaces/RoadSpace.h>
-#include <terraplan/state_spaces/TerrainSpace.h>
+#include <terraplan/state_spaces/TerrainSpaceInformation.h>
 #include "tests/support/TestRasters.h"
 
 #include <ompl/base/ProblemDefinition.h>

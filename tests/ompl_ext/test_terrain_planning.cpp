@@ -6,7 +6,7 @@
 #include <terraplan/ompl_ext/GridDijkstra.h>
 #include <terraplan/state_spaces/RasterProblem.h>
 #include <terraplan/state_spaces/TerrainMotionValidator.h>
-#include <terraplan/state_spaces/TerrainSpace.h>
+#include <terraplan/state_spaces/TerrainSpaceInformation.h>
 #include <terraplan/state_spaces/TerrainStateSpace.h>
 #include "tests/ompl_ext/BruteForce.h"
 #include "tests/support/TestRasters.h"

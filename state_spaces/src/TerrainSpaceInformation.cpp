@@ -1,4 +1,4 @@
-#include <terraplan/state_spaces/TerrainSpace.h>
+#include <terraplan/state_spaces/TerrainSpaceInformation.h>
 
 #include <terraplan/state_spaces/RoadValidityChecker.h>
 #include <terraplan/state_spaces/TerrainMotionValidator.h>
