@@ -2,7 +2,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(terraplan_test_support STATIC support/CliRunner.cpp support/TestRasters.cpp)
+add_library(terraplan_test_support STATIC support/BruteForce.cpp support/CliRunner.cpp support/JsonReader.cpp
+            support/TestRasters.cpp)
 target_link_libraries(terraplan_test_support PUBLIC terraplan GTest::gtest PRIVATE GDAL::GDAL)
 target_include_directories(terraplan_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(terraplan_test_support PRIVATE
@@ -32,7 +33,6 @@ terraplan_test(test_objectives
   objectives/test_road_cost.cpp
   objectives/test_road_cost_objective.cpp)
 terraplan_test(test_ompl_ext
-  ompl_ext/BruteForce.cpp
   ompl_ext/test_benchmark_log.cpp
   ompl_ext/test_grid_vs_brute_force.cpp
   ompl_ext/test_paper_queries.cpp

@@ -2,6 +2,7 @@
 // checking stdout, stderr, the exit code and the files it leaves behind.
 
 #include "tests/support/CliRunner.h"
+#include "tests/support/JsonReader.h"
 #include "tests/support/TestRasters.h"
 
 #include <gdal.h>
@@ -11,7 +12,6 @@
 #include <sys/wait.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -28,6 +28,7 @@ using terraplan::test::tempDir;
 namespace
 {
     using Result = terraplan::test::CliResult;
+    using terraplan::test::parseJsonObject;
     using terraplan::test::readFile;
 
     /** Run `terraplan plan <args>`, capturing stdout, stderr and the exit code. */
@@ -90,78 +91,6 @@ namespace
             else
                 fields[key] = value.substr(0, value.find(' '));
         }
-        return fields;
-    }
-
-    /** A flat JSON object of strings, numbers and null: key -> raw value (strings unquoted).
-        Fails the test on anything else. */
-    std::map<std::string, std::string> parseJsonObject(const std::string &text)
-    {
-        std::map<std::string, std::string> fields;
-        std::size_t i = 0;
-        auto ws = [&]
-        {
-            while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i])))
-                ++i;
-        };
-        auto str = [&](std::string &s)
-        {
-            if (i >= text.size() || text[i] != '"')
-                return false;
-            for (++i; i < text.size() && text[i] != '"'; ++i)
-            {
-                if (text[i] == '\\')
-                    ++i;
-                s += text[i];
-            }
-            return i++ < text.size();
-        };
-        ws();
-        if (i >= text.size() || text[i++] != '{')
-        {
-            ADD_FAILURE() << "not a JSON object: " << text;
-            return {};
-        }
-        for (;;)
-        {
-            ws();
-            std::string key, value;
-            if (!str(key))
-            {
-                ADD_FAILURE() << "expected a key at offset " << i << " of " << text;
-                return {};
-            }
-            ws();
-            if (i >= text.size() || text[i++] != ':')
-            {
-                ADD_FAILURE() << "expected ':' at offset " << i << " of " << text;
-                return {};
-            }
-            ws();
-            if (i < text.size() && text[i] == '"')
-                str(value);
-            else
-                while (i < text.size() && text[i] != ',' && text[i] != '}' &&
-                       !std::isspace(static_cast<unsigned char>(text[i])))
-                    value += text[i++];
-            EXPECT_EQ(fields.count(key), 0u) << "duplicate key " << key;
-            fields[key] = value;
-            ws();
-            if (i < text.size() && text[i] == ',')
-            {
-                ++i;
-                continue;
-            }
-            if (i < text.size() && text[i] == '}')
-            {
-                ++i;
-                break;
-            }
-            ADD_FAILURE() << "expected ',' or '}' at offset " << i << " of " << text;
-            return {};
-        }
-        ws();
-        EXPECT_EQ(i, text.size()) << "text after the JSON object: " << text.substr(std::min(i, text.size()));
         return fields;
     }
 

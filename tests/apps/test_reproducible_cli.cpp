@@ -3,6 +3,7 @@
 // Reproducibility is checked while another process keeps a core busy (a load that made RRT*
 // runs ended by time differ); nothing here asserts a duration.
 #include "tests/support/CliRunner.h"
+#include "tests/support/JsonReader.h"
 #include "tests/support/TestRasters.h"
 
 #include <gtest/gtest.h>
@@ -19,6 +20,7 @@ extern char **environ;
 
 namespace fs = std::filesystem;
 using terraplan::test::CliResult;
+using terraplan::test::parseJsonObject;
 using terraplan::test::readFile;
 using terraplan::test::runCli;
 using terraplan::test::tempDir;
@@ -69,38 +71,6 @@ namespace
         return runTerraplan(args);
     }
 
-    /** The fields of a one-line JSON object of numbers, strings and nulls ("key": value). No
-        std::regex: GCC 12's <regex> trips -Wmaybe-uninitialized in the sanitizer build. */
-    std::map<std::string, std::string> jsonFields(const std::string &text)
-    {
-        std::map<std::string, std::string> f;
-        std::size_t at = 0;
-        while ((at = text.find('"', at)) != std::string::npos)
-        {
-            const std::size_t keyEnd = text.find('"', at + 1);
-            if (keyEnd == std::string::npos || text.compare(keyEnd + 1, 2, ": ") != 0)
-                break;
-            const std::string key = text.substr(at + 1, keyEnd - at - 1);
-            const std::size_t v = keyEnd + 3;
-            std::size_t end;
-            if (v < text.size() && text[v] == '"')
-            {
-                end = text.find('"', v + 1);
-                f[key] = text.substr(v + 1, end - v - 1);
-                at = end == std::string::npos ? end : end + 1;
-            }
-            else
-            {
-                end = text.find_first_of(",}", v);
-                f[key] = text.substr(v, end - v);
-                at = end;
-            }
-            if (at == std::string::npos)
-                break;
-        }
-        return f;
-    }
-
     std::string describe(const CliResult &r)
     {
         return "exit " + std::to_string(r.code) + "\nstdout: " + r.out + "\nstderr: " + r.err;
@@ -146,7 +116,7 @@ TEST(ReproducibleCli, SamplingPlannerRRTstarIsReproducibleWithASeed)
                                  "2000", "--path", csv, "--json"});
         ASSERT_EQ(r.code, 0) << describe(r);
         EXPECT_EQ(r.err, "") << "no warning: the time limit played no part";
-        EXPECT_EQ(jsonFields(r.out)["status"], "Exact solution");
+        EXPECT_EQ(parseJsonObject(r.out)["status"], "Exact solution");
         paths.push_back(readFile(csv));
     }
     ASSERT_FALSE(paths[0].empty());
@@ -168,11 +138,11 @@ TEST(ReproducibleCli, IterationsBoundTheGridPlanners)
         const std::string interval = std::string("--set=") + planner + ".check_interval=64";
         const auto whole = planDemo("8,30", "190,30", {"--planner", planner, interval, "--json"});
         ASSERT_EQ(whole.code, 0) << describe(whole);
-        EXPECT_GT(std::stod(jsonFields(whole.out)["expansions"]), 3 * 64.0) << whole.out;
+        EXPECT_GT(std::stod(parseJsonObject(whole.out)["expansions"]), 3 * 64.0) << whole.out;
 
         const auto cut = planDemo("8,30", "190,30", {"--planner", planner, interval, "--iterations", "2", "--json"});
         EXPECT_EQ(cut.code, 1) << describe(cut);
-        auto f = jsonFields(cut.out);
+        auto f = parseJsonObject(cut.out);
         EXPECT_EQ(f["status"], "Timeout") << cut.out;
         EXPECT_LE(std::stod(f["expansions"]), 3 * 64.0) << cut.out;
     }
@@ -184,7 +154,7 @@ TEST(ReproducibleCli, IterationsBoundNIACO)
 {
     const auto cut = planDemo("8,30", "190,30", {"--planner", "NIACO", "--iterations", "1", "--json"});
     EXPECT_EQ(cut.code, 1) << describe(cut);
-    EXPECT_NE(jsonFields(cut.out)["status"], "Exact solution") << cut.out;
+    EXPECT_NE(parseJsonObject(cut.out)["status"], "Exact solution") << cut.out;
     const auto whole = planDemo("8,30", "190,30", {"--planner", "NIACO", "--iterations", "1000000", "--json"});
     EXPECT_EQ(whole.code, 0) << describe(whole);
 }
@@ -225,7 +195,7 @@ TEST(ReproducibleCli, PlanSimplifyNeverRaisesTheCost)
                 args.push_back("--set=RRTstar.range=20");
             const auto r = planDemo(q.first, q.second, args);
             ASSERT_EQ(r.code, 0) << describe(r);
-            const auto f = jsonFields(r.out);
+            const auto f = parseJsonObject(r.out);
             ASSERT_TRUE(f.count("unsimplified_cost")) << r.out;
             EXPECT_LE(std::stod(f.at("cost")), std::stod(f.at("unsimplified_cost"))) << planner << " " << r.out;
         }

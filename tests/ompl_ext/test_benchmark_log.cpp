@@ -3,7 +3,7 @@
 #include <terraplan/ompl_ext/BenchmarkGlue.h>
 #include <terraplan/ompl_ext/BenchmarkLog.h>
 #include <terraplan/ompl_ext/GridDijkstra.h>
-#include "tests/ompl_ext/PlanningProblem.h"
+#include "tests/support/PlanningProblem.h"
 #include "tests/support/TestRasters.h"
 
 #include <ompl/base/goals/GoalState.h>

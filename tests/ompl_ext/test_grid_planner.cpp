@@ -2,8 +2,8 @@
 // regions, off-centre endpoints, weighted A*, reported extras.
 #include <terraplan/ompl_ext/GridAStar.h>
 #include <terraplan/ompl_ext/GridDijkstra.h>
-#include "tests/ompl_ext/BruteForce.h"
-#include "tests/ompl_ext/PlanningProblem.h"
+#include "tests/support/BruteForce.h"
+#include "tests/support/PlanningProblem.h"
 #include "tests/support/LogCapture.h"
 #include "tests/support/TestRasters.h"
 

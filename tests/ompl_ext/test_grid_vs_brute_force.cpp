@@ -2,8 +2,8 @@
 // models: equal costs, and A* equal to Dijkstra every time.
 #include <terraplan/ompl_ext/GridAStar.h>
 #include <terraplan/ompl_ext/GridDijkstra.h>
-#include "tests/ompl_ext/BruteForce.h"
-#include "tests/ompl_ext/PlanningProblem.h"
+#include "tests/support/BruteForce.h"
+#include "tests/support/PlanningProblem.h"
 #include "tests/support/TestRasters.h"
 
 #include <ompl/util/Console.h>

@@ -5,7 +5,7 @@
 #include <terraplan/ompl_ext/GuardedPlanner.h>
 #include <terraplan/ompl_ext/PlannerRegistry.h>
 #include <terraplan/ompl_ext/StatusReason.h>
-#include "tests/ompl_ext/PlanningProblem.h"
+#include "tests/support/PlanningProblem.h"
 #include "tests/support/LogCapture.h"
 #include "tests/support/TestRasters.h"
 

@@ -5,7 +5,7 @@
 #include <terraplan/ompl_ext/GridDijkstra.h>
 #include <terraplan/ompl_ext/NIACO.h>
 #include <terraplan/ompl_ext/PlannerRegistry.h>
-#include "tests/ompl_ext/PlanningProblem.h"
+#include "tests/support/PlanningProblem.h"
 #include "tests/support/CliRunner.h"
 #include "tests/support/TestRasters.h"
 

@@ -3,7 +3,7 @@
 // goal. Fixed seeds through the planner's own seed parameter; no timing assertions.
 #include <terraplan/ompl_ext/GridDijkstra.h>
 #include <terraplan/ompl_ext/NIACO.h>
-#include "tests/ompl_ext/PlanningProblem.h"
+#include "tests/support/PlanningProblem.h"
 #include "tests/support/TestRasters.h"
 
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>

@@ -4,7 +4,7 @@
 #include <terraplan/maps/RoadMapIO.h>
 #include <terraplan/ompl_ext/GridAStar.h>
 #include <terraplan/ompl_ext/GridDijkstra.h>
-#include "tests/ompl_ext/PlanningProblem.h"
+#include "tests/support/PlanningProblem.h"
 #include "tests/support/TestRasters.h"
 
 #include <ompl/util/Console.h>

@@ -2,7 +2,7 @@
 // against OMPL's own PathSimplifier (length only, as SimpleSetup makes it, or given the objective).
 #include <terraplan/ompl_ext/GridAStar.h>
 #include <terraplan/ompl_ext/PathSimplification.h>
-#include "tests/ompl_ext/PlanningProblem.h"
+#include "tests/support/PlanningProblem.h"
 #include "tests/support/TestRasters.h"
 
 #include <ompl/base/goals/GoalState.h>

@@ -3,7 +3,7 @@
 #include <terraplan/ompl_ext/GridAStar.h>
 #include <terraplan/ompl_ext/GridDijkstra.h>
 #include <terraplan/ompl_ext/NIACO.h>
-#include "tests/ompl_ext/PlanningProblem.h"
+#include "tests/support/PlanningProblem.h"
 #include "tests/support/TestRasters.h"
 
 #include <ompl/geometric/planners/rrt/RRTstar.h>

@@ -1,5 +1,5 @@
 #include <terraplan/ompl_ext/PlannerRegistry.h>
-#include "tests/ompl_ext/PlanningProblem.h"
+#include "tests/support/PlanningProblem.h"
 #include "tests/support/TestRasters.h"
 
 #include <gtest/gtest.h>

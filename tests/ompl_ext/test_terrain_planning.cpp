@@ -8,7 +8,7 @@
 #include <terraplan/state_spaces/TerrainMotionValidator.h>
 #include <terraplan/state_spaces/TerrainSpaceInformation.h>
 #include <terraplan/state_spaces/TerrainStateSpace.h>
-#include "tests/ompl_ext/BruteForce.h"
+#include "tests/support/BruteForce.h"
 #include "tests/support/TestRasters.h"
 
 #include <ompl/base/ProblemDefinition.h>

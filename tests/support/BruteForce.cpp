@@ -1,4 +1,4 @@
-#include "tests/ompl_ext/BruteForce.h"
+#include "tests/support/BruteForce.h"
 
 #include <cmath>
 #include <limits>

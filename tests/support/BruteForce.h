@@ -1,5 +1,5 @@
-#ifndef TERRAPLAN_TESTS_OMPL_EXT_BRUTE_FORCE_H
-#define TERRAPLAN_TESTS_OMPL_EXT_BRUTE_FORCE_H
+#ifndef TERRAPLAN_TESTS_SUPPORT_BRUTE_FORCE_H
+#define TERRAPLAN_TESTS_SUPPORT_BRUTE_FORCE_H
 
 // An independent reference: Bellman-Ford over the 8-connected lattice, with edge costs written
 // straight from the cost definitions (not through the lattice view).

@@ -1,5 +1,5 @@
-#ifndef TERRAPLAN_TESTS_OMPL_EXT_PLANNING_PROBLEM_H
-#define TERRAPLAN_TESTS_OMPL_EXT_PLANNING_PROBLEM_H
+#ifndef TERRAPLAN_TESTS_SUPPORT_PLANNING_PROBLEM_H
+#define TERRAPLAN_TESTS_SUPPORT_PLANNING_PROBLEM_H
 
 // A road map, its space, an objective and a query, wired as a user would.
 
