@@ -3,7 +3,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_library(terraplan_test_support STATIC support/BruteForce.cpp support/CliRunner.cpp support/JsonReader.cpp
-            support/TestRasters.cpp)
+            support/TestRasters.cpp support/TestTerrain.cpp)
 target_link_libraries(terraplan_test_support PUBLIC terraplan GTest::gtest PRIVATE GDAL::GDAL)
 target_include_directories(terraplan_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(terraplan_test_support PRIVATE
@@ -28,10 +28,14 @@ terraplan_test(test_maps
   maps/test_text_escape.cpp)
 terraplan_test(test_state_spaces
   state_spaces/test_validity.cpp
-  state_spaces/test_motion_validator.cpp)
+  state_spaces/test_motion_validator.cpp
+  state_spaces/test_terrain_state_space.cpp
+  state_spaces/test_terrain_motion_validator.cpp
+  state_spaces/test_terrain_space_information.cpp)
 terraplan_test(test_objectives
   objectives/test_road_cost.cpp
-  objectives/test_road_cost_objective.cpp)
+  objectives/test_road_cost_objective.cpp
+  objectives/test_weighted_slope_objective.cpp)
 terraplan_test(test_ompl_ext
   ompl_ext/test_benchmark_log.cpp
   ompl_ext/test_grid_vs_brute_force.cpp

@@ -1,19 +1,18 @@
 // Weighted-slope planning on analytic terrains with closed-form answers, and against brute force.
+// The objective, state space and motion validator have their own tests (tests/objectives,
+// tests/state_spaces); these are the planning-level ones.
 #include <terraplan/maps/MapError.h>
-#include <terraplan/maps/TerrainRoads.h>
 #include <terraplan/objectives/WeightedSlopeObjective.h>
 #include <terraplan/ompl_ext/GridAStar.h>
 #include <terraplan/ompl_ext/GridDijkstra.h>
 #include <terraplan/state_spaces/RasterProblem.h>
-#include <terraplan/state_spaces/TerrainMotionValidator.h>
-#include <terraplan/state_spaces/TerrainSpaceInformation.h>
-#include <terraplan/state_spaces/TerrainStateSpace.h>
 #include "tests/support/BruteForce.h"
 #include "tests/support/TestRasters.h"
+#include "tests/support/TestTerrain.h"
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/goals/GoalRegion.h>
-#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
@@ -30,55 +29,28 @@ namespace te = terraplan::ompl_ext;
 
 namespace
 {
-    /** A terrain problem: uniform-weight roads (or a given map) over a DEM from z(x, y) [m]. */
-    struct Terrain
+    using terraplan::test::demOf;
+    using terraplan::test::openRoads;
+    using terraplan::test::Terrain;
+
+    /** Solve with a grid planner; returns the solution cost (inf if none). */
+    double plan(const Terrain &t, bool astar, double sx, double sy, double gx, double gy,
+                ompl::geometric::PathGeometric *pathOut = nullptr)
     {
-        mp::RoadMapPtr roads;
-        mp::ElevationMapPtr dem;
-        ob::SpaceInformationPtr si;
-        std::shared_ptr<to::WeightedSlopeObjective> opt;
-
-        Terrain(mp::RoadMapPtr r, mp::ElevationMapPtr d, to::SlopeParams p) : dem(std::move(d))
-        {
-            roads = std::make_shared<mp::RoadMap>(mp::roadsWithElevation(*r, *dem));
-            si = terraplan::state_spaces::makeTerrainSpaceInformation(roads, dem, p.maxGrade);
-            opt = std::make_shared<to::WeightedSlopeObjective>(si, roads, dem, p);
-        }
-
-        /** Solve with a grid planner; returns the solution cost (inf if none). */
-        double plan(bool astar, double sx, double sy, double gx, double gy,
-                    ompl::geometric::PathGeometric *pathOut = nullptr) const
-        {
-            const auto pdef = terraplan::state_spaces::makeRasterProblem(si, sx, sy, gx, gy, opt);
-            ob::PlannerPtr planner;
-            if (astar)
-                planner = std::make_shared<te::GridAStar>(si);
-            else
-                planner = std::make_shared<te::GridDijkstra>(si);
-            planner->setProblemDefinition(pdef);
-            if (planner->solve(10.0) != ob::PlannerStatus::EXACT_SOLUTION)
-                return std::numeric_limits<double>::infinity();
-            auto *path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-            EXPECT_TRUE(path->check());
-            if (pathOut)
-                *pathOut = *path;
-            return path->cost(opt).value();
-        }
-    };
-
-    mp::RoadMapPtr open(int w, int h, double cell)
-    {
-        return std::make_shared<mp::RoadMap>(w, h, std::vector<float>(std::size_t(w) * h, 1.f), cell, "open");
-    }
-
-    template <class Z>
-    mp::ElevationMapPtr demOf(int w, int h, double cell, Z &&z)
-    {
-        std::vector<float> v;
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x)
-                v.push_back(static_cast<float>(z((x + 0.5) * cell, (y + 0.5) * cell)));
-        return std::make_shared<mp::ElevationMap>(w, h, std::move(v), cell, "dem");
+        const auto pdef = terraplan::state_spaces::makeRasterProblem(t.si, sx, sy, gx, gy, t.opt);
+        ob::PlannerPtr planner;
+        if (astar)
+            planner = std::make_shared<te::GridAStar>(t.si);
+        else
+            planner = std::make_shared<te::GridDijkstra>(t.si);
+        planner->setProblemDefinition(pdef);
+        if (planner->solve(10.0) != ob::PlannerStatus::EXACT_SOLUTION)
+            return std::numeric_limits<double>::infinity();
+        auto *path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+        EXPECT_TRUE(path->check());
+        if (pathOut)
+            *pathOut = *path;
+        return path->cost(t.opt).value();
     }
 
     /** Highest DEM point along the path, sampled every 0.1 cell along each segment. */
@@ -99,32 +71,23 @@ namespace
 
 TEST(TerrainPlanning, TiltedPlaneStraightLineUpAndDown)
 {
+    // The closed forms of tests/objectives/test_weighted_slope_objective.cpp, reached by planning.
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     const double a = 0.2, cell = 2.0;  // grade 0.2 along x, 2 m cells
     to::SlopeParams p;
     p.kUp = 3.0;
     p.kDown = 0.5;
-    Terrain t(open(12, 1, cell), demOf(12, 1, cell, [&](double x, double) { return a * x; }), p);
+    Terrain t(openRoads(12, 1, cell), demOf(12, 1, cell, [&](double x, double) { return a * x; }), p);
     const double run = 10 * cell;  // (0.5,0.5) -> (10.5,0.5)
     const double up = run * (1 + p.kUp * a) * std::sqrt(1 + a * a);
     const double down = run * (1 + p.kDown * a) * std::sqrt(1 + a * a);
-    ob::ScopedState<> s(t.si), g(t.si);
-    s[0] = 0.5;
-    s[1] = 0.5;
-    g[0] = 10.5;
-    g[1] = 0.5;
     // The DEM holds float32 elevations: closed forms agree to float precision.
     const double tol = 1e-6 * up;
-    EXPECT_NEAR(t.opt->motionCost(s.get(), g.get()).value(), up, tol);
-    EXPECT_NEAR(t.opt->motionCost(g.get(), s.get()).value(), down, tol);
-    EXPECT_FALSE(t.opt->isSymmetric());
     for (bool astar : {false, true})
     {
-        EXPECT_NEAR(t.plan(astar, 0.5, 0.5, 10.5, 0.5), up, tol);
-        EXPECT_NEAR(t.plan(astar, 10.5, 0.5, 0.5, 0.5), down, tol);
+        EXPECT_NEAR(plan(t, astar, 0.5, 0.5, 10.5, 0.5), up, tol);
+        EXPECT_NEAR(plan(t, astar, 10.5, 0.5, 0.5, 0.5), down, tol);
     }
-    // The state space's distance includes the climb: sqrt(10^2 + (2 m x 10 x 0.2 / 2 m)^2) cells.
-    EXPECT_NEAR(t.si->distance(s.get(), g.get()), std::hypot(10.0, 10 * a), 1e-6);
 }
 
 TEST(TerrainPlanning, RidgeSteeperThanMaxGradeIsGoneRound)
@@ -136,9 +99,9 @@ TEST(TerrainPlanning, RidgeSteeperThanMaxGradeIsGoneRound)
     to::SlopeParams p;
     p.kUp = 1.0;
     p.maxGrade = 1.0;  // 6 m in one cell is grade 6
-    Terrain t(open(w, h, 1.0), dem, p);
+    Terrain t(openRoads(w, h, 1.0), dem, p);
     ompl::geometric::PathGeometric path(t.si);
-    const double cost = t.plan(false, 0.5, 8.5, 20.5, 8.5, &path);
+    const double cost = plan(t, false, 0.5, 8.5, 20.5, 8.5, &path);
     ASSERT_TRUE(std::isfinite(cost));
     // Never up on the ridge (6 m): only a corner of it is brushed (bilinear z 1.5 there), and
     // the crossing of column 10 is through the pass (rows 0-2).
@@ -151,19 +114,6 @@ TEST(TerrainPlanning, RidgeSteeperThanMaxGradeIsGoneRound)
     }
     EXPECT_TRUE(throughPass);
     EXPECT_GT(cost, 20.0 + 1.0);  // longer than the straight 20 m
-    // The motion validator rejects the straight crossing.
-    ob::ScopedState<> a(t.si), b(t.si);
-    a[0] = 0.5;
-    a[1] = 8.5;
-    b[0] = 20.5;
-    b[1] = 8.5;
-    EXPECT_FALSE(t.si->checkMotion(a.get(), b.get()));
-    // Without the limit, the path crosses.
-    to::SlopeParams free = p;
-    free.maxGrade = std::numeric_limits<double>::infinity();
-    free.kUp = 0.0;
-    Terrain u(open(w, h, 1.0), dem, free);
-    EXPECT_TRUE(u.si->checkMotion(a.get(), b.get()));
 }
 
 TEST(TerrainPlanning, HillBypassedWithLargeKUpCrossedWithZero)
@@ -180,16 +130,16 @@ TEST(TerrainPlanning, HillBypassedWithLargeKUpCrossedWithZero)
     to::SlopeParams steep;
     steep.kUp = 50.0;
     steep.kDown = 50.0;
-    Terrain t(open(n, n, 1.0), dem, steep);
+    Terrain t(openRoads(n, n, 1.0), dem, steep);
     ompl::geometric::PathGeometric p1(t.si);
-    ASSERT_TRUE(std::isfinite(t.plan(true, 0.5, 20.5, 40.5, 20.5, &p1)));
+    ASSERT_TRUE(std::isfinite(plan(t, true, 0.5, 20.5, 40.5, 20.5, &p1)));
     EXPECT_LT(maxZAlong(t, p1), 0.3 * peak);
     to::SlopeParams flat;
     flat.kUp = 0.0;
     flat.kDown = 0.0;
-    Terrain u(open(n, n, 1.0), dem, flat);
+    Terrain u(openRoads(n, n, 1.0), dem, flat);
     ompl::geometric::PathGeometric p2(u.si);
-    ASSERT_TRUE(std::isfinite(u.plan(true, 0.5, 20.5, 40.5, 20.5, &p2)));
+    ASSERT_TRUE(std::isfinite(plan(u, true, 0.5, 20.5, 40.5, 20.5, &p2)));
     EXPECT_GT(maxZAlong(u, p2), 0.9 * peak);
 }
 
@@ -202,9 +152,9 @@ TEST(TerrainPlanning, AsymmetricCostsAndDirectedPlanners)
     p.kUp = 8.0;
     p.kDown = 0.0;
     auto dem = demOf(15, 15, 1.0, [](double x, double y) { return 0.3 * x + 0.05 * y * y; });
-    Terrain t(open(15, 15, 1.0), dem, p);
-    const double up = t.plan(false, 0.5, 7.5, 14.5, 7.5);
-    const double down = t.plan(false, 14.5, 7.5, 0.5, 7.5);
+    Terrain t(openRoads(15, 15, 1.0), dem, p);
+    const double up = plan(t, false, 0.5, 7.5, 14.5, 7.5);
+    const double down = plan(t, false, 14.5, 7.5, 0.5, 7.5);
     EXPECT_GT(up, down * 1.5);
     EXPECT_NEAR(up, terraplan::test::bellmanFordSlope(*t.roads, *t.dem, p, 0, 7, 14, 7), 1e-9 * up);
     EXPECT_NEAR(down, terraplan::test::bellmanFordSlope(*t.roads, *t.dem, p, 14, 7, 0, 7), 1e-9 * down);
@@ -248,8 +198,8 @@ TEST(TerrainPlanning, RandomDemsAgainstBruteForce)
         const auto g = free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng)];
         const double expected =
             terraplan::test::bellmanFordSlope(*t->roads, *t->dem, p, s.first, s.second, g.first, g.second);
-        const double dijkstra = t->plan(false, s.first + 0.5, s.second + 0.5, g.first + 0.5, g.second + 0.5);
-        const double astar = t->plan(true, s.first + 0.5, s.second + 0.5, g.first + 0.5, g.second + 0.5);
+        const double dijkstra = plan(*t, false, s.first + 0.5, s.second + 0.5, g.first + 0.5, g.second + 0.5);
+        const double astar = plan(*t, true, s.first + 0.5, s.second + 0.5, g.first + 0.5, g.second + 0.5);
         if (std::isinf(expected))
         {
             EXPECT_TRUE(std::isinf(dijkstra)) << "trial " << trial;
