@@ -25,7 +25,8 @@ terraplan_test(test_maps
   maps/test_clearance.cpp
   maps/test_elevation.cpp
   maps/test_raster_limits.cpp
-  maps/test_text_escape.cpp)
+  maps/test_text_escape.cpp
+  maps/test_text_number.cpp)
 terraplan_test(test_state_spaces
   state_spaces/test_validity.cpp
   state_spaces/test_motion_validator.cpp
