@@ -2,6 +2,7 @@
 #   make demo   installs what is missing, builds, benchmarks every planner on the bundled demo map
 #   make test   installs what is missing, builds, runs the tests (plain and ASan+UBSan builds)
 #   make fuzz   builds the libFuzzer targets with clang and runs each for FUZZ_TIME seconds
+#   make format applies .clang-format to the tracked C++ files; make format-check only checks
 JOBS ?= $(shell nproc)
 BUILD ?= build
 ASAN_BUILD ?= build-asan
@@ -9,7 +10,7 @@ DEMO_OUT ?= results/demo
 FUZZ_BUILD ?= build-fuzz
 FUZZ_TIME ?= 30
 
-.PHONY: setup build demo test test-plain test-asan fuzz bench paper clean
+.PHONY: setup build demo test test-plain test-asan fuzz bench paper format format-check clean
 
 setup:
 	bash scripts/setup.sh
@@ -43,6 +44,15 @@ fuzz: setup
 	  -DTERRAPLAN_FUZZ=ON -DBUILD_TESTING=OFF -DTERRAPLAN_BUILD_BENCH=OFF -DTERRAPLAN_WERROR=OFF
 	cmake --build $(FUZZ_BUILD) -j$(JOBS) --target terraplan_fuzz_targets
 	bash scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_TIME)
+
+# clang-format (.clang-format) over every tracked C++ file: format rewrites them in place,
+# format-check lists the files that differ and fails (CI runs it before the tests).
+CXX_FILES = git ls-files -z '*.h' '*.cpp'
+format: setup
+	$(CXX_FILES) | xargs -0 clang-format -i
+
+format-check: setup
+	$(CXX_FILES) | xargs -0 clang-format --dry-run -Werror
 
 bench: build
 	$(BUILD)/bench/grid_bench ../shared/paper 25

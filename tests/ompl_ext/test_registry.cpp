@@ -67,10 +67,9 @@ TEST(PlannerRegistry, OutOfRangeSettingsAreRejectedWithTheReason)
     // What `terraplan plan --set` turns into exit code 2 and one error line.
     const auto map = terraplan::test::mapFromArt({"...."});
     const auto si = terraplan::state_spaces::makeRoadSpaceInformation(map);
-    const std::vector<std::pair<std::string, std::string>> cases = {
-        {"GridAStar", "GridAStar.heuristic_weight=0.5"},
-        {"GridDijkstra", "check_interval=0"},
-        {"NIACO", "NIACO.q0_start=1.5"}};
+    const std::vector<std::pair<std::string, std::string>> cases = {{"GridAStar", "GridAStar.heuristic_weight=0.5"},
+                                                                    {"GridDijkstra", "check_interval=0"},
+                                                                    {"NIACO", "NIACO.q0_start=1.5"}};
     for (const auto &c : cases)
     {
         auto planner = te::PlannerRegistry::instance().allocate(c.first, si);
