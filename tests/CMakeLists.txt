@@ -23,13 +23,18 @@ terraplan_test(test_maps
   maps/test_legend.cpp
   maps/test_road_map_io.cpp
   maps/test_clearance.cpp
-  maps/test_elevation.cpp
+  maps/test_elevation_map.cpp
+  maps/test_elevation_map_io.cpp
   maps/test_raster_limits.cpp
+  maps/test_terrain_pieces.cpp
+  maps/test_terrain_roads.cpp
   maps/test_text_escape.cpp
+  maps/test_text_file.cpp
   maps/test_text_number.cpp)
 terraplan_test(test_state_spaces
-  state_spaces/test_validity.cpp
-  state_spaces/test_motion_validator.cpp
+  state_spaces/test_raster_state_space.cpp
+  state_spaces/test_road_validity_checker.cpp
+  state_spaces/test_raster_motion_validator.cpp
   state_spaces/test_terrain_state_space.cpp
   state_spaces/test_terrain_motion_validator.cpp
   state_spaces/test_terrain_space_information.cpp)
@@ -44,7 +49,7 @@ terraplan_test(test_ompl_ext
   ompl_ext/test_planner_contract.cpp
   ompl_ext/test_grid_planner.cpp
   ompl_ext/test_niaco.cpp
-  ompl_ext/test_registry.cpp
+  ompl_ext/test_planner_registry.cpp
   ompl_ext/test_guarded_planner.cpp
   ompl_ext/test_every_planner.cpp
   ompl_ext/test_terrain_planning.cpp

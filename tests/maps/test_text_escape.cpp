@@ -1,17 +1,12 @@
-// The one escaper and the one text-file reader of terraplan's text formats (maps/TextEscape.h,
-// maps/TextFile.h): what is kept, what is spelt \xHH, and the reasons a file is refused.
-#include <terraplan/maps/MapError.h>
+// The one escaper of terraplan's text formats (maps/TextEscape.h): what is kept and what is
+// spelt \xHH.
 #include <terraplan/maps/TextEscape.h>
-#include <terraplan/maps/TextFile.h>
-#include "tests/support/TestRasters.h"
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <string>
 
 namespace mp = terraplan::maps;
-namespace tt = terraplan::test;
 
 TEST(TextEscape, PrintableAsciiAndValidUtf8AreKept)
 {
@@ -36,22 +31,4 @@ TEST(TextEscape, InvalidUtf8AndC1ControlsAreSpeltOut)
     EXPECT_EQ(mp::escapeText("\xe0\x80\xaf"), "\\xe0\\x80\\xaf");  // overlong '/', three bytes
     EXPECT_EQ(mp::escapeText("\xed\xa0\x80"), "\\xed\\xa0\\x80");  // a UTF-16 surrogate
     EXPECT_EQ(mp::escapeText("\xc2\x9b"), "\\xc2\\x9b");           // C1 CSI, a terminal escape
-}
-
-TEST(TextFile, ReadsTheWholeFileNulsIncluded)
-{
-    const auto path = tt::writeTextFile("text_file.txt", std::string("a\0b\nc", 5));
-    EXPECT_EQ(mp::readTextFile(path, "legend file"), std::string("a\0b\nc", 5));
-}
-
-TEST(TextFile, RefusesMissingDirectoriesAndEndlessFiles)
-{
-    const std::string dir = tt::tempDir() + "/text_file_dir";
-    std::filesystem::create_directories(dir);
-    EXPECT_EQ(tt::mapErrorOf([&] { mp::readTextFile(dir, "legend file"); }),
-              dir + ": is a directory, not a legend file");
-    EXPECT_EQ(tt::mapErrorOf([&] { mp::readTextFile(dir + "/nope", "config file"); }),
-              dir + "/nope: cannot open the config file (No such file or directory)");
-    EXPECT_EQ(tt::mapErrorOf([&] { mp::readTextFile("/dev/zero", "config file"); }),
-              "/dev/zero: is over 16 MiB: not a config file");
 }

@@ -1,8 +1,7 @@
-// DEMs: loading, nodata, scaling, georeference and alignment errors, slope and hillshade.
+// DEMs from files (maps/ElevationMapIO.h): loading, nodata, scaling, georeference, alignment to
+// the road grid and its errors, slope and hillshade.
 #include <terraplan/maps/ElevationMapIO.h>
 #include <terraplan/maps/MapError.h>
-#include <terraplan/maps/TerrainPieces.h>
-#include <terraplan/maps/TerrainRoads.h>
 #include "tests/support/TestRasters.h"
 
 #include <gtest/gtest.h>
@@ -20,7 +19,7 @@ namespace
     using terraplan::test::mapErrorOf;
 }  // namespace
 
-TEST(ElevationMap, FloatGeoTiffWithNodata)
+TEST(ElevationMapIO, FloatGeoTiffWithNodata)
 {
     const auto path = tt::writeFloatTiff("dem.tif", 3, 2, {10.f, 11.f, -9999.f, 12.f, NAN, 14.f}, -9999.0, GT, 32633);
     const auto dem = mp::loadElevationMap(path);
@@ -33,7 +32,7 @@ TEST(ElevationMap, FloatGeoTiffWithNodata)
     ASSERT_TRUE(dem.geoReference());
 }
 
-TEST(ElevationMap, GreyImageWithScaleAndOffset)
+TEST(ElevationMapIO, GreyImageWithScaleAndOffset)
 {
     const auto path = tt::writeImage("grey_dem.png", 2, 1, 1, {0, 200});
     mp::DemOptions o;
@@ -45,7 +44,7 @@ TEST(ElevationMap, GreyImageWithScaleAndOffset)
     EXPECT_EQ(dem.z(1, 0), 200.f);
 }
 
-TEST(ElevationMap, NoGeoreferenceAndNoCellSizeIsAnError)
+TEST(ElevationMapIO, NoGeoreferenceAndNoCellSizeIsAnError)
 {
     const auto path = tt::writeImage("plain_dem.png", 2, 1, 1, {0, 200});
     const auto msg = mapErrorOf([&] { mp::loadElevationMap(path); });
@@ -53,46 +52,7 @@ TEST(ElevationMap, NoGeoreferenceAndNoCellSizeIsAnError)
     EXPECT_NE(msg.find(path), std::string::npos) << msg;
 }
 
-TEST(ElevationMap, BilinearExactAtCentres)
-{
-    mp::ElevationMap dem(2, 2, {0.f, 10.f, 20.f, 30.f}, 1.0);
-    EXPECT_DOUBLE_EQ(dem.at(0.5, 0.5), 0.0);
-    EXPECT_DOUBLE_EQ(dem.at(1.5, 1.5), 30.0);
-    EXPECT_DOUBLE_EQ(dem.at(1.0, 0.5), 5.0);
-    EXPECT_DOUBLE_EQ(dem.at(1.0, 1.0), 15.0);
-    EXPECT_DOUBLE_EQ(dem.at(0.1, 0.5), 0.0);  // clamped at the edge
-    mp::ElevationMap holes(2, 1, {5.f, NAN}, 1.0);
-    EXPECT_DOUBLE_EQ(holes.at(0.5, 0.5), 5.0);  // a NaN neighbour with zero weight does not leak in
-    EXPECT_TRUE(std::isnan(holes.at(1.0, 0.5)));
-    EXPECT_THROW(mp::ElevationMap(1, 1, {NAN}, 1.0), mp::MapError);
-}
-
-TEST(ElevationMap, PiecesSpanAtMostOneCell)
-{
-    // Plane z = 3 x [m], 2 m cells: grade 1.5 everywhere along x.
-    std::vector<float> z;
-    for (int y = 0; y < 4; ++y)
-        for (int x = 0; x < 8; ++x)
-            z.push_back(3.f * (x + 0.5f));
-    mp::ElevationMap dem(8, 4, z, 2.0);
-    int pieces = 0;
-    mp::forEachTerrainPiece(dem, 0.5, 0.5, 6.5, 2.5,
-                            [&](double xa, double, double xb, double, double g)
-                            {
-                                ++pieces;
-                                EXPECT_LE(std::abs(xb - xa), 1.0 + 1e-12);
-                                // run per piece = hypot(6, 2) / 6 x 2 m; rise = 3 x 1 = 3 m per piece
-                                EXPECT_NEAR(g, 3.0 / (std::hypot(6.0, 2.0) / 6 * 2.0), 1e-12);
-                                return true;
-                            });
-    EXPECT_EQ(pieces, 6);
-    // A diagonal lattice edge is one piece.
-    pieces = 0;
-    mp::forEachTerrainPiece(dem, 0.5, 0.5, 1.5, 1.5, [&](double, double, double, double, double) { return ++pieces; });
-    EXPECT_EQ(pieces, 1);
-}
-
-TEST(ElevationMap, PairingWithRoads)
+TEST(ElevationMapIO, PairingWithRoads)
 {
     const auto demPath = tt::writeFloatTiff("dem5.tif", 5, 4, std::vector<float>(20, 1.f), std::nullopt, GT, 32633);
     const auto dem = mp::loadElevationMap(demPath);
@@ -104,10 +64,9 @@ TEST(ElevationMap, PairingWithRoads)
     EXPECT_NE(msg.find("5 x 4"), std::string::npos) << msg;
     EXPECT_NE(msg.find("6 x 4"), std::string::npos) << msg;
     EXPECT_NE(msg.find("roads.png"), std::string::npos) << msg;
-    EXPECT_THROW(mp::roadsWithElevation(other, dem), mp::MapError);
 }
 
-TEST(ElevationMap, ResamplesOntoAGeoreferencedRoadGrid)
+TEST(ElevationMapIO, ResamplesOntoAGeoreferencedRoadGrid)
 {
     // DEM 4 x 4 of 2 m cells, z = x_map - 500000 (a plane); roads 8 x 8 of 1 m cells, same area.
     std::vector<float> z;
@@ -129,7 +88,7 @@ TEST(ElevationMap, ResamplesOntoAGeoreferencedRoadGrid)
     EXPECT_NEAR(fine.z(4, 2), 4.5, 1e-4);
 }
 
-TEST(ElevationMap, SlopeAndHillshade)
+TEST(ElevationMapIO, SlopeAndHillshade)
 {
     std::vector<float> z;
     for (int y = 0; y < 6; ++y)

@@ -1,4 +1,4 @@
-#include <terraplan/state_spaces/RasterStateSpace.h>
+// RoadValidityChecker: a state is valid iff it lies inside the map on a free cell; clearance [m].
 #include <terraplan/state_spaces/RoadSpace.h>
 #include <terraplan/state_spaces/RoadValidityChecker.h>
 #include "tests/support/TestRasters.h"
@@ -8,26 +8,6 @@
 #include <gtest/gtest.h>
 
 namespace ob = ompl::base;
-using terraplan::state_spaces::RasterStateSpace;
-
-TEST(RasterStateSpace, BoundsAndCellConversion)
-{
-    RasterStateSpace space(10, 4);
-    EXPECT_EQ(space.getBounds().high[0], 10.0);
-    EXPECT_EQ(space.getBounds().high[1], 4.0);
-    terraplan::maps::Cell c;
-    EXPECT_TRUE(space.cellOf(9.99, 3.0, c));
-    EXPECT_EQ(c.x, 9);
-    EXPECT_EQ(c.y, 3);
-    EXPECT_FALSE(space.cellOf(10.0, 1.0, c));  // [0, width): the right edge is outside
-    EXPECT_FALSE(space.cellOf(-0.01, 1.0, c));
-    auto *s = space.allocState();
-    space.setToCellCentre(s, {2, 3});
-    EXPECT_EQ(s->as<RasterStateSpace::StateType>()->values[0], 2.5);
-    EXPECT_EQ(s->as<RasterStateSpace::StateType>()->values[1], 3.5);
-    space.freeState(s);
-    EXPECT_THROW(RasterStateSpace(0, 3), ompl::Exception);
-}
 
 TEST(RoadValidityChecker, FreeCellsAndClearance)
 {
