@@ -67,6 +67,19 @@ namespace
         }
         return top;
     }
+    /** The goal region of every state at x >= gx. */
+    class RightOf : public ob::GoalRegion
+    {
+    public:
+        RightOf(const ob::SpaceInformationPtr &si, double gx) : ob::GoalRegion(si), gx_(gx) { setThreshold(0.25); }
+        double distanceGoal(const ob::State *s) const override
+        {
+            return std::max(0.0, gx_ - s->as<ob::RealVectorStateSpace::StateType>()->values[0]);
+        }
+
+    private:
+        double gx_;
+    };
 }  // namespace
 
 TEST(TerrainPlanning, TiltedPlaneStraightLineUpAndDown)
@@ -224,18 +237,6 @@ TEST(TerrainPlanning, GoalRegionOnRandomDemsAgainstBruteForce)
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    class RightOf : public ob::GoalRegion
-    {
-    public:
-        RightOf(const ob::SpaceInformationPtr &si, double gx) : ob::GoalRegion(si), gx_(gx) { setThreshold(0.25); }
-        double distanceGoal(const ob::State *s) const override
-        {
-            return std::max(0.0, gx_ - s->as<ob::RealVectorStateSpace::StateType>()->values[0]);
-        }
-
-    private:
-        double gx_;
-    };
     const int w = 24, h = 18;
     const double gx = w - 4.5;  // the strip's four columns of cell centres
     int solved = 0;
