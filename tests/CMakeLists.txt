@@ -2,7 +2,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(terraplan_test_support STATIC support/CliRunner.cpp support/TestRasters.cpp)
+add_library(terraplan_test_support STATIC support/BruteForce.cpp support/CliRunner.cpp support/JsonReader.cpp
+            support/TestRasters.cpp support/TestTerrain.cpp)
 target_link_libraries(terraplan_test_support PUBLIC terraplan GTest::gtest PRIVATE GDAL::GDAL)
 target_include_directories(terraplan_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(terraplan_test_support PRIVATE
@@ -22,24 +23,35 @@ terraplan_test(test_maps
   maps/test_legend.cpp
   maps/test_road_map_io.cpp
   maps/test_clearance.cpp
-  maps/test_elevation.cpp
+  maps/test_elevation_map.cpp
+  maps/test_elevation_map_io.cpp
   maps/test_raster_limits.cpp
-  maps/test_text_escape.cpp)
+  maps/test_terrain_pieces.cpp
+  maps/test_terrain_roads.cpp
+  maps/test_text_escape.cpp
+  maps/test_text_file.cpp
+  maps/test_text_number.cpp)
 terraplan_test(test_state_spaces
-  state_spaces/test_validity.cpp
-  state_spaces/test_motion_validator.cpp)
+  state_spaces/test_raster_state_space.cpp
+  state_spaces/test_road_validity_checker.cpp
+  state_spaces/test_raster_motion_validator.cpp
+  state_spaces/test_terrain_state_space.cpp
+  state_spaces/test_terrain_motion_validator.cpp
+  state_spaces/test_terrain_space_information.cpp)
 terraplan_test(test_objectives
   objectives/test_road_cost.cpp
-  objectives/test_road_cost_objective.cpp)
+  objectives/test_road_cost_objective.cpp
+  objectives/test_slope_model.cpp
+  objectives/test_lattice_view.cpp
+  objectives/test_weighted_slope_objective.cpp)
 terraplan_test(test_ompl_ext
-  ompl_ext/BruteForce.cpp
   ompl_ext/test_benchmark_log.cpp
   ompl_ext/test_grid_vs_brute_force.cpp
   ompl_ext/test_paper_queries.cpp
   ompl_ext/test_planner_contract.cpp
   ompl_ext/test_grid_planner.cpp
   ompl_ext/test_niaco.cpp
-  ompl_ext/test_registry.cpp
+  ompl_ext/test_planner_registry.cpp
   ompl_ext/test_guarded_planner.cpp
   ompl_ext/test_every_planner.cpp
   ompl_ext/test_terrain_planning.cpp
