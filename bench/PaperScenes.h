@@ -19,7 +19,7 @@ namespace terraplan
     namespace bench
     {
         /** A start/goal query in integer pixels (cell centres). */
-        struct Query
+        struct PaperQuery
         {
             const char *name;
             int sx, sy, gx, gy;
@@ -28,20 +28,20 @@ namespace terraplan
         /** The problem of query \e q (its cells' centres) on \e si, optimizing \e opt. */
         inline ompl::base::ProblemDefinitionPtr paperProblem(const ompl::base::SpaceInformationPtr &si,
                                                              const ompl::base::OptimizationObjectivePtr &opt,
-                                                             const Query &q)
+                                                             const PaperQuery &q)
         {
             return state_spaces::makeRasterProblem(si, q.sx + 0.5, q.sy + 0.5, q.gx + 0.5, q.gy + 0.5, opt);
         }
 
         /** The paper's Table I queries on 70933_weighted.png. */
-        inline std::vector<Query> paperQueries2d()
+        inline std::vector<PaperQuery> paperQueries2d()
         {
             return {
                 {"2D path 1", 82, 176, 736, 478}, {"2D path 2", 590, 43, 679, 689}, {"2D path 3", 173, 414, 931, 195}};
         }
 
         /** The paper's Table II queries on the 70934 scene. */
-        inline std::vector<Query> paperQueries3d()
+        inline std::vector<PaperQuery> paperQueries3d()
         {
             return {
                 {"3D path 1", 670, 579, 646, 29}, {"3D path 2", 725, 640, 587, 124}, {"3D path 3", 588, 920, 644, 27}};

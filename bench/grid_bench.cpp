@@ -25,7 +25,7 @@
 
 namespace
 {
-    using terraplan::bench::Query;
+    using terraplan::bench::PaperQuery;
 
     namespace tp = terraplan;
 
@@ -66,7 +66,8 @@ namespace
 
     /** Both grid planners on every query of a scene. */
     void addCases(std::vector<Case> &cases, const char *model, const ompl::base::SpaceInformationPtr &si,
-                  const ompl::base::OptimizationObjectivePtr &opt, const std::vector<Query> &queries, std::size_t cells)
+                  const ompl::base::OptimizationObjectivePtr &opt, const std::vector<PaperQuery> &queries,
+                  std::size_t cells)
     {
         for (const auto &q : queries)
             for (int which = 0; which < 2; ++which)
@@ -146,13 +147,13 @@ int main(int argc, char **argv)
         "%d runs per planner and query (each after %d untimed solves of the same case), round robin over "
         "all cases, median; solve() only\n",
         runs, warmup);
-    std::printf("%-10s %-6s %-13s %12s %10s %12s %10s %10s\n", "query", "model", "planner", "cost", "time_ms",
-                "expansions", "ns/exp", "bytes/cell");
+    std::printf("%-10s %-6s %-13s %12s %10s %12s %10s %10s %24s\n", "query", "model", "planner", "cost", "time_ms",
+                "expansions", "ns/exp", "bytes/cell", "cost_exact");
     for (const auto &c : cases)
-        std::printf("%-10s %-6s %-13s %12.4f %10.3f %12llu %10.1f %10.2f\n", c.query.c_str(), c.model.c_str(),
+        std::printf("%-10s %-6s %-13s %12.4f %10.3f %12llu %10.1f %10.2f %24.17g\n", c.query.c_str(), c.model.c_str(),
                     c.planner->getName().c_str(), c.cost, median(c.ms),
                     static_cast<unsigned long long>(c.planner->expansions()), c.nsPerExpansion(),
-                    double(c.planner->memoryBytes()) / double(c.cells));
+                    double(c.planner->memoryBytes()) / double(c.cells), c.cost);
     std::printf("time per expansion, median over the three queries (ns):\n");
     std::printf("%-13s %8s %8s %8s %8s %12s\n", "planner", "2D", "3D", "3D flat", "3D/2D", "3D/3D flat");
     for (bool dijkstra : {true, false})

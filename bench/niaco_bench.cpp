@@ -31,7 +31,7 @@
 
 namespace
 {
-    using terraplan::bench::Query;
+    using terraplan::bench::PaperQuery;
 
     namespace tp = terraplan;
     namespace ob = ompl::base;
@@ -50,7 +50,7 @@ namespace
     }
 
     void runCase(const char *model, const ob::SpaceInformationPtr &si, const ob::OptimizationObjectivePtr &opt,
-                 const std::vector<Query> &queries, int seeds, const std::vector<std::string> &settings,
+                 const std::vector<PaperQuery> &queries, int seeds, const std::vector<std::string> &settings,
                  std::vector<double> &ratios)
     {
         for (const auto &q : queries)
@@ -161,7 +161,7 @@ int main(int argc, char **argv)
         const auto psi = tp::state_spaces::makeRoadSpaceInformation(pmap);
         auto popt = std::make_shared<tp::objectives::RoadCostObjective>(psi, pmap, tp::objectives::CostModel::PAPER);
         popt->latticeView();
-        const std::vector<Query> queriesP3d = {
+        const std::vector<PaperQuery> queriesP3d = {
             {"P3D path 1", 670, 579, 646, 29}, {"P3D path 2", 725, 640, 587, 124}, {"P3D path 3", 588, 920, 644, 27}};
         runCase("paper", psi, popt, queriesP3d, seeds, settings, ratios);
     }

@@ -43,7 +43,12 @@ terraplan_test(test_ompl_ext
   ompl_ext/test_guarded_planner.cpp
   ompl_ext/test_every_planner.cpp
   ompl_ext/test_terrain_planning.cpp
-  ompl_ext/test_search_queues.cpp
+  ompl_ext/search/SearchLattices.cpp
+  ompl_ext/search/test_grid_search.cpp
+  ompl_ext/search/test_dijkstra_queue.cpp
+  ompl_ext/search/test_astar_queue.cpp
+  ompl_ext/search/test_bucket_queue.cpp
+  ompl_ext/search/test_binary_heap_queue.cpp
   ompl_ext/test_path_simplification.cpp
   ompl_ext/test_life_cycle.cpp)
 

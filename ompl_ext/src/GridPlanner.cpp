@@ -2,9 +2,9 @@
 
 #include <terraplan/ompl_ext/src/CheckedParam.h>
 #include <terraplan/ompl_ext/src/SolutionPlannerData.h>
-#include <terraplan/ompl_ext/src/GridSearch.h>
+#include <terraplan/ompl_ext/src/search/GridSearch.h>
 #include <terraplan/ompl_ext/src/LatticeQuery.h>
-#include <terraplan/ompl_ext/src/OmplLatticeKernel.h>
+#include <terraplan/ompl_ext/src/search/OmplLatticeKernel.h>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalRegion.h>
@@ -126,7 +126,7 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::solve(const ompl::ba
     }
     const auto &opt = pdef_->getOptimizationObjective();
 
-    detail::Query q;
+    detail::SearchRequest q;
     q.width = cells_->width;
     q.height = cells_->height;
     // Every start state of the problem, also on a second solve() (PlannerInputStates hands each
@@ -168,7 +168,7 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::solve(const ompl::ba
     q.checkInterval = checkInterval_;
 
     ws_->reserve(cells_->size());
-    detail::Result r;
+    detail::SearchResult r;
     if (lattice_)
         r = std::visit([&](const auto &kernel) { return detail::search(kernel, q, *ws_, ptc); }, lattice_->kernel());
     else

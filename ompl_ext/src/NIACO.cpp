@@ -2,7 +2,7 @@
 
 #include <terraplan/ompl_ext/src/CheckedParam.h>
 #include <terraplan/ompl_ext/src/SolutionPlannerData.h>
-#include <terraplan/ompl_ext/src/GridSearch.h>
+#include <terraplan/ompl_ext/src/search/GridSearch.h>
 #include <terraplan/ompl_ext/src/LatticeQuery.h>
 
 #include <ompl/base/OptimizationObjective.h>
@@ -253,7 +253,7 @@ namespace
             }
             namespace dt = terraplan::ompl_ext::detail;
             const CorridorKernel<Kernel> corridor{kernel, stamp, gen, offset};
-            dt::Query q;
+            dt::SearchRequest q;
             q.width = width;
             q.height = height;
             q.starts = {path.front()};
@@ -262,7 +262,7 @@ namespace
             q.checkInterval = POLL_STEPS;
             ws.grid.reserve(w.stamp.size());
             const ompl::base::PlannerTerminationCondition halt([&] { return stop.load() || ptc(); });
-            const dt::Result r = dt::search(corridor, q, ws.grid, halt);
+            const dt::SearchResult r = dt::search(corridor, q, ws.grid, halt);
             if (r.outcome == dt::Outcome::TERMINATED)
             {
                 stop = true;

@@ -1,7 +1,7 @@
-#ifndef TERRAPLAN_OMPL_EXT_SRC_CELL_FLAGS_H
-#define TERRAPLAN_OMPL_EXT_SRC_CELL_FLAGS_H
+#ifndef TERRAPLAN_OMPL_EXT_SRC_SEARCH_CELL_FLAGS_H
+#define TERRAPLAN_OMPL_EXT_SRC_SEARCH_CELL_FLAGS_H
 
-// The per-cell state of a lattice search (see GridSearch.h): one flag byte and a 4-byte bound per
+// The per-cell state of a lattice search (see search/GridSearch.h): one flag byte and a 4-byte bound per
 // cell. The flags belong to the search loop; the bound to the queue, which alone reads and writes
 // it: a float >= the cell's best queued cost (FloatBound), or in Dinitz's buckets the pool index of
 // the cell's live entry (BucketQueue).
@@ -23,8 +23,7 @@ namespace terraplan
                 START = 0x08,   ///< a start cell (no parent)
                 SEEN = 0x10,    ///< queued at least once: the bound is valid
                 CLOSED = 0x20,  ///< expanded: its cost and parent are final
-                GOAL = 0x40,    ///< satisfies the goal
-                MARK = 0x80     ///< BucketQueue's scratch bit (clear outside its adopt())
+                GOAL = 0x40     ///< satisfies the goal
             };
 
             /** Smallest float >= v: stored bounds never undercut the exact double cost, so every
@@ -43,7 +42,7 @@ namespace terraplan
                 return f;
             }
 
-            /** The bound of queues that keep every entry (FIFOs, heaps): the cell's best queued
+            /** The bound of a queue that keeps every entry (BinaryHeapQueue): the cell's best queued
                 cost rounded up to a float. A relaxation below it is queued; one equal to the
                 cost queued already may be too (the float cannot tell), and pops as a stale
                 duplicate after it, which an exact queue order makes harmless. */

@@ -1,5 +1,5 @@
-#ifndef TERRAPLAN_OMPL_EXT_SRC_OMPL_LATTICE_KERNEL_H
-#define TERRAPLAN_OMPL_EXT_SRC_OMPL_LATTICE_KERNEL_H
+#ifndef TERRAPLAN_OMPL_EXT_SRC_SEARCH_OMPL_LATTICE_KERNEL_H
+#define TERRAPLAN_OMPL_EXT_SRC_SEARCH_OMPL_LATTICE_KERNEL_H
 
 // The grid planners' fallback for objectives without a lattice view: the lattice's edges and
 // costs asked of OMPL on lattice states (isValid, checkMotion, motionCost,
@@ -63,7 +63,8 @@ namespace terraplan
                     return opt_.motionCostHeuristic(a_.get(), b_.get()).value();
                 }
 
-                /** No bound known: an OMPL objective's costs may be anything >= 0. */
+                /** No bound known: an OMPL objective's costs may be anything >= 0 (so a binary
+                    heap serves the search, see search/GridSearch.h). */
                 double minEdgeCost() const { return 0.0; }
 
             private:

@@ -1,8 +1,8 @@
-#ifndef TERRAPLAN_OMPL_EXT_SRC_BUCKET_QUEUE_H
-#define TERRAPLAN_OMPL_EXT_SRC_BUCKET_QUEUE_H
+#ifndef TERRAPLAN_OMPL_EXT_SRC_SEARCH_BUCKET_QUEUE_H
+#define TERRAPLAN_OMPL_EXT_SRC_SEARCH_BUCKET_QUEUE_H
 
 #include <terraplan/objectives/LatticeView.h>
-#include <terraplan/ompl_ext/src/CellFlags.h>
+#include <terraplan/ompl_ext/src/search/CellFlags.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -45,10 +45,9 @@ namespace terraplan
                 state stays 5 bytes each; the price is one more load per relaxation of an open
                 cell.
 
-                The caller (CostQueue, AStarQueue) starts it at the last key popped, hands over
-                the items of its previous queue through adopt() (which keeps each cell's least),
-                and then pushes keys >= that key + c_min only (edge costs >= c_min). Keys beyond
-                MAX_RING buckets wait in a side chain until the ring reaches them.
+                The caller (DijkstraQueue, AStarQueue) starts it at the least key of the starts,
+                and then pushes keys >= a popped key + c_min only (edge costs >= c_min). Keys
+                beyond MAX_RING buckets wait in a side chain until the ring reaches them.
 
                 \e CHUNK entries per chunk (a power of two): longer chunks read faster, shorter
                 ones waste less in the partly filled last chunk of each bucket. */
@@ -61,16 +60,16 @@ namespace terraplan
                 /** Ring slots at most (a far larger key range waits in the side chain). */
                 static constexpr std::size_t MAX_RING = std::size_t(1) << 16;
 
-                /** Serve keys after \e lastKey (every key queued later is >= it), over the
+                /** Serve keys from \e firstKey on (every key queued later is >= it), over the
                     search's cell \e flags and \e bound storage, with edge costs >= \e minEdge
                     (> 0, finite). Empties the queue. */
-                void start(double minEdge, double lastKey, std::uint8_t *flags, std::uint32_t *bound)
+                void start(double minEdge, double firstKey, std::uint8_t *flags, std::uint32_t *bound)
                 {
                     clear();
                     // Just under c_min: a key plus an edge cost then lands in a later bucket
                     // despite the rounding of keys and of the product below.
                     inverse_ = 1.0 / (minEdge * (1.0 - 1e-6));
-                    current_ = bucketOf(lastKey) - 1;  // served, empty: bucketOf(lastKey) comes next
+                    current_ = bucketOf(firstKey) - 1;  // served, empty: bucketOf(firstKey) comes next
                     if (ring_.empty())
                         grow(64);
                     flags_ = flags;
@@ -91,7 +90,6 @@ namespace terraplan
                     current_ = 0;
                     usedChunks_ = 0;
                     free_.clear();
-                    adopted_.clear();
                 }
 
                 /** Whether \e g is below the exact cost of the live entry of \e cell (an open cell
@@ -102,33 +100,6 @@ namespace terraplan
                 }
                 /** Queue \e item, the least entry of its cell from now on (after start()). */
                 [[gnu::always_inline]] void push(const Item &item) { file(item, bucketOf(item.f)); }
-                /** Queue \e item, handed over from another queue with the cell's other entries
-                    there: the least of them is kept (the first of equal ones), entries of closed
-                    cells are dropped. End the hand-over with adopted(). */
-                void adopt(const Item &item)
-                {
-                    std::uint8_t &fl = flags_[item.cell];
-                    if (fl & CLOSED)
-                        return;
-                    if (fl & MARK)
-                    {
-                        if (!improves(item.cell, item.g()))
-                            return;
-                    }
-                    else
-                    {
-                        fl = static_cast<std::uint8_t>(fl | MARK);
-                        adopted_.push_back(item.cell);
-                    }
-                    push(item);
-                }
-                void adopted()
-                {
-                    for (const objectives::CellIndex c : adopted_)
-                        flags_[c] = static_cast<std::uint8_t>(flags_[c] & ~MARK);
-                    adopted_.clear();
-                }
-
                 /** Whether no entry remains; skips stale entries and opens the next bucket when
                     the served one is done (so this is not const). */
                 [[gnu::always_inline]] bool empty()
@@ -168,7 +139,7 @@ namespace terraplan
                 std::size_t bytes() const
                 {
                     return pool_.capacity() * sizeof(Item) +
-                           (link_.capacity() + free_.capacity() + adopted_.capacity()) * sizeof(std::uint32_t) +
+                           (link_.capacity() + free_.capacity()) * sizeof(std::uint32_t) +
                            ring_.capacity() * sizeof(Chain) + filled_.capacity() * sizeof(std::uint64_t);
                 }
 
@@ -444,21 +415,20 @@ namespace terraplan
                     return NONE;  // not reached while filledSlots_ > 0
                 }
 
-                std::vector<Item> pool_;                      ///< chunks of CHUNK entries
-                std::vector<std::uint32_t> link_;             ///< per chunk: the next of its chain
-                std::vector<std::uint32_t> free_;             ///< chunks to reuse
-                std::uint32_t usedChunks_{0};                 ///< chunks handed out at least once
-                std::vector<Chain> ring_;                     ///< bucket b in slot b mod size
-                std::vector<std::uint64_t> filled_;           ///< bit per ring slot: non-empty
-                std::size_t filledSlots_{0};                  ///< non-empty ring slots
-                std::uint32_t pos_{DONE};                     ///< next entry of the served bucket
-                std::uint32_t end_{DONE};                     ///< pos_ once it is done (see serve())
-                std::uint32_t tail_{NO_CHUNK};                ///< its last chunk (NO_CHUNK: none served)
-                Chain far_;                                   ///< buckets beyond the ring
-                std::uint64_t farMin_{NONE};                  ///< least bucket in far_
-                std::uint64_t current_{0};                    ///< the bucket served
-                double inverse_{1.0};                         ///< 1 / width
-                std::vector<objectives::CellIndex> adopted_;  ///< cells MARKed by adopt()
+                std::vector<Item> pool_;             ///< chunks of CHUNK entries
+                std::vector<std::uint32_t> link_;    ///< per chunk: the next of its chain
+                std::vector<std::uint32_t> free_;    ///< chunks to reuse
+                std::uint32_t usedChunks_{0};        ///< chunks handed out at least once
+                std::vector<Chain> ring_;            ///< bucket b in slot b mod size
+                std::vector<std::uint64_t> filled_;  ///< bit per ring slot: non-empty
+                std::size_t filledSlots_{0};         ///< non-empty ring slots
+                std::uint32_t pos_{DONE};            ///< next entry of the served bucket
+                std::uint32_t end_{DONE};            ///< pos_ once it is done (see serve())
+                std::uint32_t tail_{NO_CHUNK};       ///< its last chunk (NO_CHUNK: none served)
+                Chain far_;                          ///< buckets beyond the ring
+                std::uint64_t farMin_{NONE};         ///< least bucket in far_
+                std::uint64_t current_{0};           ///< the bucket served
+                double inverse_{1.0};                ///< 1 / width
                 std::uint8_t *flags_{nullptr};
                 std::uint32_t *bound_{nullptr};
             };

@@ -1,0 +1,290 @@
+#ifndef TERRAPLAN_OMPL_EXT_SRC_SEARCH_GRID_SEARCH_H
+#define TERRAPLAN_OMPL_EXT_SRC_SEARCH_GRID_SEARCH_H
+
+// The search core of GridDijkstra, GridAStar and NIACO's corridor refinement: best-first search
+// over an 8-connected lattice, generic over the edge-cost kernel (see objectives/LatticeView.h for
+// the concept: edges(c), edge(a, b, d), heuristic(x, y, gx, gy), minEdgeCost()) and over the
+// queue. Kept apart from the OMPL adapter (GridPlanner), Smac style.
+
+#include <terraplan/objectives/LatticeView.h>
+#include <terraplan/ompl_ext/src/search/CellFlags.h>
+#include <terraplan/ompl_ext/src/search/KernelTraits.h>
+#include <terraplan/ompl_ext/src/search/SearchEntries.h>
+#include <terraplan/ompl_ext/src/search/SearchRequest.h>
+#include <terraplan/ompl_ext/src/search/Workspace.h>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace terraplan
+{
+    namespace ompl_ext
+    {
+        namespace detail
+        {
+            /** Flags \e fl of a cell closing, reached by direction \e dir (START_DIR: a start). */
+            inline std::uint8_t closed(std::uint8_t fl, std::uint8_t dir)
+            {
+                fl = static_cast<std::uint8_t>(fl | CLOSED);
+                return dir == START_DIR ? static_cast<std::uint8_t>(fl | START)
+                                        : static_cast<std::uint8_t>((fl & ~DIR_MASK) | dir);
+            }
+
+            /** Neighbour offsets as linear index deltas, in the lattice's fixed direction order
+                (objectives::LATTICE_DX, LATTICE_DY), so that tie-breaking is deterministic. */
+            struct LatticeDeltas
+            {
+                long d[8];
+                explicit LatticeDeltas(int width)
+                {
+                    for (int k = 0; k < 8; ++k)
+                        d[k] = objectives::LATTICE_DY[k] * static_cast<long>(width) + objectives::LATTICE_DX[k];
+                }
+                CellIndex neighbour(CellIndex c, int k) const
+                {
+                    return static_cast<CellIndex>(static_cast<long>(c) + d[k]);
+                }
+            };
+
+            /** The goal cells' coordinates, for the kernel's heuristic (none when \e INFORMED is
+                false or the request brings its own per-cell heuristic). */
+            template <bool INFORMED>
+            std::vector<std::pair<int, int>> goalCoordinates(const SearchRequest &q)
+            {
+                std::vector<std::pair<int, int>> xy;
+                if (INFORMED && !q.cellHeuristic)
+                    for (CellIndex g : q.goals)
+                        xy.emplace_back(static_cast<int>(g % q.width), static_cast<int>(g / q.width));
+                return xy;
+            }
+
+            /** The search's heuristic at a cell: the weight times the request's per-cell bound,
+                or times the least kernel heuristic to the goal cells (goals are few, see
+                GridPlanner); 0 for Dijkstra. Plain values and pointers, no vector: kept in
+                registers across the byte stores to the flags, which may alias anything. */
+            template <bool INFORMED, class Kernel>
+            struct GoalHeuristic
+            {
+                const Kernel &k;
+                int width;
+                double weight;
+                const double *cellH;
+                const std::pair<int, int> *goal0;
+                std::size_t goalCount;
+
+                [[gnu::always_inline]] double operator()(int x, int y) const
+                {
+                    if (INFORMED && cellH)
+                        return weight * cellH[static_cast<CellIndex>(y) * static_cast<CellIndex>(width) +
+                                              static_cast<CellIndex>(x)];
+                    if (!INFORMED || goalCount == 0)
+                        return 0.0;
+                    double best = k.heuristic(x, y, goal0[0].first, goal0[0].second);
+                    for (std::size_t i = 1; i < goalCount; ++i)
+                        best = std::min(best, k.heuristic(x, y, goal0[i].first, goal0[i].second));
+                    return weight * best;
+                }
+            };
+
+            /** Flag the goal cells GOAL and queue each start cell once (cost 0, keyed by its
+                heuristic). */
+            template <class E, class Heuristic, class Queue>
+            void seedStarts(const SearchRequest &q, std::uint8_t *flags, const Heuristic &h, Queue &queue)
+            {
+                for (CellIndex g : q.goals)
+                    flags[g] |= GOAL;
+                std::vector<E> starts;
+                for (CellIndex s : q.starts)
+                {
+                    if (flags[s] & SEEN)
+                        continue;
+                    flags[s] |= SEEN;
+                    starts.push_back(makeEntry<E>(h(static_cast<int>(s % q.width), static_cast<int>(s / q.width)), 0.0,
+                                                  s, START_DIR));
+                }
+                queue.seed(starts);
+            }
+
+            /** Costly edges (a square root each): the open neighbours' edge costs into \e cost,
+                all first, from independent arithmetic the processor overlaps, so that the
+                hard-to-predict "improves?" branches of the relaxation wait on no long chain.
+                Returns the mask of those neighbours. */
+            template <class Kernel>
+            [[gnu::always_inline]] inline unsigned openEdgeCosts(const Kernel &k, CellIndex c, unsigned m,
+                                                                 const std::uint8_t *flags, const LatticeDeltas &delta,
+                                                                 double *cost)
+            {
+                unsigned open = 0;
+                for (unsigned mm = m; mm; mm &= mm - 1)
+                {
+                    const int d = __builtin_ctz(mm);
+                    open |= static_cast<unsigned>(!(flags[delta.neighbour(c, d)] & CLOSED)) << d;
+                }
+                for (unsigned mm = open; mm; mm &= mm - 1)
+                {
+                    const int d = __builtin_ctz(mm);
+                    cost[d] = k.edge(c, delta.neighbour(c, d), d);
+                }
+                return open;
+            }
+
+            /** Relax the edges from the just-closed entry \e e to its open neighbours: queue each
+                neighbour whose cost through \e e improves on what its queue holds for it. */
+            template <bool INFORMED, class E, class Kernel, class Heuristic, class Queue>
+            [[gnu::always_inline]] inline void relax(const Kernel &k, const E &e, std::uint8_t *flags,
+                                                     const LatticeDeltas &delta, const Heuristic &h, Queue &queue,
+                                                     int width)
+            {
+                constexpr bool costly = costlyEdges<Kernel>();
+                // Cell coordinates only feed the heuristic: one division per expansion.
+                const int ex = INFORMED ? static_cast<int>(e.cell % static_cast<CellIndex>(width)) : 0;
+                const int ey = INFORMED ? static_cast<int>(e.cell / static_cast<CellIndex>(width)) : 0;
+                const double eg = e.g();
+                unsigned m = k.edges(e.cell);
+                double cost[8];
+                if constexpr (costly)
+                    m = openEdgeCosts(k, e.cell, m, flags, delta, cost);
+                while (m)
+                {
+                    const int d = __builtin_ctz(m);
+                    m &= m - 1;
+                    const CellIndex n = delta.neighbour(e.cell, d);
+                    const std::uint8_t fn = flags[n];
+                    if (!costly && (fn & CLOSED))
+                        continue;
+                    const double c = costly ? cost[d] : k.edge(e.cell, n, d);
+                    const double g = eg + c;
+                    if ((fn & SEEN) && !queue.improves(n, g))
+                        continue;
+                    flags[n] = static_cast<std::uint8_t>(fn | SEEN);
+                    const double f =
+                        INFORMED ? g + h(ex + objectives::LATTICE_DX[d], ey + objectives::LATTICE_DY[d]) : g;
+                    queue.push(makeEntry<E>(f, g, n, static_cast<std::uint8_t>(d)));
+                }
+            }
+
+            /** The result of reaching goal entry \e e: the cheapest goal the queue holds (with
+                several goal cells a bucket queue may hold a cheaper one in the bucket served,
+                arrival order), closed. */
+            template <class E, class Queue>
+            SearchResult found(const Queue &queue, const E &e, std::uint8_t *flags, SearchResult result)
+            {
+                const E best = queue.cheapestGoal(e);
+                if (best.cell != e.cell)
+                    flags[best.cell] = closed(flags[best.cell], best.dir);
+                result.outcome = Outcome::FOUND;
+                result.goal = best.cell;
+                result.cost = best.g();
+                return result;
+            }
+
+            /** Best-first search from q.starts to any cell flagged GOAL, on \e queue. Dijkstra
+                when \e E is DijkstraEntry, A* otherwise (the kernel's heuristic is consistent, so
+                closed cells are final and the first goal popped is optimal). */
+            template <class E, class Kernel, class Queue>
+            SearchResult search(const Kernel &kernel, const SearchRequest &q, Workspace &ws, Queue &queue,
+                                const ompl::base::PlannerTerminationCondition &ptc)
+            {
+                constexpr bool informed = !std::is_same<E, DijkstraEntry>::value;
+                // A local copy: its pointers stay in registers (the byte stores to flags may
+                // alias anything, so members of a referenced kernel are reloaded after each).
+                const Kernel k = kernel;
+                std::uint8_t *const flags = ws.flags.get();
+                // 1. Set up: neighbour offsets and the heuristic to the goal cells.
+                const LatticeDeltas delta(q.width);
+                const auto goalXY = goalCoordinates<informed>(q);
+                const GoalHeuristic<informed, Kernel> h{
+                    k, q.width, q.heuristicWeight, q.cellHeuristic, goalXY.data(), goalXY.size()};
+                // 2. Seed the queue with the start cells, flag the goal cells.
+                seedStarts<E>(q, flags, h, queue);
+                SearchResult result;
+                unsigned untilCheck = q.checkInterval;
+                while (!queue.empty())
+                {
+                    // 3. Pop the cheapest entry; a stale duplicate is skipped here instead of a
+                    //    decrease-key when it was queued.
+                    const E e = queue.pop();
+                    std::uint8_t fl = flags[e.cell];
+                    if (fl & CLOSED)
+                        continue;
+                    // 4. Close its cell: cost and parent direction are final.
+                    fl = closed(fl, e.dir);
+                    flags[e.cell] = fl;
+                    ++result.expansions;
+                    // 5. A goal cell: done, with the cheapest goal the queue holds.
+                    if (fl & GOAL)
+                        return found(queue, e, flags, result);
+                    // 6. Every checkInterval expansions, ask the termination condition.
+                    if (--untilCheck == 0)
+                    {
+                        untilCheck = q.checkInterval;
+                        if (ptc())
+                        {
+                            result.outcome = Outcome::TERMINATED;
+                            return result;
+                        }
+                    }
+                    // 7. Relax the edges to its open neighbours.
+                    relax<informed>(k, e, flags, delta, h, queue, q.width);
+                }
+                // 8. The queue ran dry: no goal cell is reachable.
+                result.outcome = Outcome::EXHAUSTED;
+                return result;
+            }
+
+            /** The share of the heuristic A* gives up for its buckets (AStarQueue). */
+            constexpr double ASTAR_SLACK = 1.0 / 64.0;
+
+            /** search() on the queue that serves the request: Dinitz's buckets (DijkstraQueue, or
+                AStarQueue for A* of weight 1) whenever the kernel states a positive, finite
+                minEdgeCost(); else, and for weighted A* (keys not monotone), a binary heap. */
+            template <class Kernel>
+            SearchResult search(const Kernel &kernel, const SearchRequest &q, Workspace &ws,
+                                const ompl::base::PlannerTerminationCondition &ptc)
+            {
+                const double minEdge = kernel.minEdgeCost();
+                const bool buckets = minEdge > 0.0 && minEdge < std::numeric_limits<double>::infinity();
+                if (!q.useHeuristic && buckets)
+                {
+                    ws.dijkstra.setCells(minEdge, ws.flags.get(), ws.bound.get());
+                    return search<DijkstraEntry>(kernel, q, ws, ws.dijkstra, ptc);
+                }
+                if (!q.useHeuristic)
+                {
+                    ws.dijkstraHeap.setCells(ws.bound.get());
+                    return search<DijkstraEntry>(kernel, q, ws, ws.dijkstraHeap, ptc);
+                }
+                if (buckets && q.heuristicWeight == 1.0)
+                {
+                    ws.astar.setCells(minEdge, ASTAR_SLACK, ws.flags.get(), ws.bound.get());
+                    return search<AStarEntry>(kernel, q, ws, ws.astar, ptc);
+                }
+                ws.astarHeap.setCells(ws.bound.get());
+                return search<AStarEntry>(kernel, q, ws, ws.astarHeap, ptc);
+            }
+
+            /** Cells from a start to \e goal, following the parent directions of closed cells. */
+            inline std::vector<CellIndex> tracePath(const Workspace &ws, int width, CellIndex goal)
+            {
+                const LatticeDeltas delta(width);
+                std::vector<CellIndex> cells{goal};
+                CellIndex c = goal;
+                while (!(ws.flags[c] & START))
+                {
+                    c = static_cast<CellIndex>(static_cast<long>(c) - delta.d[ws.flags[c] & DIR_MASK]);
+                    cells.push_back(c);
+                }
+                std::reverse(cells.begin(), cells.end());
+                return cells;
+            }
+        }  // namespace detail
+    }      // namespace ompl_ext
+}  // namespace terraplan
+
+#endif

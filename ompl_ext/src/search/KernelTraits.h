@@ -1,0 +1,33 @@
+#ifndef TERRAPLAN_OMPL_EXT_SRC_SEARCH_KERNEL_TRAITS_H
+#define TERRAPLAN_OMPL_EXT_SRC_SEARCH_KERNEL_TRAITS_H
+
+// Compile-time questions the lattice search asks of a kernel (objectives/LatticeView.h).
+
+#include <type_traits>
+
+namespace terraplan
+{
+    namespace ompl_ext
+    {
+        namespace detail
+        {
+            /** Whether a kernel says its edges are costly to evaluate (member COSTLY_EDGES). */
+            template <class Kernel, class = void>
+            struct CostlyEdges : std::false_type
+            {
+            };
+            template <class Kernel>
+            struct CostlyEdges<Kernel, std::void_t<decltype(Kernel::COSTLY_EDGES)>>
+                : std::integral_constant<bool, Kernel::COSTLY_EDGES>
+            {
+            };
+            template <class Kernel>
+            constexpr bool costlyEdges()
+            {
+                return CostlyEdges<Kernel>::value;
+            }
+        }  // namespace detail
+    }      // namespace ompl_ext
+}  // namespace terraplan
+
+#endif
