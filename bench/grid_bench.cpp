@@ -97,6 +97,81 @@ namespace
                 ns.push_back(c.nsPerExpansion());
         return median(ns);
     }
+
+    /** Every case: both planners on the 2D queries (paper and exact models), the 3D queries
+        (weighted slope) and the 3D queries on the same roads without the terrain. Each case
+        holds what it needs (planner, problem, objective: shared pointers). */
+    std::vector<Case> paperCases(const std::string &dir, const std::string &map2d)
+    {
+        std::vector<Case> cases;
+        const auto map = std::make_shared<tp::maps::RoadMap>(tp::maps::loadColourMap(map2d, tp::maps::Legend::paper()));
+        const auto si = tp::state_spaces::makeRoadSpaceInformation(map);
+        for (const char *modelName : {"paper", "exact"})
+        {
+            auto opt = std::make_shared<tp::objectives::RoadCostObjective>(
+                si, map, tp::objectives::costModelFromString(modelName));
+            opt->latticeView();
+            addCases(cases, modelName, si, opt, terraplan::bench::paperQueries2d(), map->size());
+        }
+        const auto terrain = terraplan::bench::paperTerrain(dir);
+        addCases(cases, "slope", terrain.si, terrain.objective, terraplan::bench::paperQueries3d(),
+                 terrain.roads->size());
+        // The same roads without the terrain: what the slope itself costs per expansion (the wide
+        // roads of 70934 give a cell more free neighbours than the thin roads of 70933).
+        const auto flatSi = tp::state_spaces::makeRoadSpaceInformation(terrain.roads);
+        auto flatOpt = std::make_shared<tp::objectives::RoadCostObjective>(flatSi, terrain.roads);
+        flatOpt->latticeView();
+        addCases(cases, "flat", flatSi, flatOpt, terraplan::bench::paperQueries3d(), terrain.roads->size());
+        return cases;
+    }
+
+    /** Round robin: every run solves every case, so a change in machine speed during the
+        benchmark (a shared VM) reaches 2D and 3D cases alike instead of biasing their ratio. Each
+        timed solve follows \e warmup untimed ones of the same case: the caches then hold that
+        case's data, as in OMPL's Benchmark, which runs a planner's runs on a problem back to back. */
+    void runRoundRobin(std::vector<Case> &cases, int runs, int warmup)
+    {
+        for (int r = 0; r < runs; ++r)
+            for (auto &c : cases)
+            {
+                for (int k = 0; k < warmup; ++k)
+                    c.solveOnce(true);
+                c.solveOnce(false);
+            }
+    }
+
+    /** One line per case; cost_exact is the cost to the last digit (%.17g). */
+    void printCases(const std::vector<Case> &cases, int runs, int warmup)
+    {
+        std::printf(
+            "%d runs per planner and query (each after %d untimed solves of the same case), round robin over "
+            "all cases, median; solve() only\n",
+            runs, warmup);
+        std::printf("%-10s %-6s %-13s %12s %10s %12s %10s %10s %24s\n", "query", "model", "planner", "cost", "time_ms",
+                    "expansions", "ns/exp", "bytes/cell", "cost_exact");
+        for (const auto &c : cases)
+            std::printf("%-10s %-6s %-13s %12.4f %10.3f %12llu %10.1f %10.2f %24.17g\n", c.query.c_str(),
+                        c.model.c_str(), c.planner->getName().c_str(), c.cost, median(c.ms),
+                        static_cast<unsigned long long>(c.planner->expansions()), c.nsPerExpansion(),
+                        double(c.planner->memoryBytes()) / double(c.cells), c.cost);
+    }
+
+    /** The median time per expansion per planner and model, and their ratios. */
+    void printPerExpansion(const std::vector<Case> &cases)
+    {
+        std::printf("time per expansion, median over the three queries (ns):\n");
+        std::printf("%-13s %8s %8s %8s %8s %12s\n", "planner", "2D", "3D", "3D flat", "3D/2D", "3D/3D flat");
+        for (bool dijkstra : {true, false})
+        {
+            const double ns2 = medianNs(cases, "exact", dijkstra), ns3 = medianNs(cases, "slope", dijkstra),
+                         nsF = medianNs(cases, "flat", dijkstra);
+            std::printf("%-13s %8.1f %8.1f %8.1f %8.2f %12.2f\n", dijkstra ? "GridDijkstra" : "GridAStar", ns2, ns3,
+                        nsF, ns3 / ns2, ns3 / nsF);
+        }
+        std::printf(
+            "(2D: roads 70933 in the exact model; 3D: the weighted-slope cost; 3D flat: roads 70934 "
+            "without the terrain)\n");
+    }
 }  // namespace
 
 int main(int argc, char **argv)
@@ -111,60 +186,9 @@ int main(int argc, char **argv)
         return 0;
     }
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    std::vector<Case> cases;
-    const auto map = std::make_shared<tp::maps::RoadMap>(tp::maps::loadColourMap(map2d, tp::maps::Legend::paper()));
-    const auto si = tp::state_spaces::makeRoadSpaceInformation(map);
-    for (const char *modelName : {"paper", "exact"})
-    {
-        auto opt = std::make_shared<tp::objectives::RoadCostObjective>(si, map,
-                                                                       tp::objectives::costModelFromString(modelName));
-        opt->latticeView();
-        addCases(cases, modelName, si, opt, terraplan::bench::paperQueries2d(), map->size());
-    }
-    // Terrain.
-    const auto terrain = terraplan::bench::paperTerrain(dir);
-    addCases(cases, "slope", terrain.si, terrain.objective, terraplan::bench::paperQueries3d(), terrain.roads->size());
-    // The same roads without the terrain: what the slope itself costs per expansion (the wide
-    // roads of 70934 give a cell more free neighbours than the thin roads of 70933).
-    const auto flatSi = tp::state_spaces::makeRoadSpaceInformation(terrain.roads);
-    auto flatOpt = std::make_shared<tp::objectives::RoadCostObjective>(flatSi, terrain.roads);
-    flatOpt->latticeView();
-    addCases(cases, "flat", flatSi, flatOpt, terraplan::bench::paperQueries3d(), terrain.roads->size());
-
-    // Round robin: every run solves every case, so a change in machine speed during the benchmark
-    // (a shared VM) reaches 2D and 3D cases alike instead of biasing their ratio. Each timed solve
-    // follows WARMUP untimed ones of the same case: the caches then hold that case's data, as in
-    // OMPL's Benchmark, which runs a planner's runs on a problem back to back.
-    for (int r = 0; r < runs; ++r)
-        for (auto &c : cases)
-        {
-            for (int k = 0; k < warmup; ++k)
-                c.solveOnce(true);
-            c.solveOnce(false);
-        }
-
-    std::printf(
-        "%d runs per planner and query (each after %d untimed solves of the same case), round robin over "
-        "all cases, median; solve() only\n",
-        runs, warmup);
-    std::printf("%-10s %-6s %-13s %12s %10s %12s %10s %10s %24s\n", "query", "model", "planner", "cost", "time_ms",
-                "expansions", "ns/exp", "bytes/cell", "cost_exact");
-    for (const auto &c : cases)
-        std::printf("%-10s %-6s %-13s %12.4f %10.3f %12llu %10.1f %10.2f %24.17g\n", c.query.c_str(), c.model.c_str(),
-                    c.planner->getName().c_str(), c.cost, median(c.ms),
-                    static_cast<unsigned long long>(c.planner->expansions()), c.nsPerExpansion(),
-                    double(c.planner->memoryBytes()) / double(c.cells), c.cost);
-    std::printf("time per expansion, median over the three queries (ns):\n");
-    std::printf("%-13s %8s %8s %8s %8s %12s\n", "planner", "2D", "3D", "3D flat", "3D/2D", "3D/3D flat");
-    for (bool dijkstra : {true, false})
-    {
-        const double ns2 = medianNs(cases, "exact", dijkstra), ns3 = medianNs(cases, "slope", dijkstra),
-                     nsF = medianNs(cases, "flat", dijkstra);
-        std::printf("%-13s %8.1f %8.1f %8.1f %8.2f %12.2f\n", dijkstra ? "GridDijkstra" : "GridAStar", ns2, ns3, nsF,
-                    ns3 / ns2, ns3 / nsF);
-    }
-    std::printf(
-        "(2D: roads 70933 in the exact model; 3D: the weighted-slope cost; 3D flat: roads 70934 "
-        "without the terrain)\n");
+    auto cases = paperCases(dir, map2d);
+    runRoundRobin(cases, runs, warmup);
+    printCases(cases, runs, warmup);
+    printPerExpansion(cases);
     return 0;
 }

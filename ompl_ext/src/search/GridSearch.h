@@ -196,19 +196,20 @@ namespace terraplan
                 // alias anything, so members of a referenced kernel are reloaded after each).
                 const Kernel k = kernel;
                 std::uint8_t *const flags = ws.flags.get();
+                const int w = q.width;  // a local for the same reason
                 // 1. Set up: neighbour offsets and the heuristic to the goal cells.
-                const LatticeDeltas delta(q.width);
+                const LatticeDeltas delta(w);
                 const auto goalXY = goalCoordinates<informed>(q);
                 const GoalHeuristic<informed, Kernel> h{
-                    k, q.width, q.heuristicWeight, q.cellHeuristic, goalXY.data(), goalXY.size()};
+                    k, w, q.heuristicWeight, q.cellHeuristic, goalXY.data(), goalXY.size()};
                 // 2. Seed the queue with the start cells, flag the goal cells.
                 seedStarts<E>(q, flags, h, queue);
                 SearchResult result;
                 unsigned untilCheck = q.checkInterval;
                 while (!queue.empty())
                 {
-                    // 3. Pop the cheapest entry; a stale duplicate is skipped here instead of a
-                    //    decrease-key when it was queued.
+                    // 3. Pop the next entry (least key; in the buckets, any of the bucket served).
+                    //    A stale duplicate is skipped here instead of a decrease-key on push.
                     const E e = queue.pop();
                     std::uint8_t fl = flags[e.cell];
                     if (fl & CLOSED)
@@ -231,7 +232,7 @@ namespace terraplan
                         }
                     }
                     // 7. Relax the edges to its open neighbours.
-                    relax<informed>(k, e, flags, delta, h, queue, q.width);
+                    relax<informed>(k, e, flags, delta, h, queue, w);
                 }
                 // 8. The queue ran dry: no goal cell is reachable.
                 result.outcome = Outcome::EXHAUSTED;
