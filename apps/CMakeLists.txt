@@ -9,6 +9,7 @@ add_executable(terraplan_app
   BenchConfig.cpp
   BenchRunKeys.cpp
   CommandLine.cpp
+  IniFile.cpp
   MapInput.cpp
   MergeCommand.cpp
   PathImage.cpp

@@ -7,6 +7,7 @@ add_library(terraplan_fuzz_entries STATIC
   ${PROJECT_SOURCE_DIR}/apps/BenchConfig.cpp
   ${PROJECT_SOURCE_DIR}/apps/BenchRunKeys.cpp
   ${PROJECT_SOURCE_DIR}/apps/CommandLine.cpp
+  ${PROJECT_SOURCE_DIR}/apps/IniFile.cpp
   ${PROJECT_SOURCE_DIR}/apps/MapInput.cpp
   ${PROJECT_SOURCE_DIR}/apps/Phase.cpp
   ${PROJECT_SOURCE_DIR}/apps/Problem.cpp
