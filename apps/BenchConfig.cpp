@@ -3,7 +3,7 @@
 #include "apps/BenchRunKeys.h"
 #include "apps/CommandLine.h"
 #include "apps/Iterations.h"
-#include "apps/Query.h"
+#include "apps/PointText.h"
 #include <terraplan/maps/TextEscape.h>
 #include <terraplan/maps/TextFile.h>
 #include <terraplan/maps/TextNumber.h>

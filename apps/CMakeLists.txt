@@ -16,7 +16,7 @@ add_executable(terraplan_app
   Phase.cpp
   Problem.cpp
   PlanCommand.cpp
-  Query.cpp
+  PointText.cpp
   RunLimits.cpp
   Simplify.cpp
   SlurmShard.cpp

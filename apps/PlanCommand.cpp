@@ -8,7 +8,7 @@
 #include "apps/Problem.h"
 #include "apps/PathImage.h"
 #include "apps/Phase.h"
-#include "apps/Query.h"
+#include "apps/PointText.h"
 #include "apps/RunLimits.h"
 #include "apps/Simplify.h"
 #include <terraplan/objectives/RoadCost.h>

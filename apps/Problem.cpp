@@ -1,7 +1,7 @@
 #include "apps/Problem.h"
 
 #include "apps/Phase.h"
-#include "apps/Query.h"
+#include "apps/PointText.h"
 #include <terraplan/maps/GdalMessages.h>
 #include <terraplan/maps/TerrainRoads.h>
 #include <terraplan/objectives/RoadCostObjective.h>

@@ -1,7 +1,7 @@
 #include "tests/fuzz/FuzzEntries.h"
 
 #include "apps/BenchConfig.h"
-#include "apps/Query.h"
+#include "apps/PointText.h"
 #include <terraplan/maps/ElevationMapIO.h>
 #include <terraplan/maps/Legend.h>
 #include <terraplan/maps/RoadMapIO.h>

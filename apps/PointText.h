@@ -1,5 +1,5 @@
-#ifndef TERRAPLAN_APPS_QUERY_H
-#define TERRAPLAN_APPS_QUERY_H
+#ifndef TERRAPLAN_APPS_POINT_TEXT_H
+#define TERRAPLAN_APPS_POINT_TEXT_H
 
 #include <terraplan/maps/RoadMap.h>
 

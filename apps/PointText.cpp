@@ -1,4 +1,4 @@
-#include "apps/Query.h"
+#include "apps/PointText.h"
 
 #include <terraplan/maps/TextEscape.h>
 #include <terraplan/maps/TextNumber.h>
