@@ -45,13 +45,17 @@ namespace terraplan
             double memoryLimit{4096.0};  ///< [MB]
             unsigned runCount{10};
             std::uint32_t seed{1};
-            std::uint64_t iterations{0};  ///< planner iterations per run (apps/Iterations.h); 0: no limit
-            bool simplify{true};          ///< simplify each solution with the objective (apps/Simplify.h)
+            std::uint64_t iterations{0};          ///< planner iterations per run (apps/Iterations.h); 0: no limit
+            bool simplify{true};                  ///< simplify each solution with the objective (apps/Simplify.h)
             std::string output;                   ///< results folder
             bool plots{true};                     ///< plots.pdf and summary.png ([benchmark] plots; bench --no-plots)
             std::string savePaths{"none"};        ///< none | all | shortest (OMPL.app's save_paths)
             std::optional<double> costThreshold;  ///< OMPL.app's objective.threshold, in cost units
         };
+
+        /** \brief Whether \e name is a query or planner name: letters, digits, _ and - (it names
+            files). */
+        bool isSafeName(const std::string &name);
 
         /** \brief Read and check a config. Relative paths in [problem] are relative to the config
             file's folder. Every error is one message naming the file, the key and the problem

@@ -12,11 +12,14 @@ add_executable(terraplan_app
   IniFile.cpp
   MapInput.cpp
   MergeCommand.cpp
+  OmplAppConfig.cpp
   PathImage.cpp
   Phase.cpp
   Problem.cpp
   PlanCommand.cpp
+  PlanProblemOptions.cpp
   PointText.cpp
+  ProblemKeys.cpp
   RunLimits.cpp
   Simplify.cpp
   SlurmShard.cpp

@@ -5,6 +5,7 @@
 #include "apps/Interrupt.h"
 #include "apps/Iterations.h"
 #include "apps/MapInput.h"
+#include "apps/PlanProblemOptions.h"
 #include "apps/Problem.h"
 #include "apps/PathImage.h"
 #include "apps/Phase.h"
@@ -125,109 +126,109 @@ namespace
         }
         return out + "\"";
     }
+    /** The options of \e args, or nothing when --help or --list-planners printed what they ask. */
+    std::optional<PlanOptions> readPlanOptions(const std::vector<std::string> &args)
+    {
+        using namespace terraplan::apps;
+        PlanOptions o;
+        po::options_description desc("options");
+        addProblemOptions(desc);
+        desc.add_options()("start", po::value(&o.start)->required(),
+                           "start X,Y (pixel column,row; integers mean the cell centre)")(
+            "goal", po::value(&o.goal)->required(), "goal X,Y")(
+            "planner", po::value(&o.planner), "planner name (default GridAStar; see --list-planners)")(
+            "set", po::value(&o.settings)->composing(), "planner setting name.param=value (repeatable)")(
+            "time", po::value<std::string>(),
+            "time limit [s] (default 1, or none with --iterations; inf or more than 1e9: no limit)")(
+            "iterations", po::value<std::string>(),
+            "end the search after N planner iterations (termination-condition checks: one per RRT* iteration, "
+            "one per 4096 grid expansions), or-ed with --time: the same --seed gives the same path on any machine")(
+            "simplify", po::bool_switch(&o.simplify),
+            "simplify the path with the cost objective (kept only if its cost does not rise)")(
+            "seed", po::value<std::string>(), "random seed for sampling planners (0 to 4294967295)")(
+            "path", po::value(&o.pathOut), "write the path as CSV")(
+            "image", po::value(&o.imageOut), "write a PNG of the path over the map (over a hillshade with --dem)")(
+            "json", po::bool_switch(&o.json), "print one JSON object instead of text")(
+            "list-planners", "print the planner names and exit")("help", "print this help");
+        po::variables_map vm;
+        po::store(po::command_line_parser(args).options(desc).run(), vm);
+        if (vm.count("help"))
+        {
+            std::cout << usage(desc);
+            return std::nullopt;
+        }
+        if (vm.count("list-planners"))
+        {
+            for (const auto &n : terraplan::ompl_ext::PlannerRegistry::instance().names())
+                std::cout << n << "\n";
+            return std::nullopt;
+        }
+        po::notify(vm);
+        if (vm.count("mask") && vm.count("roads"))
+            throw std::invalid_argument("give --mask or --roads, not both");
+        if (vm.count("seed"))
+            o.seed = static_cast<std::uint32_t>(wholeArgument("--seed", vm["seed"].as<std::string>(), 0, UINT32_MAX));
+        if (vm.count("time"))
+            o.time = timeLimitArgument("--time", vm["time"].as<std::string>());
+        if (vm.count("iterations"))
+        {
+            o.iterations = iterationsArgument("--iterations", vm["iterations"].as<std::string>());
+            if (!vm.count("time"))
+                o.time = std::numeric_limits<double>::infinity();  // the count alone ends the run
+        }
+        o.problem.map.limits.overrideHint = "--max-cells N";
+        readProblemOptions(vm, o.problem);
+        return o;
+    }
+
+    /** What plan runs on. */
+    struct PlanInput
+    {
+        terraplan::apps::Problem problem;
+        std::array<double, 2> start, goal;
+    };
+
+    /** The problem and query of \e o, everything the user named checked before planning starts. */
+    PlanInput checkedInput(const PlanOptions &o)
+    {
+        using namespace terraplan::apps;
+        const auto &m = o.problem.map;
+        // Outputs that would lose something (a folder, one file for two outputs, an input) are
+        // refused before any work.
+        checkOutputs({{"--path", o.pathOut}, {"--image", o.imageOut}},
+                     {{"--map", m.map},
+                      {"--legend", m.legend == "paper" ? "" : m.legend},
+                      {"--mask", m.mask},
+                      {"--weights", m.weights},
+                      {"--dem", o.problem.dem}});
+        checkImageFormat(o.imageOut);
+        if (o.seed)
+            ompl::RNG::setSeed(*o.seed);  // before any planner makes its RNG
+        PlanInput in{buildProblem(o.problem), {}, {}};
+        if (!in.problem.note.empty())
+            std::cerr << "terraplan: note: " << in.problem.note << std::endl;
+        in.start = parsePoint(o.start, "start");
+        in.goal = parsePoint(o.goal, "goal");
+        checkPoint(in.problem, in.start, "start");
+        checkPoint(in.problem, in.goal, "goal");
+        return in;
+    }
 }  // namespace
 
 int terraplan::apps::planCommand(const std::vector<std::string> &args)
 {
     // Ctrl-C (or SIGTERM) ends the search; nothing is written then.
     catchInterrupts("");
-    PlanOptions o;
-    po::options_description desc("options");
-    std::optional<double> cellSize, noData;
-    std::optional<float> weight;
-    auto &m = o.problem.map;
-    auto &slope = o.problem.slope;
-    desc.add_options()("map", po::value(&m.map),
-                       "road map: colour-coded image (with --legend) or single-band weight raster")(
-        "legend", po::value(&m.legend), "colour legend: 'paper' (black blocked, green 1, white 100) or a legend file")(
-        "mask", po::value(&m.mask), "binary road mask: alone (with --weight/--weights), or restricting --map")(
-        "roads", po::value(&m.mask), "the same as --mask (the roads over a --dem)")(
-        "weight", po::value<float>(), "uniform road weight on --mask (default 1)")("weights", po::value(&m.weights),
-                                                                                   "weight raster on --mask")(
-        "nodata", po::value<double>(), "weight value meaning blocked (default: the raster's nodata)")(
-        "cell-size", po::value<double>(), "cell size [m] (default: from the georeference, else 1; a DEM needs one)")(
-        "dem", po::value(&o.problem.dem), "elevation model: plan on terrain with the weighted-slope cost")(
-        "z-scale", po::value(&o.problem.demOptions.zScale), "DEM metres per raster unit (default 1)")(
-        "z-offset", po::value(&o.problem.demOptions.zOffset), "DEM metres added after scaling (default 0)")(
-        "k-up", po::value(&slope.kUp), "extra cost per unit of uphill grade (default 1)")(
-        "k-down", po::value(&slope.kDown), "extra cost per unit of downhill grade (default 0)")(
-        "max-grade", po::value(&slope.maxGrade), "steepest drivable grade, rise/run (default: no limit)")(
-        "start", po::value(&o.start)->required(), "start X,Y (pixel column,row; integers mean the cell centre)")(
-        "goal", po::value(&o.goal)->required(), "goal X,Y")("planner", po::value(&o.planner),
-                                                            "planner name (default GridAStar; see --list-planners)")(
-        "set", po::value(&o.settings)->composing(), "planner setting name.param=value (repeatable)")(
-        "time", po::value<std::string>(),
-        "time limit [s] (default 1, or none with --iterations; inf or more than 1e9: no limit)")(
-        "iterations", po::value<std::string>(),
-        "end the search after N planner iterations (termination-condition checks: one per RRT* iteration, "
-        "one per 4096 grid expansions), or-ed with --time: the same --seed gives the same path on any machine")(
-        "simplify", po::bool_switch(&o.simplify),
-        "simplify the path with the cost objective (kept only if its cost does not rise)")(
-        "cost", po::value(&o.problem.cost),
-        "cost model optimised: exact (line integral, default) or paper (step model); slope with --dem")(
-        "seed", po::value<std::string>(), "random seed for sampling planners (0 to 4294967295)")(
-        "max-cells", po::value<std::string>(), "largest raster accepted [cells] (default: what fits in memory)")(
-        "path", po::value(&o.pathOut), "write the path as CSV")(
-        "image", po::value(&o.imageOut), "write a PNG of the path over the map (over a hillshade with --dem)")(
-        "json", po::bool_switch(&o.json), "print one JSON object instead of text")(
-        "list-planners", "print the planner names and exit")("help", "print this help");
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(desc).run(), vm);
-    if (vm.count("help"))
-    {
-        std::cout << usage(desc);
+    const auto options = readPlanOptions(args);
+    if (!options)
         return 0;
-    }
-    if (vm.count("list-planners"))
-    {
-        for (const auto &n : ompl_ext::PlannerRegistry::instance().names())
-            std::cout << n << "\n";
-        return 0;
-    }
-    po::notify(vm);
-    if (vm.count("mask") && vm.count("roads"))
-        throw std::invalid_argument("give --mask or --roads, not both");
-    if (vm.count("weight"))
-        m.weight = vm["weight"].as<float>();
-    if (vm.count("nodata"))
-        m.noData = vm["nodata"].as<double>();
-    if (vm.count("cell-size"))
-        m.cellSize = vm["cell-size"].as<double>();
-    if (vm.count("seed"))
-        o.seed = static_cast<std::uint32_t>(wholeArgument("--seed", vm["seed"].as<std::string>(), 0, UINT32_MAX));
-    if (vm.count("time"))
-        o.time = timeLimitArgument("--time", vm["time"].as<std::string>());
-    if (vm.count("iterations"))
-    {
-        o.iterations = iterationsArgument("--iterations", vm["iterations"].as<std::string>());
-        if (!vm.count("time"))
-            o.time = std::numeric_limits<double>::infinity();  // the count alone ends the run
-    }
-    m.limits.overrideHint = "--max-cells N";
-    if (vm.count("max-cells"))
-        m.limits.maxCells =
-            wholeArgument("--max-cells", vm["max-cells"].as<std::string>(), 1, maps::MAX_INDEXABLE_CELLS);
-    // Outputs that would lose something (a folder, one file for two outputs, an input) are
-    // refused before any work.
-    checkOutputs({{"--path", o.pathOut}, {"--image", o.imageOut}}, {{"--map", m.map},
-                                                                    {"--legend", m.legend == "paper" ? "" : m.legend},
-                                                                    {"--mask", m.mask},
-                                                                    {"--weights", m.weights},
-                                                                    {"--dem", o.problem.dem}});
-    checkImageFormat(o.imageOut);
-    if (o.seed)
-        ompl::RNG::setSeed(*o.seed);  // before any planner makes its RNG
-
-    // Everything the user named is checked before planning starts.
-    const Problem problem = buildProblem(o.problem);
-    if (!problem.note.empty())
-        std::cerr << "terraplan: note: " << problem.note << std::endl;
+    const PlanOptions &o = *options;
+    const PlanInput input = checkedInput(o);
+    const Problem &problem = input.problem;
     const auto &map = problem.roads;
     const auto &si = problem.si;
-    const auto start = parsePoint(o.start, "start");
-    const auto goal = parsePoint(o.goal, "goal");
-    checkPoint(problem, start, "start");
-    checkPoint(problem, goal, "goal");
+    const auto &start = input.start;
+    const auto &goal = input.goal;
     const Phase planning("planning with " + o.planner + " on " + map->source());
     auto planner = ompl_ext::PlannerRegistry::instance().allocate(o.planner, si);
     ompl_ext::applySettings(*planner, o.settings);

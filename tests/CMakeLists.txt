@@ -53,8 +53,10 @@ terraplan_test(test_apps apps/test_plan_cli.cpp apps/test_bench_cli.cpp apps/tes
                apps/test_reproducible_cli.cpp
                apps/test_bench_dialect_cli.cpp
                apps/test_ini_file.cpp
+               apps/test_problem_keys.cpp
                ${PROJECT_SOURCE_DIR}/apps/CommandLine.cpp
                ${PROJECT_SOURCE_DIR}/apps/IniFile.cpp
+               ${PROJECT_SOURCE_DIR}/apps/ProblemKeys.cpp
                ${PROJECT_SOURCE_DIR}/apps/RunLimits.cpp)
 target_compile_definitions(test_apps PRIVATE TERRAPLAN_BINARY="$<TARGET_FILE:terraplan_app>")
 target_link_libraries(test_apps PRIVATE GDAL::GDAL)
