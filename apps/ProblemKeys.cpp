@@ -68,8 +68,8 @@ namespace
         {"max_cells", "max-cells", Kind::CELLS, "largest raster accepted [cells]", "what fits in memory", true,
          [](ProblemSpec &p, const ProblemValue &v) { p.map.limits.maxCells = std::get<std::uint64_t>(v); }},
         {"cost", "cost", Kind::COST,
-         "cost model optimised: exact (line integral) or paper (step model); slope with --dem",
-         "exact, or slope with --dem", true, [](ProblemSpec &p, const ProblemValue &v) { p.cost = text(v); }},
+         "cost model optimised: exact (line integral), paper (step model) or slope (weighted slope, with --dem)",
+         "exact; slope with --dem", true, [](ProblemSpec &p, const ProblemValue &v) { p.cost = text(v); }},
     };
     // clang-format on
 }  // namespace

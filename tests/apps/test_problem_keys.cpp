@@ -74,6 +74,19 @@ TEST(ProblemKeys, EveryKeyIsAcceptedByBothPlanAndBench)
     }
 }
 
+TEST(ProblemKeys, BothHelpsNameEveryKey)
+{
+    const auto plan = runCli(TERRAPLAN_BINARY, {"plan", "--help"});
+    const auto bench = runCli(TERRAPLAN_BINARY, {"bench", "--help"});
+    ASSERT_EQ(plan.code, 0) << plan.err;
+    ASSERT_EQ(bench.code, 0) << bench.err;
+    for (const auto &key : problemKeys())
+    {
+        EXPECT_TRUE(has(plan.out, std::string("--") + key.cli + " ")) << key.cli << " not in:\n" << plan.out;
+        EXPECT_TRUE(has(bench.out, key.ini)) << key.ini << " not in:\n" << bench.out;
+    }
+}
+
 TEST(ProblemKeys, EveryNumberKeyRefusesTextNamingItsKeyInBothCommands)
 {
     for (const auto &key : problemKeys())
