@@ -1,29 +1,33 @@
 # The terraplan command line: thin, over the libraries.
 add_executable(terraplan_app
   AtomicFile.cpp
-  BenchTable.cpp
-  Interrupt.cpp
-  Iterations.cpp
-  ResultsFolder.cpp
   BenchCommand.cpp
+  BenchConfig.cpp
   BenchPicture.cpp
   BenchProgress.cpp
   BenchResults.cpp
   BenchRun.cpp
-  BenchConfig.cpp
   BenchRunKeys.cpp
+  BenchTable.cpp
   CommandLine.cpp
+  IniFile.cpp
+  Interrupt.cpp
+  Iterations.cpp
   MapInput.cpp
   MergeCommand.cpp
+  OmplAppConfig.cpp
   PathImage.cpp
   Phase.cpp
-  Problem.cpp
   PlanCommand.cpp
+  PlanProblemOptions.cpp
   PlotSummary.cpp
-  Query.cpp
+  PointText.cpp
+  Problem.cpp
+  ProblemKeys.cpp
+  ResultsFolder.cpp
   RunLimits.cpp
-  Simplify.cpp
   ShellCommand.cpp
+  Simplify.cpp
   SlurmShard.cpp
   SynthCommand.cpp
   Version.cpp
