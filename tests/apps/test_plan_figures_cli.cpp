@@ -2,7 +2,7 @@
 // working memory (NIACO::memoryBytes()), not the heap growth during solve() that plan printed
 // before, checked against the same NIACO run in this process.
 
-#include "tests/ompl_ext/PlanningProblem.h"
+#include "tests/support/PlanningProblem.h"
 #include "tests/support/CliRunner.h"
 #include "tests/support/TestRasters.h"
 

@@ -6,7 +6,7 @@
 #include <terraplan/ompl_ext/NIACO.h>
 #include <terraplan/ompl_ext/PlannerFigures.h>
 #include <terraplan/ompl_ext/PlannerRegistry.h>
-#include "tests/ompl_ext/PlanningProblem.h"
+#include "tests/support/PlanningProblem.h"
 #include "tests/support/TestRasters.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
