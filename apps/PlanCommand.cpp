@@ -214,11 +214,147 @@ namespace
         checkPoint(in.problem, in.goal, "goal");
         return in;
     }
+    /** What one solve() gave: its status, its time and the planner's own figures. */
+    struct SolveRun
+    {
+        ompl::base::PlannerStatus status;
+        double seconds{0.0};
+        terraplan::ompl_ext::PlannerFigures figures;
+    };
+
+    /** Solves with the time, iteration and interrupt limits of \e o, timing solve() alone. */
+    SolveRun timedSolve(const PlanOptions &o, ompl::base::Planner &planner)
+    {
+        using namespace terraplan;
+        const std::size_t heapBefore = ompl_ext::heapInUse();
+        const auto t0 = std::chrono::steady_clock::now();
+        // A time-checking termination condition (solve(double) adds a watchdog thread whose sleep
+        // steps would be timed too).
+        const auto iterations = std::make_shared<apps::IterationLimit>(o.iterations);
+        const ompl::base::PlannerTerminationCondition timeUp = apps::timeLimitCondition(o.time);
+        SolveRun run{planner.solve(ompl::base::plannerOrTerminationCondition(
+                         ompl::base::plannerOrTerminationCondition(timeUp, apps::interruptCondition()),
+                         apps::iterationCondition(iterations))),
+                     0.0,
+                     {}};
+        run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (o.iterations != 0 && !iterations->reached() && timeUp() && !apps::interruptSignal())
+            std::cerr << "terraplan: warning: the time limit ended the search before " << o.iterations
+                      << " iterations: the path depends on this machine's speed (raise --time, or leave it out)"
+                      << std::endl;
+        // The planner's own memory: what it reports, else its heap growth during solve().
+        run.figures = ompl_ext::plannerFigures(planner, heapBefore, ompl_ext::heapInUse());
+        return run;
+    }
+
+    /** The path plan reports: the planner's, or its simplification with --simplify. */
+    struct ReportedPath
+    {
+        std::vector<std::array<double, 2>> points;
+        std::optional<terraplan::apps::SimplifiedPath> simplified;
+    };
+
+    ReportedPath reportedPath(const PlanOptions &o, const terraplan::apps::Problem &problem,
+                              const ompl::base::ProblemDefinition &pdef)
+    {
+        ReportedPath r;
+        const auto *path = pdef.getSolutionPath()->as<ompl::geometric::PathGeometric>();
+        if (o.simplify)
+        {
+            r.simplified = terraplan::apps::simplifyForProblem(problem, *path, pdef.getGoal());
+            r.points = r.simplified->points;
+        }
+        else
+            r.points = terraplan::apps::pathPoints(*path);
+        return r;
+    }
+
+    /** --path and --image, written together or not at all. */
+    void writeOutputs(const PlanOptions &o, const PlanInput &in, const std::vector<std::array<double, 2>> &points)
+    {
+        using namespace terraplan;
+        const apps::Problem &problem = in.problem;
+        apps::OutputSet outputs;
+        if (!o.pathOut.empty())
+            outputs.write(o.pathOut, pathCsv(problem, points));
+        if (!o.imageOut.empty())
+        {
+            const auto shade = problem.dem ? maps::hillshadeMap(*problem.dem) : std::vector<std::uint8_t>();
+            outputs.write(o.imageOut,
+                          apps::encodePathImage(o.imageOut, *problem.roads, {{points, {{0, 0, 230}}, o.planner}},
+                                                in.start, in.goal, problem.dem ? &shade : nullptr));
+        }
+        outputs.commit();
+    }
+
+    /** The figures plan prints (NaN and absent where there is no solution). */
+    struct PlanReport
+    {
+        std::string status;
+        double cost, paper, paperPrinted, seconds, unsimplified;
+        std::size_t memory;
+        std::optional<std::uint64_t> expansions, cells;
+    };
+
+    PlanReport planReport(const terraplan::apps::Problem &problem, ompl::base::Planner &planner, const SolveRun &run,
+                          const ReportedPath &path)
+    {
+        const bool solved = run.status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        const auto score = problem.score(path.points);
+        PlanReport r;
+        // "Aborted: goal unreachable", "Crashed: <exception>" (OMPL 1.5.2 prints ABORT as "Unknown status").
+        r.status = terraplan::ompl_ext::statusText(planner, run.status);
+        r.cost = solved ? score.exact : nan;
+        r.paper = solved ? score.paper : nan;
+        r.paperPrinted = solved ? score.paper + score.startWeight : nan;
+        r.seconds = run.seconds;
+        r.unsimplified = path.simplified ? path.simplified->before.exact : nan;
+        r.memory = run.figures.memoryBytes;
+        r.expansions = run.figures.expansions;
+        if (solved)
+            r.cells = score.cells;
+        return r;
+    }
+
+    std::string optionalText(const std::optional<std::uint64_t> &v, const char *none)
+    {
+        return v ? std::to_string(*v) : none;
+    }
+
+    void printJson(const PlanOptions &o, const PlanReport &r)
+    {
+        std::cout << "{\"planner\": " << jsonString(o.planner) << ", \"status\": " << jsonString(r.status)
+                  << ", \"cost\": " << num(r.cost) << ", \"paper_cost\": " << num(r.paper)
+                  << ", \"time_s\": " << num(r.seconds) << ", \"memory_bytes\": " << r.memory
+                  << ", \"expansions\": " << optionalText(r.expansions, "null")
+                  << ", \"path_cells\": " << optionalText(r.cells, "null");
+        if (o.simplify)
+            std::cout << ", \"unsimplified_cost\": " << num(r.unsimplified);
+        std::cout << "}" << std::endl;
+    }
+
+    void printText(const PlanOptions &o, const terraplan::apps::Problem &problem, const PlanReport &r)
+    {
+        std::cout << std::setprecision(10) << "planner       " << o.planner << "\n"
+                  << "status        " << r.status << "\n"
+                  << "cost          " << num(r.cost) << "  (" << problem.costDescription() << ")\n"
+                  << "paper_cost    " << num(r.paper)
+                  << "  (paper step model; the paper prints it + w(start) = " << num(r.paperPrinted) << ")\n"
+                  << "time_s        " << num(r.seconds) << "\n"
+                  << "memory_bytes  " << r.memory << "\n"
+                  << "expansions    " << optionalText(r.expansions, "-") << "\n"
+                  << "path_cells    " << optionalText(r.cells, "-") << std::endl;
+        if (o.simplify)
+            std::cout << "unsimplified  " << num(r.unsimplified)
+                      << "  (the planner's cost; cost above is the simplified path's)" << std::endl;
+    }
 }  // namespace
 
 int terraplan::apps::planCommand(const std::vector<std::string> &args)
 {
-    // Ctrl-C (or SIGTERM) ends the search; nothing is written then.
+    // 1. Options and inputs, all checked before any work; Ctrl-C (or SIGTERM) ends the search,
+    //    and nothing is written then.
     catchInterrupts("");
     const auto options = readPlanOptions(args);
     if (!options)
@@ -226,107 +362,36 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     const PlanOptions &o = *options;
     const PlanInput input = checkedInput(o);
     const Problem &problem = input.problem;
-    const auto &map = problem.roads;
-    const auto &si = problem.si;
-    const auto &start = input.start;
-    const auto &goal = input.goal;
-    const Phase planning("planning with " + o.planner + " on " + map->source());
-    auto planner = ompl_ext::PlannerRegistry::instance().allocate(o.planner, si);
-    ompl_ext::applySettings(*planner, o.settings);
+    const Phase planning("planning with " + o.planner + " on " + problem.roads->source());
 
-    const auto &opt = problem.objective;
-    const auto pdef = state_spaces::makeRasterProblem(si, start[0], start[1], goal[0], goal[1], opt);
+    // 2. The planner on the problem; the lattice is built before timing: it belongs to the
+    //    objective, not to the search.
+    auto planner = ompl_ext::PlannerRegistry::instance().allocate(o.planner, problem.si);
+    ompl_ext::applySettings(*planner, o.settings);
+    const auto pdef = state_spaces::makeRasterProblem(problem.si, input.start[0], input.start[1], input.goal[0],
+                                                      input.goal[1], problem.objective);
     planner->setProblemDefinition(pdef);
     planner->setup();
-    // Build the lattice before timing: it belongs to the objective, not to the search.
-    if (const auto *lattice = dynamic_cast<const objectives::LatticeObjective *>(opt.get()))
+    if (const auto *lattice = dynamic_cast<const objectives::LatticeObjective *>(problem.objective.get()))
         lattice->latticeView();
 
-    const std::size_t heapBefore = ompl_ext::heapInUse();
-    const auto t0 = std::chrono::steady_clock::now();
-    // A time-checking termination condition (solve(double) adds a watchdog thread whose sleep
-    // steps would be timed too).
-    const auto iterations = std::make_shared<IterationLimit>(o.iterations);
-    const ompl::base::PlannerTerminationCondition timeUp = timeLimitCondition(o.time);
-    const ompl::base::PlannerStatus status = planner->solve(ompl::base::plannerOrTerminationCondition(
-        ompl::base::plannerOrTerminationCondition(timeUp, interruptCondition()), iterationCondition(iterations)));
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (o.iterations != 0 && !iterations->reached() && timeUp() && !interruptSignal())
-        std::cerr << "terraplan: warning: the time limit ended the search before " << o.iterations
-                  << " iterations: the path depends on this machine's speed (raise --time, or leave it out)"
-                  << std::endl;
-    const std::size_t heapAfter = ompl_ext::heapInUse();
-
-    // The planner's own memory: what it reports, else its heap growth during solve().
-    const ompl_ext::PlannerFigures figures = ompl_ext::plannerFigures(*planner, heapBefore, heapAfter);
-    const std::size_t memory = figures.memoryBytes;
-    const std::optional<std::uint64_t> expansions = figures.expansions;
-
+    // 3. Solve, timed.
+    const SolveRun run = timedSolve(o, *planner);
     if (const int signal = interruptSignal())
     {
         std::cerr << "terraplan: interrupted by " << signalName(signal) << "; nothing written" << std::endl;
         return 128 + signal;
     }
-    const bool solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
-    std::vector<std::array<double, 2>> points;
-    std::optional<SimplifiedPath> simplified;
-    if (solved)
-    {
-        const auto *path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-        if (o.simplify)
-        {
-            simplified = simplifyForProblem(problem, *path, pdef->getGoal());
-            points = simplified->points;
-        }
-        else
-            points = pathPoints(*path);
-    }
-    const auto score = problem.score(points);
-    const double nan = std::numeric_limits<double>::quiet_NaN();
 
+    // 4. The path, the outputs, the figures.
+    const bool solved = run.status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+    const ReportedPath path = solved ? reportedPath(o, problem, *pdef) : ReportedPath{};
     if (solved)
-    {
-        OutputSet outputs;
-        if (!o.pathOut.empty())
-            outputs.write(o.pathOut, pathCsv(problem, points));
-        if (!o.imageOut.empty())
-        {
-            const auto shade = problem.dem ? maps::hillshadeMap(*problem.dem) : std::vector<std::uint8_t>();
-            outputs.write(o.imageOut, encodePathImage(o.imageOut, *map, {{points, {{0, 0, 230}}, o.planner}}, start,
-                                                      goal, problem.dem ? &shade : nullptr));
-        }
-        outputs.commit();
-    }
-
-    const double cost = solved ? score.exact : nan;
-    const double paper = solved ? score.paper : nan;
-    // "Aborted: goal unreachable", "Crashed: <exception>" (OMPL 1.5.2 prints ABORT as "Unknown status").
-    const std::string statusText = ompl_ext::statusText(*planner, status);
+        writeOutputs(o, input, path.points);
+    const PlanReport report = planReport(problem, *planner, run, path);
     if (o.json)
-    {
-        std::cout << "{\"planner\": " << jsonString(o.planner) << ", \"status\": " << jsonString(statusText)
-                  << ", \"cost\": " << num(cost) << ", \"paper_cost\": " << num(paper)
-                  << ", \"time_s\": " << num(seconds) << ", \"memory_bytes\": " << memory
-                  << ", \"expansions\": " << (expansions ? std::to_string(*expansions) : "null")
-                  << ", \"path_cells\": " << (solved ? std::to_string(score.cells) : "null");
-        if (o.simplify)
-            std::cout << ", \"unsimplified_cost\": " << num(simplified ? simplified->before.exact : nan);
-        std::cout << "}" << std::endl;
-    }
+        printJson(o, report);
     else
-    {
-        std::cout << std::setprecision(10) << "planner       " << o.planner << "\n"
-                  << "status        " << statusText << "\n"
-                  << "cost          " << num(cost) << "  (" << problem.costDescription() << ")\n"
-                  << "paper_cost    " << num(paper) << "  (paper step model; the paper prints it + w(start) = "
-                  << num(solved ? paper + score.startWeight : nan) << ")\n"
-                  << "time_s        " << num(seconds) << "\n"
-                  << "memory_bytes  " << memory << "\n"
-                  << "expansions    " << (expansions ? std::to_string(*expansions) : "-") << "\n"
-                  << "path_cells    " << (solved ? std::to_string(score.cells) : "-") << std::endl;
-        if (o.simplify)
-            std::cout << "unsimplified  " << num(simplified ? simplified->before.exact : nan)
-                      << "  (the planner's cost; cost above is the simplified path's)" << std::endl;
-    }
+        printText(o, problem, report);
     return solved ? 0 : 1;
 }
