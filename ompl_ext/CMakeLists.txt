@@ -9,10 +9,14 @@ terraplan_library(ompl_ext
     src/GuardedPlanner.cpp
     src/LatticeQuery.cpp
     src/NIACO.cpp
+    src/LatticeProblem.cpp
     src/PathSimplification.cpp
     src/PlannerRegistry.cpp
     src/SolutionPlannerData.cpp
     src/StatusReason.cpp
+    src/niaco/HopFlood.cpp
+    src/niaco/Pheromone.cpp
+    src/niaco/Workspace.cpp
   HEADERS
     BenchmarkGlue.h
     BenchmarkLog.h
