@@ -10,6 +10,7 @@
 #include <atomic>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace terraplan
@@ -20,6 +21,7 @@ namespace terraplan
         {
             struct Workspace;
             struct LatticeCells;
+            struct Result;
         }  // namespace detail
 
         /** \brief Shared machinery of GridDijkstra and GridAStar: optimal search of the
@@ -86,8 +88,23 @@ namespace terraplan
             double heuristicWeight_{1.0};
 
         private:
+            /** \brief Cells of a query and the states they came from (detail::Endpoint). */
+            using Endpoints = std::vector<std::pair<objectives::CellIndex, const ompl::base::State *>>;
+
             /** \brief Free the states of the planner data's search tree. */
             void freeTreeStates() const;
+            /** \brief Search the lattice (the objective's view, else OMPL calls) from \e starts to \e goals. */
+            detail::Result search(const Endpoints &starts, const Endpoints &goals,
+                                  const ompl::base::PlannerTerminationCondition &ptc);
+            /** \brief When \e wanted, the per-cell heuristic to a goal region of many cells (regionH_
+                scaled by the least cost per unit length), or null without one; otherwise frees it. */
+            const double *regionHeuristic(bool wanted);
+            /** \brief Add the path of \e cells to the problem definition, unless it is the last
+                solution, still held there. */
+            ompl::base::PlannerStatus addSolution(std::vector<objectives::CellIndex> cells, const Endpoints &starts,
+                                                  const Endpoints &goals);
+            /** \brief Planner data: every closed cell's centre and the edge from its parent. */
+            void addSearchTree(ompl::base::PlannerData &data) const;
 
             bool useHeuristic_;
             unsigned checkInterval_{4096};

@@ -1,6 +1,8 @@
 #include <terraplan/ompl_ext/GridPlanner.h>
 
 #include <terraplan/ompl_ext/src/CheckedParam.h>
+#include <terraplan/ompl_ext/src/LatticeGeometry.h>
+#include <terraplan/ompl_ext/src/LatticeProblem.h>
 #include <terraplan/ompl_ext/src/SolutionPlannerData.h>
 #include <terraplan/ompl_ext/src/GridSearch.h>
 #include <terraplan/ompl_ext/src/LatticeQuery.h>
@@ -81,20 +83,8 @@ void terraplan::ompl_ext::GridPlanner::setup()
         setup_ = false;
         return;
     }
-    if (pdef_ && pdef_->hasOptimizationObjective())
-    {
-        if (const auto *lo =
-                dynamic_cast<const objectives::LatticeObjective *>(pdef_->getOptimizationObjective().get()))
-        {
-            auto view = lo->latticeView();
-            if (view && view->width() == cells_->width && view->height() == cells_->height && cells_->lowX == 0.0 &&
-                cells_->lowY == 0.0)
-                lattice_ = std::move(view);
-            else
-                OMPL_WARN("%s: the objective's lattice does not match the space's cells; using OMPL calls",
-                          getName().c_str());
-        }
-    }
+    if (detail::matchLatticeView(pdef_, *cells_, lattice_) == detail::LatticeFit::MISMATCH)
+        OMPL_WARN("%s: the objective's lattice does not match the space's cells; using OMPL calls", getName().c_str());
     if (!lattice_)
         OMPL_INFORM("%s: objective has no lattice view; searching through OMPL calls (slow)", getName().c_str());
 }
@@ -124,11 +114,6 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::solve(const ompl::ba
         OMPL_INFORM("%s: no optimization objective given; optimizing path length", name.c_str());
         pdef_->setOptimizationObjective(std::make_shared<ompl::base::PathLengthOptimizationObjective>(si_));
     }
-    const auto &opt = pdef_->getOptimizationObjective();
-
-    detail::Query q;
-    q.width = cells_->width;
-    q.height = cells_->height;
     // Every start state of the problem, also on a second solve() (PlannerInputStates hands each
     // out once only, which made a second solve() without clear() fail with INVALID_START).
     const auto starts = detail::startCells(si_, *pdef_, *cells_, lattice_.get(), name);
@@ -137,8 +122,6 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::solve(const ompl::ba
         OMPL_ERROR("%s: no valid start state", name.c_str());
         return ompl::base::PlannerStatus::INVALID_START;
     }
-    for (const auto &s : starts)
-        q.starts.push_back(s.first);
     const ompl::base::Goal *goal = pdef_->getGoal().get();
     const auto goals = detail::goalCells(si_, goal, *cells_, lattice_.get(), useHeuristic_ ? &regionH_ : nullptr);
     if (goals.empty())
@@ -146,39 +129,11 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::solve(const ompl::ba
         OMPL_ERROR("%s: %s", name.c_str(), detail::noGoalMessage(goal).c_str());
         return ompl::base::PlannerStatus::INVALID_GOAL;
     }
-    for (const auto &g : goals)
-        q.goals.push_back(g.first);
 
-    q.useHeuristic = useHeuristic_ && q.goals.size() <= detail::MAX_HEURISTIC_GOALS;
-    if (useHeuristic_ && !q.useHeuristic && !regionH_.empty() && lattice_)
-    {
-        // A goal region of many cells: the distance to it [cells] times the least cost per unit
-        // length (with few goal cells the octile distance to them is the better bound).
-        const double rate = std::visit([](const auto &k) { return costPerUnitLength(k); }, lattice_->kernel());
-        for (double &v : regionH_)
-            v *= rate;
-        q.cellHeuristic = regionH_.data();
-        q.useHeuristic = true;
-    }
-    else
-        std::vector<double>().swap(regionH_);
-    if (useHeuristic_ && !q.useHeuristic)
-        OMPL_INFORM("%s: %zu goal cells; searching without a heuristic", name.c_str(), q.goals.size());
-    q.heuristicWeight = heuristicWeight_;
-    q.checkInterval = checkInterval_;
-
-    ws_->reserve(cells_->size());
-    detail::Result r;
-    if (lattice_)
-        r = std::visit([&](const auto &kernel) { return detail::search(kernel, q, *ws_, ptc); }, lattice_->kernel());
-    else
-        r = detail::search(
-            detail::OmplLatticeKernel(si_, *opt, cells_->width, cells_->height, cells_->lowX, cells_->lowY), q, *ws_,
-            ptc);
+    const detail::Result r = search(starts, goals, ptc);
     searched_ = true;
     expansions_ = r.expansions;
     memoryBytes_ = ws_->bytes() + regionH_.capacity() * sizeof(double);
-
     if (r.outcome == detail::Outcome::TERMINATED)
     {
         OMPL_INFORM("%s: stopped by the termination condition after %llu expansions", name.c_str(),
@@ -192,8 +147,54 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::solve(const ompl::ba
         reason_ = "goal unreachable";
         return ompl::base::PlannerStatus::ABORT;
     }
+    return addSolution(detail::tracePath(*ws_, cells_->width, r.goal), starts, goals);
+}
 
-    auto cells = detail::tracePath(*ws_, cells_->width, r.goal);
+terraplan::ompl_ext::detail::Result terraplan::ompl_ext::GridPlanner::search(
+    const Endpoints &starts, const Endpoints &goals, const ompl::base::PlannerTerminationCondition &ptc)
+{
+    detail::Query q;
+    q.width = cells_->width;
+    q.height = cells_->height;
+    for (const auto &s : starts)
+        q.starts.push_back(s.first);
+    for (const auto &g : goals)
+        q.goals.push_back(g.first);
+    q.useHeuristic = useHeuristic_ && q.goals.size() <= detail::MAX_HEURISTIC_GOALS;
+    q.cellHeuristic = regionHeuristic(useHeuristic_ && !q.useHeuristic);
+    if (q.cellHeuristic)
+        q.useHeuristic = true;
+    if (useHeuristic_ && !q.useHeuristic)
+        OMPL_INFORM("%s: %zu goal cells; searching without a heuristic", getName().c_str(), q.goals.size());
+    q.heuristicWeight = heuristicWeight_;
+    q.checkInterval = checkInterval_;
+
+    ws_->reserve(cells_->size());
+    if (lattice_)
+        return std::visit([&](const auto &kernel) { return detail::search(kernel, q, *ws_, ptc); }, lattice_->kernel());
+    const auto &opt = *pdef_->getOptimizationObjective();
+    return detail::search(
+        detail::OmplLatticeKernel(si_, opt, cells_->width, cells_->height, cells_->lowX, cells_->lowY), q, *ws_, ptc);
+}
+
+const double *terraplan::ompl_ext::GridPlanner::regionHeuristic(bool wanted)
+{
+    if (!wanted || regionH_.empty() || !lattice_)
+    {
+        std::vector<double>().swap(regionH_);
+        return nullptr;
+    }
+    // A goal region of many cells: the distance to it [cells] times the least cost per unit
+    // length (with few goal cells the octile distance to them is the better bound).
+    const double rate = std::visit([](const auto &k) { return costPerUnitLength(k); }, lattice_->kernel());
+    for (double &v : regionH_)
+        v *= rate;
+    return regionH_.data();
+}
+
+ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::addSolution(std::vector<CellIndex> cells,
+                                                                        const Endpoints &starts, const Endpoints &goals)
+{
     const ompl::base::State *startState = nullptr;
     for (const auto &s : starts)
         if (s.first == cells.front())
@@ -202,44 +203,34 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::solve(const ompl::ba
             break;
         }
     // The same answer as the last solve(), still held by the problem definition: not added twice.
-    if (lastPath_ && cells == lastCells_ && startState == lastStart_)
-        for (const auto &sol : pdef_->getSolutions())
-            if (sol.path_ == lastPath_)
-                return ompl::base::PlannerStatus::EXACT_SOLUTION;
-    const auto path = detail::latticePath(si_, *cells_, cells, startState, goals);
-    // Lattice edges are valid by construction; checking the few segments of the answer is cheap,
-    // proves it, and makes the benchmark's "valid segment fraction" report the truth (1).
-    for (std::size_t i = 1; i < path->getStateCount(); ++i)
-        if (!si_->checkMotion(path->getState(i - 1), path->getState(i)))
-            OMPL_ERROR("%s: segment %zu of the lattice path is not a valid motion", name.c_str(), i - 1);
-    const ompl::base::Cost cost = path->cost(opt);
-    ompl::base::PlannerSolution psol(path);
-    psol.setPlannerName(name);
-    psol.setOptimized(opt, cost, opt->isSatisfied(cost));
-    pdef_->addSolutionPath(psol);
+    if (cells == lastCells_ && startState == lastStart_ && detail::holdsSolution(*pdef_, lastPath_))
+        return ompl::base::PlannerStatus::EXACT_SOLUTION;
+    lastPath_ = detail::addLatticeSolution(si_, *pdef_, *cells_, cells, startState, goals, getName()).path;
     lastCells_ = std::move(cells);
     lastStart_ = startState;
-    lastPath_ = path;
     lastProblem_ = pdef_.get();
     return ompl::base::PlannerStatus::EXACT_SOLUTION;
 }
 
 void terraplan::ompl_ext::GridPlanner::getPlannerData(ompl::base::PlannerData &data) const
 {
-    namespace ob = ompl::base;
-    ob::Planner::getPlannerData(data);
+    ompl::base::Planner::getPlannerData(data);
     data.properties["expansions INTEGER"] = std::to_string(expansions());
     data.properties["working memory bytes INTEGER"] = std::to_string(memoryBytes());
+    // The solution (not one of an earlier problem), the other starts, the goals without one.
+    const bool solved = lastPath_ && lastProblem_ == pdef_.get();
+    detail::addSolutionPlannerData(data, *si_, pdef_, solved ? lastPath_.get() : nullptr);
+    if (plannerDataTree_ && searched_ && ws_->cells == cells_->size())
+        addSearchTree(data);
+}
+
+void terraplan::ompl_ext::GridPlanner::addSearchTree(ompl::base::PlannerData &data) const
+{
+    namespace ob = ompl::base;
     const ob::OptimizationObjectivePtr opt =
         pdef_ && pdef_->hasOptimizationObjective() ? pdef_->getOptimizationObjective() : nullptr;
     const auto edgeCost = [&](const ob::State *a, const ob::State *b)
     { return opt ? opt->motionCost(a, b) : ob::Cost(si_->distance(a, b)); };
-
-    // The solution (not one of an earlier problem), the other starts, the goals without one.
-    const bool solved = lastPath_ && lastProblem_ == pdef_.get();
-    detail::addSolutionPlannerData(data, *si_, pdef_, solved ? lastPath_.get() : nullptr);
-    if (!plannerDataTree_ || !searched_ || ws_->cells != cells_->size())
-        return;
     // The search tree: every closed cell's centre, and the edge from its parent.
     const std::size_t n = cells_->size();
     const std::uint8_t *flags = ws_->flags.get();
@@ -265,8 +256,7 @@ void terraplan::ompl_ext::GridPlanner::getPlannerData(ompl::base::PlannerData &d
             continue;
         }
         const int d = flags[c] & detail::DIR_MASK;
-        const CellIndex p =
-            static_cast<CellIndex>(static_cast<long>(c) - (objectives::LATTICE_DY[d] * w + objectives::LATTICE_DX[d]));
+        const CellIndex p = static_cast<CellIndex>(static_cast<long>(c) - detail::latticeOffset(d, w));
         const double cost = lattice_ ? std::visit([&](const auto &k) { return k.edge(p, c, d); }, lattice_->kernel())
                                      : edgeCost(treeStates_[p], treeStates_[c]).value();
         data.addEdge(ob::PlannerDataVertex(treeStates_[p], 1), v, ob::PlannerDataEdge(), ob::Cost(cost));
