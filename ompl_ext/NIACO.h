@@ -34,18 +34,14 @@ namespace terraplan
         OMPL_CLASS_FORWARD(NIACO);
 
         /** \brief NIACO, an improved ant colony planner, on the 8-connected lattice of the space's
-            cells with the objective's exact edge costs (the lattice view the grid planners use;
+            cells with the objective's exact edge costs (its lattice view, as the grid planners use;
             an objective without one makes setup() throw ompl::Exception).
 
-            The frame is the Ant Colony System: ants walk from the start with the pseudo-random
-            proportional rule over one pheromone value per cell; NIACO's changes are a schedule
-            of the greedy-choice probability q0, floored evaporation, a decreasing deposit along
-            the best path, and tabu with backtracking for dead ends. Ours: a heuristic eta that
-            also follows the road network (hop counts from the goal), a dead-end penalty, and an
-            exact A* over a corridor around every new best path. Anytime: solve() without clear()
-            resumes the colony. Same seed (and any thread count): same path.
-
-            Formulas, parameters, defaults and working memory: docs/niaco.md.
+            The Ant Colony System with NIACO's schedules (greedy-choice probability, evaporation,
+            deposit) and backtracking out of dead ends, plus ours: an eta that also follows the road
+            network, a dead-end penalty, and an exact A* in a corridor around each new best path.
+            Anytime; solve() without clear() resumes the colony. Same seed, any thread count: same
+            path. Formulas, parameters, defaults and working memory: docs/niaco.md.
 
             M. Dorigo and L. M. Gambardella, Ant colony system: a cooperative learning approach to
             the traveling salesman problem, IEEE Transactions on Evolutionary Computation 1(1),
