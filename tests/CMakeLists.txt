@@ -39,8 +39,8 @@ terraplan_test(test_ompl_ext
   ompl_ext/test_planner_contract.cpp
   ompl_ext/test_grid_planner.cpp
   ompl_ext/test_lattice_problem.cpp
-  ompl_ext/test_niaco.cpp
   ompl_ext/test_niaco_parts.cpp
+  ompl_ext/test_niaco.cpp
   ompl_ext/test_registry.cpp
   ompl_ext/test_guarded_planner.cpp
   ompl_ext/test_every_planner.cpp

@@ -3,7 +3,9 @@
 // space's cells, and adding a cell path to the problem definition once.
 #include <terraplan/ompl_ext/src/LatticeGeometry.h>
 #include <terraplan/ompl_ext/src/LatticeProblem.h>
-#include "tests/ompl_ext/PlanningProblem.h"
+#include <terraplan/objectives/RoadCostObjective.h>
+#include <terraplan/state_spaces/RasterProblem.h>
+#include <terraplan/state_spaces/RoadSpace.h>
 #include "tests/support/TestRasters.h"
 
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -14,7 +16,27 @@
 namespace ob = ompl::base;
 namespace dt = terraplan::ompl_ext::detail;
 namespace to = terraplan::objectives;
-using terraplan::test::PlanningProblem;
+
+namespace
+{
+    /** A road map, its space, the exact road-cost objective and a query (as the test helper
+        PlanningProblem, kept here so this file does not depend on where that helper lives). */
+    struct RoadProblem
+    {
+        terraplan::maps::RoadMapPtr map;
+        ob::SpaceInformationPtr si;
+        std::shared_ptr<to::RoadCostObjective> opt;
+        ob::ProblemDefinitionPtr pdef;
+
+        RoadProblem(terraplan::maps::RoadMapPtr m, double sx, double sy, double gx, double gy)
+            : map(std::move(m)),
+              si(terraplan::state_spaces::makeRoadSpaceInformation(map)),
+              opt(std::make_shared<to::RoadCostObjective>(si, map, to::CostModel::EXACT)),
+              pdef(terraplan::state_spaces::makeRasterProblem(si, sx, sy, gx, gy, opt))
+        {
+        }
+    };
+}  // namespace
 
 TEST(LatticeGeometry, EveryDirectionStepsToItsNeighbourAndBack)
 {
@@ -36,8 +58,7 @@ class LatticeProblemTest : public ::testing::Test
 protected:
     void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); }
 
-    PlanningProblem p{
-        terraplan::test::mapFromArt({".....", ".....", "....."}), to::CostModel::EXACT, 0.5, 1.5, 4.5, 1.5};
+    RoadProblem p{terraplan::test::mapFromArt({".....", ".....", "....."}), 0.5, 1.5, 4.5, 1.5};
     dt::LatticeCells cells() const
     {
         dt::LatticeCells c;
@@ -86,7 +107,7 @@ TEST_F(LatticeProblemTest, AddsTheCellPathAsAnOptimizedSolution)
     ASSERT_TRUE(sol.path);
     EXPECT_EQ(sol.path->getStateCount(), 2u);  // collinear centres merged
     EXPECT_DOUBLE_EQ(sol.cost.value(), 4.0);   // weight 1, 4 cells of 1 m from centre to centre
-    EXPECT_DOUBLE_EQ(p.solutionCost(), 4.0);
+    EXPECT_DOUBLE_EQ(p.pdef->getSolutionPath()->cost(p.opt).value(), 4.0);
     const auto solutions = p.pdef->getSolutions();
     ASSERT_EQ(solutions.size(), 1u);
     EXPECT_EQ(solutions[0].plannerName_, "Mine");
