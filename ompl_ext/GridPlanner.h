@@ -95,7 +95,7 @@ namespace terraplan
             void freeTreeStates() const;
             /** \brief Search the lattice (the objective's view, else OMPL calls) from \e starts to \e goals. */
             detail::SearchResult search(const Endpoints &starts, const Endpoints &goals,
-                                  const ompl::base::PlannerTerminationCondition &ptc);
+                                        const ompl::base::PlannerTerminationCondition &ptc);
             /** \brief When \e wanted, the per-cell heuristic to a goal region of many cells (regionH_
                 scaled by the least cost per unit length), or null without one; otherwise frees it. */
             const double *regionHeuristic(bool wanted);
