@@ -6,6 +6,7 @@
 #include <terraplan/objectives/RoadCostObjective.h>
 #include <terraplan/state_spaces/RasterProblem.h>
 #include <terraplan/state_spaces/RoadSpace.h>
+#include "tests/support/PlanningProblem.h"
 #include "tests/support/TestRasters.h"
 
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -17,26 +18,7 @@ namespace ob = ompl::base;
 namespace dt = terraplan::ompl_ext::detail;
 namespace to = terraplan::objectives;
 
-namespace
-{
-    /** A road map, its space, the exact road-cost objective and a query (as the test helper
-        PlanningProblem, kept here so this file does not depend on where that helper lives). */
-    struct RoadProblem
-    {
-        terraplan::maps::RoadMapPtr map;
-        ob::SpaceInformationPtr si;
-        std::shared_ptr<to::RoadCostObjective> opt;
-        ob::ProblemDefinitionPtr pdef;
-
-        RoadProblem(terraplan::maps::RoadMapPtr m, double sx, double sy, double gx, double gy)
-            : map(std::move(m)),
-              si(terraplan::state_spaces::makeRoadSpaceInformation(map)),
-              opt(std::make_shared<to::RoadCostObjective>(si, map, to::CostModel::EXACT)),
-              pdef(terraplan::state_spaces::makeRasterProblem(si, sx, sy, gx, gy, opt))
-        {
-        }
-    };
-}  // namespace
+using terraplan::test::exactProblem;
 
 TEST(LatticeGeometry, EveryDirectionStepsToItsNeighbourAndBack)
 {
@@ -58,7 +40,8 @@ class LatticeProblemTest : public ::testing::Test
 protected:
     void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); }
 
-    RoadProblem p{terraplan::test::mapFromArt({".....", ".....", "....."}), 0.5, 1.5, 4.5, 1.5};
+    const terraplan::test::PlanningProblem p =
+        exactProblem(terraplan::test::mapFromArt({".....", ".....", "....."}), 0.5, 1.5, 4.5, 1.5);
     dt::LatticeCells cells() const
     {
         dt::LatticeCells c;

@@ -6,6 +6,7 @@
 #include <terraplan/objectives/RoadCostObjective.h>
 #include <terraplan/state_spaces/RasterProblem.h>
 #include <terraplan/state_spaces/RoadSpace.h>
+#include "tests/support/PlanningProblem.h"
 #include "tests/support/TestRasters.h"
 
 #include <gtest/gtest.h>
@@ -18,26 +19,7 @@ namespace dn = terraplan::ompl_ext::detail::niaco;
 namespace dt = terraplan::ompl_ext::detail;
 namespace to = terraplan::objectives;
 
-namespace
-{
-    /** A road map, its space, the exact road-cost objective and a query (as the test helper
-        PlanningProblem, kept here so this file does not depend on where that helper lives). */
-    struct RoadProblem
-    {
-        terraplan::maps::RoadMapPtr map;
-        ob::SpaceInformationPtr si;
-        std::shared_ptr<to::RoadCostObjective> opt;
-        ob::ProblemDefinitionPtr pdef;
-
-        RoadProblem(terraplan::maps::RoadMapPtr m, double sx, double sy, double gx, double gy)
-            : map(std::move(m)),
-              si(terraplan::state_spaces::makeRoadSpaceInformation(map)),
-              opt(std::make_shared<to::RoadCostObjective>(si, map, to::CostModel::EXACT)),
-              pdef(terraplan::state_spaces::makeRasterProblem(si, sx, sy, gx, gy, opt))
-        {
-        }
-    };
-}  // namespace
+using terraplan::test::exactProblem;
 
 namespace
 {
@@ -58,7 +40,7 @@ TEST(NiacoHopFlood, CountsLatticeStepsToTheGoalAndSkipsWalledOffCells)
 {
     // Row 0: a corridor cut by a wall; row 1 blocked. Goal: cell 4.
     auto map = terraplan::test::mapFromArt({"..#..", "#####"});
-    RoadProblem p(map, 0.5, 0.5, 4.5, 0.5);
+    const auto p = exactProblem(map, 0.5, 0.5, 4.5, 0.5);
     const auto view = p.opt->latticeView();
     const dn::Workspace ws = flooded(*view, {4});
     const std::vector<std::uint32_t> expected{dn::NO_HOP, dn::NO_HOP, dn::NO_HOP, 1, 0};
@@ -73,7 +55,7 @@ TEST(NiacoHopFlood, CountsLatticeStepsToTheGoalAndSkipsWalledOffCells)
 TEST(NiacoHopFlood, DiagonalsAreOneHop)
 {
     auto map = terraplan::test::mapFromArt({".....", ".....", "....."});
-    RoadProblem p(map, 0.5, 0.5, 4.5, 2.5);
+    const auto p = exactProblem(map, 0.5, 0.5, 4.5, 2.5);
     const auto view = p.opt->latticeView();
     const dn::Workspace ws = flooded(*view, {7});  // (2, 1), the centre
     for (int c = 0; c < 15; ++c)
@@ -87,7 +69,7 @@ TEST(NiacoHopFlood, DiagonalsAreOneHop)
 TEST(NiacoHopFlood, StopsWhenTheConditionFires)
 {
     auto map = terraplan::test::mapFromArt({"....."});
-    RoadProblem p(map, 0.5, 0.5, 4.5, 0.5);
+    const auto p = exactProblem(map, 0.5, 0.5, 4.5, 0.5);
     const auto view = p.opt->latticeView();
     dn::Workspace ws;
     ws.flags.assign(5, 0);
@@ -170,7 +152,7 @@ TEST(NiacoWalker, AnAntReachesTheGoalOnALoopFreeChainOfNeighbours)
 {
     // A comb: the straight line to the goal runs into the teeth's pockets.
     auto map = terraplan::test::mapFromArt({".......", ".#.#.#.", ".#.#.#.", "......."});
-    RoadProblem p(map, 0.5, 1.5, 6.5, 1.5);
+    const auto p = exactProblem(map, 0.5, 1.5, 6.5, 1.5);
     const auto view = p.opt->latticeView();
     dn::Workspace ws = flooded(*view, {13});  // (6, 1)
     ws.flags[13] |= dn::GOAL;
@@ -209,7 +191,7 @@ TEST(NiacoWalker, AnAntReachesTheGoalOnALoopFreeChainOfNeighbours)
 TEST(NiacoCorridor, KeepsOnlyTheEdgesIntoStampedCells)
 {
     auto map = terraplan::test::mapFromArt({"...", "...", "..."});
-    RoadProblem p(map, 0.5, 0.5, 2.5, 2.5);
+    const auto p = exactProblem(map, 0.5, 0.5, 2.5, 2.5);
     const auto view = p.opt->latticeView();
     std::vector<std::uint32_t> stamp(9, 0u);
     stamp[1] = stamp[5] = 3;

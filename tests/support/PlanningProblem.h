@@ -38,6 +38,12 @@ namespace terraplan
                 return pdef->getSolutionPath()->cost(opt).value();
             }
         };
+
+        /** The problem of the exact road cost (the line integral) from (sx, sy) to (gx, gy). */
+        inline PlanningProblem exactProblem(maps::RoadMapPtr map, double sx, double sy, double gx, double gy)
+        {
+            return PlanningProblem(std::move(map), objectives::CostModel::EXACT, sx, sy, gx, gy);
+        }
     }  // namespace test
 }  // namespace terraplan
 
