@@ -3,6 +3,8 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -65,93 +67,121 @@ namespace
             return 0.0;
         }
     }
-}  // namespace
 
-ompl::tools::Benchmark::CompleteExperiment terraplan::ompl_ext::readBenchmarkLog(const std::string &path)
-{
-    ompl::tools::Benchmark::CompleteExperiment exp;
-    LogLines in(path);
-    std::string line = in.next("OMPL version");
-    if (line.rfind("OMPL version", 0) == 0)
-        line = in.next("Experiment");
-    if (line.rfind("Experiment ", 0) != 0)
-        in.fail("'" + line + "' is not 'Experiment <name>': not an OMPL benchmark log");
-    exp.name = line.substr(11);
-    // Experiment properties, host, start time, then the setup and machine blocks (<<<| ... |>>>,
-    // free text), up to the seed line.
-    auto endsWith = [](const std::string &l, const std::string &tail)
-    { return l.size() >= tail.size() && l.compare(l.size() - tail.size(), tail.size(), tail) == 0; };
-    while (!endsWith(line = in.next("random seed"), " is the random seed"))
+    bool endsWith(const std::string &line, const std::string &tail)
     {
-        if (line.rfind("Running on ", 0) == 0)
-            exp.host = line.substr(11);
-        else if (line == "<<<|")
-            while (in.next("|>>>") != "|>>>")
-            {
-            }
+        return line.size() >= tail.size() && line.compare(line.size() - tail.size(), tail.size(), tail) == 0;
     }
-    exp.seed = static_cast<std::uint32_t>(leadingNumber(line));
-    exp.maxTime = leadingNumber(in.next("seconds per run"));
-    exp.maxMem = leadingNumber(in.next("MB per run"));
-    exp.runCount = static_cast<std::size_t>(leadingNumber(in.next("runs per planner")));
-    exp.totalDuration = leadingNumber(in.next("seconds spent"));
-    const std::size_t enums = in.count("enum type");
-    for (std::size_t i = 0; i < enums; ++i)
-        in.next("enum values");
-    const std::size_t planners = in.count("planners");
-    for (std::size_t p = 0; p < planners; ++p)
+
+    /** The experiment's name, host, seed and limits, from the log's start up to the enum lines
+        (skipped): experiment properties, start time and the setup and machine blocks
+        (<<<| ... |>>>, free text) are read over. */
+    void readHeader(LogLines &in, ompl::tools::Benchmark::CompleteExperiment &exp)
     {
-        ompl::tools::Benchmark::PlannerExperiment pe;
-        pe.name = in.next("planner name");
+        std::string line = in.next("OMPL version");
+        if (line.rfind("OMPL version", 0) == 0)
+            line = in.next("Experiment");
+        if (line.rfind("Experiment ", 0) != 0)
+            in.fail("'" + line + "' is not 'Experiment <name>': not an OMPL benchmark log");
+        exp.name = line.substr(11);
+        while (!endsWith(line = in.next("random seed"), " is the random seed"))
+        {
+            if (line.rfind("Running on ", 0) == 0)
+                exp.host = line.substr(11);
+            else if (line == "<<<|")
+                while (in.next("|>>>") != "|>>>")
+                {
+                }
+        }
+        exp.seed = static_cast<std::uint32_t>(leadingNumber(line));
+        exp.maxTime = leadingNumber(in.next("seconds per run"));
+        exp.maxMem = leadingNumber(in.next("MB per run"));
+        exp.runCount = static_cast<std::size_t>(leadingNumber(in.next("runs per planner")));
+        exp.totalDuration = leadingNumber(in.next("seconds spent"));
+        const std::size_t enums = in.count("enum type");
+        for (std::size_t i = 0; i < enums; ++i)
+            in.next("enum values");
+    }
+
+    /** The planner's common properties, lines "name = value" (others are ignored). */
+    void readCommon(LogLines &in, ompl::tools::Benchmark::PlannerExperiment &pe)
+    {
         const std::size_t common = in.count("common properties");
         for (std::size_t i = 0; i < common; ++i)
         {
-            line = in.next("common property");
+            const std::string line = in.next("common property");
             const auto eq = line.find(" = ");
             if (eq != std::string::npos)
                 pe.common[line.substr(0, eq)] = line.substr(eq + 3);
         }
+    }
+
+    /** One run's values, "v1; v2; ...;" in the order of \e names; empty values are left out. */
+    ompl::tools::Benchmark::RunProperties readRun(LogLines &in, const std::vector<std::string> &names)
+    {
+        const std::string line = in.next("run values");
+        ompl::tools::Benchmark::RunProperties run;
+        std::size_t at = 0;
+        for (const auto &n : names)
+        {
+            const auto end = line.find(';', at);
+            if (end == std::string::npos)
+                in.fail("a run with fewer values than the " + std::to_string(names.size()) + " properties");
+            std::string v = line.substr(at, end - at);
+            if (!v.empty() && v.front() == ' ')
+                v.erase(0, 1);
+            if (!v.empty())
+                run[n] = v;
+            at = end + 1;
+        }
+        return run;
+    }
+
+    /** After the runs, a planner ends with "." or with progress data (skipped): "N progress
+        properties for each run", the names, "R runs", R lines, then ".". */
+    void skipProgress(LogLines &in)
+    {
+        const std::string line = in.next(".");
+        if (line == ".")
+            return;
+        std::istringstream head(line);
+        std::size_t n = 0;
+        if (!(head >> n))
+            in.fail("'" + line + "' is neither '.' nor progress properties");
+        for (std::size_t i = 0; i < n; ++i)
+            in.next("progress property name");
+        const std::size_t progressRuns = in.count("runs");
+        for (std::size_t i = 0; i < progressRuns; ++i)
+            in.next("progress values");
+        if (in.next(".") != ".")
+            in.fail("expected '.' after the planner's runs");
+    }
+
+    /** One planner's block: name, common properties, run property names, runs, progress. */
+    ompl::tools::Benchmark::PlannerExperiment readPlanner(LogLines &in)
+    {
+        ompl::tools::Benchmark::PlannerExperiment pe;
+        pe.name = in.next("planner name");
+        readCommon(in, pe);
         const std::size_t nprops = in.count("properties for each run");
         std::vector<std::string> names(nprops);
         for (auto &n : names)
             n = in.next("property name");
         const std::size_t runs = in.count("runs");
         for (std::size_t r = 0; r < runs; ++r)
-        {
-            line = in.next("run values");
-            ompl::tools::Benchmark::RunProperties run;
-            std::size_t at = 0;
-            for (const auto &n : names)
-            {
-                const auto end = line.find(';', at);
-                if (end == std::string::npos)
-                    in.fail("a run with fewer values than the " + std::to_string(nprops) + " properties");
-                std::string v = line.substr(at, end - at);
-                if (!v.empty() && v.front() == ' ')
-                    v.erase(0, 1);
-                if (!v.empty())
-                    run[n] = v;
-                at = end + 1;
-            }
-            pe.runs.push_back(std::move(run));
-        }
-        line = in.next(".");
-        if (line != ".")
-        {
-            // Progress data: "N progress properties for each run", the names, "R runs", R lines.
-            std::istringstream head(line);
-            std::size_t n = 0;
-            if (!(head >> n))
-                in.fail("'" + line + "' is neither '.' nor progress properties");
-            for (std::size_t i = 0; i < n; ++i)
-                in.next("progress property name");
-            const std::size_t progressRuns = in.count("runs");
-            for (std::size_t i = 0; i < progressRuns; ++i)
-                in.next("progress values");
-            if (in.next(".") != ".")
-                in.fail("expected '.' after the planner's runs");
-        }
-        exp.planners.push_back(std::move(pe));
+            pe.runs.push_back(readRun(in, names));
+        skipProgress(in);
+        return pe;
     }
+}  // namespace
+
+ompl::tools::Benchmark::CompleteExperiment terraplan::ompl_ext::readBenchmarkLog(const std::string &path)
+{
+    ompl::tools::Benchmark::CompleteExperiment exp;
+    LogLines in(path);
+    readHeader(in, exp);
+    const std::size_t planners = in.count("planners");
+    for (std::size_t p = 0; p < planners; ++p)
+        exp.planners.push_back(readPlanner(in));
     return exp;
 }
