@@ -55,92 +55,141 @@ namespace
         }
         return best;
     }
+
+    /** The map's colours, one pixel per cell: blocked black (with \e shade, the terrain dimmed);
+        road from green (0, 190, 0) for the cheapest to light grey (230, 230, 230) for the
+        dearest, log scale, modulated by the hillshade on terrain. */
+    cv::Mat mapColours(const terraplan::maps::RoadMap &map, const std::vector<std::uint8_t> *shade)
+    {
+        const int w = map.width();
+        const int h = map.height();
+        cv::Mat base(h, w, CV_8UC3);
+        const double lo = std::log(double(map.minWeight()));
+        const double hi = std::log(double(map.maxWeight()));
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+            {
+                auto &px = base.at<cv::Vec3b>(y, x);
+                const double s = shade ? (*shade)[map.index(x, y)] / 255.0 : 1.0;
+                if (!map.isFree(x, y))
+                {
+                    const auto v = static_cast<uchar>(shade ? 40 + 110 * s : 0);  // terrain shows, dimmed
+                    px = cv::Vec3b(v, v, v);
+                    continue;
+                }
+                const double t = hi > lo ? (std::log(double(map.weight(x, y))) - lo) / (hi - lo) : 0.0;
+                const double k = shade ? 0.45 + 0.55 * s : 1.0;
+                px = cv::Vec3b(static_cast<uchar>(k * 230 * t), static_cast<uchar>(k * (190 + 40 * t)),
+                               static_cast<uchar>(k * 230 * t));
+            }
+        return base;
+    }
+
+    /** The picture: the map scaled up (to about 800 px on the longer side) and the sizes [px] of
+        what is drawn on it. */
+    struct Canvas
+    {
+        cv::Mat img;
+        int scale;  ///< picture pixels per map cell
+        int thick;  ///< line width
+        int r;      ///< start and goal marker radius
+
+        explicit Canvas(const cv::Mat &base)
+            : scale(std::max(1, static_cast<int>(std::ceil(800.0 / std::max(base.cols, base.rows)))))
+        {
+            cv::resize(base, img, cv::Size(base.cols * scale, base.rows * scale), 0, 0, cv::INTER_NEAREST);
+            thick = std::max(2, std::max(img.cols, img.rows) / 400);
+            r = std::max(4, thick * 3);
+        }
+
+        /** The picture pixel of a continuous map point (x = column, y = row). */
+        cv::Point toPx(const std::array<double, 2> &p) const
+        {
+            return cv::Point(static_cast<int>(std::lround(p[0] * scale)), static_cast<int>(std::lround(p[1] * scale)));
+        }
+    };
+
+    cv::Scalar colour(const std::array<int, 3> &bgr)
+    {
+        return cv::Scalar(bgr[0], bgr[1], bgr[2]);
+    }
+
+    const cv::Scalar START_COLOUR(255, 128, 0), GOAL_COLOUR(255, 0, 255);
+
+    /** Draws the paths as polylines; returns them in picture pixels. */
+    std::vector<std::vector<cv::Point>> drawPaths(Canvas &c, const std::vector<terraplan::apps::DrawnPath> &paths)
+    {
+        std::vector<std::vector<cv::Point>> drawn;
+        for (const auto &p : paths)
+        {
+            std::vector<cv::Point> pts;
+            for (const auto &q : p.points)
+                pts.push_back(c.toPx(q));
+            cv::polylines(c.img, pts, false, colour(p.bgr), c.thick, cv::LINE_AA);
+            drawn.push_back(std::move(pts));
+        }
+        return drawn;
+    }
+
+    /** Legend: one line per path, then start and goal, on a white box in the corner where it
+        hides the least of the paths (\e drawn) and never the start or the goal if it can help it. */
+    void drawLegend(Canvas &c, const std::vector<terraplan::apps::DrawnPath> &paths,
+                    const std::vector<std::vector<cv::Point>> &drawn, const cv::Point &start, const cv::Point &goal)
+    {
+        const double fs = std::max(0.4, c.img.cols / 1600.0);
+        const int lineH = static_cast<int>(24 * fs / 0.5);
+        const int rows = static_cast<int>(paths.size()) + 2;
+        const cv::Size box(static_cast<int>(220 * fs / 0.5), lineH * rows + 8);
+        const cv::Point origin = legendOrigin(c.img.size(), box, drawn, start, goal, c.r, c.thick);
+        cv::rectangle(c.img, cv::Rect(origin, box), cv::Scalar(255, 255, 255), cv::FILLED);
+        int y = origin.y + lineH;
+        const int x0 = origin.x;
+        auto entry = [&](const cv::Scalar &col, const std::string &label, bool dot)
+        {
+            if (dot)
+                cv::circle(c.img, cv::Point(x0 + 16, y - lineH / 3), c.r, col, cv::FILLED, cv::LINE_AA);
+            else
+                cv::line(c.img, cv::Point(x0 + 6, y - lineH / 3), cv::Point(x0 + 30, y - lineH / 3), col, c.thick,
+                         cv::LINE_AA);
+            cv::putText(c.img, label, cv::Point(x0 + 38, y), cv::FONT_HERSHEY_SIMPLEX, fs, cv::Scalar(0, 0, 0), 1,
+                        cv::LINE_AA);
+            y += lineH;
+        };
+        for (const auto &p : paths)
+            entry(colour(p.bgr), p.label, false);
+        entry(START_COLOUR, "start", true);
+        entry(GOAL_COLOUR, "goal", true);
+    }
+
+    /** The image encoded in the format \e path's extension names. */
+    std::string encode(const std::string &path, const cv::Mat &img)
+    {
+        const auto dot = path.find_last_of('.');
+        const std::string ext = dot == std::string::npos ? std::string() : path.substr(dot);
+        std::vector<uchar> bytes;
+        bool ok = false;
+        try
+        {
+            ok = !ext.empty() && cv::imencode(ext, img, bytes);
+        }
+        catch (const cv::Exception &e)
+        {
+            throw std::runtime_error(path + ": cannot encode the image: " + e.what());
+        }
+        if (!ok)
+            throw std::runtime_error(path + ": no image writer for this file extension (use .png)");
+        return std::string(bytes.begin(), bytes.end());
+    }
 }  // namespace
 
 std::string terraplan::apps::encodePathImage(const std::string &path, const maps::RoadMap &map,
                                              const std::vector<DrawnPath> &paths, const std::array<double, 2> &start,
                                              const std::array<double, 2> &goal, const std::vector<std::uint8_t> *shade)
 {
-    const int w = map.width();
-    const int h = map.height();
-    cv::Mat base(h, w, CV_8UC3);
-    const double lo = std::log(double(map.minWeight()));
-    const double hi = std::log(double(map.maxWeight()));
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-        {
-            auto &px = base.at<cv::Vec3b>(y, x);
-            const double s = shade ? (*shade)[map.index(x, y)] / 255.0 : 1.0;
-            if (!map.isFree(x, y))
-            {
-                const auto v = static_cast<uchar>(shade ? 40 + 110 * s : 0);  // terrain shows, dimmed
-                px = cv::Vec3b(v, v, v);
-                continue;
-            }
-            const double t = hi > lo ? (std::log(double(map.weight(x, y))) - lo) / (hi - lo) : 0.0;
-            // green (0, 190, 0) for the cheapest road to light grey (230, 230, 230) for the dearest,
-            // modulated by the hillshade on terrain
-            const double k = shade ? 0.45 + 0.55 * s : 1.0;
-            px = cv::Vec3b(static_cast<uchar>(k * 230 * t), static_cast<uchar>(k * (190 + 40 * t)),
-                           static_cast<uchar>(k * 230 * t));
-        }
-    const int scale = std::max(1, static_cast<int>(std::ceil(800.0 / std::max(w, h))));
-    cv::Mat img;
-    cv::resize(base, img, cv::Size(w * scale, h * scale), 0, 0, cv::INTER_NEAREST);
-    const int thick = std::max(2, std::max(img.cols, img.rows) / 400);
-    auto toPx = [&](const std::array<double, 2> &p)
-    { return cv::Point(static_cast<int>(std::lround(p[0] * scale)), static_cast<int>(std::lround(p[1] * scale))); };
-    std::vector<std::vector<cv::Point>> drawn;
-    for (const auto &p : paths)
-    {
-        std::vector<cv::Point> pts;
-        for (const auto &q : p.points)
-            pts.push_back(toPx(q));
-        cv::polylines(img, pts, false, cv::Scalar(p.bgr[0], p.bgr[1], p.bgr[2]), thick, cv::LINE_AA);
-        drawn.push_back(std::move(pts));
-    }
-    const int r = std::max(4, thick * 3);
-    cv::circle(img, toPx(start), r, cv::Scalar(255, 128, 0), cv::FILLED, cv::LINE_AA);
-    cv::circle(img, toPx(goal), r, cv::Scalar(255, 0, 255), cv::FILLED, cv::LINE_AA);
-
-    // Legend: one line per path, then start and goal, on a white box in the corner where it
-    // hides the least of the paths and never the start or the goal if it can help it.
-    const double fs = std::max(0.4, img.cols / 1600.0);
-    const int lineH = static_cast<int>(24 * fs / 0.5);
-    const int rows = static_cast<int>(paths.size()) + 2;
-    const cv::Size box(static_cast<int>(220 * fs / 0.5), lineH * rows + 8);
-    const cv::Point origin = legendOrigin(img.size(), box, drawn, toPx(start), toPx(goal), r, thick);
-    cv::rectangle(img, cv::Rect(origin, box), cv::Scalar(255, 255, 255), cv::FILLED);
-    int y = origin.y + lineH;
-    const int x0 = origin.x;
-    auto entry = [&](const cv::Scalar &c, const std::string &label, bool dot)
-    {
-        if (dot)
-            cv::circle(img, cv::Point(x0 + 16, y - lineH / 3), r, c, cv::FILLED, cv::LINE_AA);
-        else
-            cv::line(img, cv::Point(x0 + 6, y - lineH / 3), cv::Point(x0 + 30, y - lineH / 3), c, thick, cv::LINE_AA);
-        cv::putText(img, label, cv::Point(x0 + 38, y), cv::FONT_HERSHEY_SIMPLEX, fs, cv::Scalar(0, 0, 0), 1,
-                    cv::LINE_AA);
-        y += lineH;
-    };
-    for (const auto &p : paths)
-        entry(cv::Scalar(p.bgr[0], p.bgr[1], p.bgr[2]), p.label, false);
-    entry(cv::Scalar(255, 128, 0), "start", true);
-    entry(cv::Scalar(255, 0, 255), "goal", true);
-
-    const auto dot = path.find_last_of('.');
-    const std::string ext = dot == std::string::npos ? std::string() : path.substr(dot);
-    std::vector<uchar> bytes;
-    bool ok = false;
-    try
-    {
-        ok = !ext.empty() && cv::imencode(ext, img, bytes);
-    }
-    catch (const cv::Exception &e)
-    {
-        throw std::runtime_error(path + ": cannot encode the image: " + e.what());
-    }
-    if (!ok)
-        throw std::runtime_error(path + ": no image writer for this file extension (use .png)");
-    return std::string(bytes.begin(), bytes.end());
+    Canvas c(mapColours(map, shade));
+    const auto drawn = drawPaths(c, paths);
+    cv::circle(c.img, c.toPx(start), c.r, START_COLOUR, cv::FILLED, cv::LINE_AA);
+    cv::circle(c.img, c.toPx(goal), c.r, GOAL_COLOUR, cv::FILLED, cv::LINE_AA);
+    drawLegend(c, paths, drawn, c.toPx(start), c.toPx(goal));
+    return encode(path, c.img);
 }
