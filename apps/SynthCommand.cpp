@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -157,86 +158,133 @@ namespace
             throw std::runtime_error(path + ": cannot write");
         std::remove((path + ".aux.xml").c_str());
     }
+
+    /** What `synth` was asked for. */
+    struct SynthOptions
+    {
+        std::uint64_t seed = 1;
+        std::string out = "maps/data";
+        int width = 200, height = 150;
+        double cell = 2.0, relief = 60.0;  ///< DEM cell size and relief [m]
+    };
+
+    /** The options from \e args, checked; none after printing the help. */
+    std::optional<SynthOptions> parseSynthOptions(const std::vector<std::string> &args)
+    {
+        SynthOptions o;
+        std::string seedText;
+        po::options_description desc("options");
+        desc.add_options()("seed", po::value(&seedText),
+                           "random seed (default 1; 0 to 2^64 - 1): the same seed gives the same bytes")(
+            "out", po::value(&o.out), "output folder (default maps/data)")(
+            "width", po::value(&o.width), "columns (200)")("height", po::value(&o.height), "rows (150)")(
+            "cell-size", po::value(&o.cell), "DEM cell size [m] (2)")("relief", po::value(&o.relief),
+                                                                      "DEM relief [m] (60)")("help", "print this help");
+        po::variables_map vm;
+        po::store(po::command_line_parser(args).options(desc).run(), vm);
+        po::notify(vm);
+        if (vm.count("help"))
+        {
+            std::cout << "usage: terraplan synth [--seed N] [--out DIR]\n" << desc;
+            return std::nullopt;
+        }
+        if (o.width < 32 || o.height < 32 || o.width > 8192 || o.height > 8192)
+            throw std::invalid_argument("--width and --height must be in [32, 8192]");
+        if (vm.count("seed"))
+            o.seed = terraplan::apps::wholeArgument("--seed", seedText, 0, UINT64_MAX);
+        if (!(o.cell > 0) || !std::isfinite(o.cell) || !(o.relief >= 0) || !std::isfinite(o.relief))
+            throw std::invalid_argument("--cell-size must be finite and > 0 and --relief finite and >= 0 [m]");
+        return o;
+    }
+
+    /** The smallest k >= 1 whose (2^k + 1) square covers the map. */
+    int coveringPower(int width, int height)
+    {
+        int k = 1;
+        while ((1 << k) + 1 < std::max(width, height))
+            ++k;
+        return k;
+    }
+
+    /** Refuses a map too large for the memory available, or an output that is not a folder. */
+    void checkCanGenerate(const SynthOptions &o, int n)
+    {
+        // What synth holds at once: the fractal field (doubles on the covering n x n square),
+        // the DEM and its copy for GDAL (floats), the road picture (3 bytes) and two masks.
+        terraplan::maps::RasterLimits limits;
+        limits.bytesPerCell = 8.0 * n * n / (double(o.width) * o.height) + 4.0 + 4.0 + 3.0 + 1.0 + 1.0;
+        limits.purpose = "generating the maps";
+        terraplan::maps::checkRasterSize("--width " + std::to_string(o.width) + " --height " + std::to_string(o.height),
+                                         o.width, o.height, limits);
+        if (!std::filesystem::is_directory(o.out))
+            throw std::invalid_argument("--out " + o.out + ": not a folder");
+    }
+
+    /** The DEM [m]: the map's top-left part of the n x n \e field, as floats; refuses a relief
+        whose elevations leave the range of floats. */
+    std::vector<float> cropDem(const std::vector<double> &field, int n, const SynthOptions &o)
+    {
+        std::vector<float> dem(static_cast<std::size_t>(o.width) * o.height);
+        for (int y = 0; y < o.height; ++y)
+            for (int x = 0; x < o.width; ++x)
+            {
+                const float z = static_cast<float>(field[static_cast<std::size_t>(y) * n + x]);
+                if (!std::isfinite(z))
+                {
+                    std::ostringstream msg;
+                    msg << "--relief " << o.relief << " [m] gives elevations beyond the range of the DEM's floats";
+                    throw std::invalid_argument(msg.str());
+                }
+                dem[static_cast<std::size_t>(y) * o.width + x] = z;
+            }
+        return dem;
+    }
+
+    /** The terrain's road mask: every road of the network white, the rest (and the river) black. */
+    cv::Mat terrainRoadMask(const cv::Mat &roads)
+    {
+        cv::Mat mask;
+        cv::inRange(roads, cv::Scalar(0, 150, 0), cv::Scalar(255, 255, 255), mask);
+        cv::Mat river;
+        cv::inRange(roads, RIVER, RIVER, river);
+        mask.setTo(0, river);
+        return mask;
+    }
+
+    /** Writes the four files into o.out, all or none. */
+    void writeMaps(const SynthOptions &o, const cv::Mat &roads, const std::vector<float> &dem, const cv::Mat &mask)
+    {
+        terraplan::apps::OutputSet outputs;
+        writePng(outputs.add(o.out + "/demo_roads.png"), roads);
+        terraplan::apps::writeText(outputs.add(o.out + "/demo_roads.legend"),
+                                   "# terraplan legend for demo_roads.png: r g b weight (first match wins)\n"
+                                   "0-9     180-255 0-9     1        # green: paved\n"
+                                   "200-255 180-220 0-9     5        # yellow: gravel\n"
+                                   "250-255 250-255 250-255 20       # white: track\n"
+                                   "0-9     0-9     0-9     blocked  # black: no road\n"
+                                   "0-9     0-9     150-255 blocked  # blue: river\n");
+        writeDem(outputs.add(o.out + "/demo_dem.tif"), dem, o.width, o.height, o.cell);
+        writePng(outputs.add(o.out + "/demo_terrain_roads.png"), mask);
+        outputs.commit();
+    }
 }  // namespace
 
 int terraplan::apps::synthCommand(const std::vector<std::string> &args)
 {
-    std::uint64_t seed = 1;
-    std::string seedText;
-    std::string out = "maps/data";
-    int width = 200, height = 150;
-    double cell = 2.0, relief = 60.0;
-    po::options_description desc("options");
-    desc.add_options()("seed", po::value(&seedText),
-                       "random seed (default 1; 0 to 2^64 - 1): the same seed gives the same bytes")(
-        "out", po::value(&out), "output folder (default maps/data)")("width", po::value(&width), "columns (200)")(
-        "height", po::value(&height), "rows (150)")("cell-size", po::value(&cell), "DEM cell size [m] (2)")(
-        "relief", po::value(&relief), "DEM relief [m] (60)")("help", "print this help");
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(desc).run(), vm);
-    po::notify(vm);
-    if (vm.count("help"))
-    {
-        std::cout << "usage: terraplan synth [--seed N] [--out DIR]\n" << desc;
+    const auto options = parseSynthOptions(args);
+    if (!options)
         return 0;
-    }
-    if (width < 32 || height < 32 || width > 8192 || height > 8192)
-        throw std::invalid_argument("--width and --height must be in [32, 8192]");
-    if (vm.count("seed"))
-        seed = wholeArgument("--seed", seedText, 0, UINT64_MAX);
-    if (!(cell > 0) || !std::isfinite(cell) || !(relief >= 0) || !std::isfinite(relief))
-        throw std::invalid_argument("--cell-size must be finite and > 0 and --relief finite and >= 0 [m]");
-    // What synth holds at once: the fractal field (doubles on the covering (2^k + 1) square),
-    // the DEM and its copy for GDAL (floats), the road picture (3 bytes) and two masks.
-    int k = 1;
-    while ((1 << k) + 1 < std::max(width, height))
-        ++k;
+    const SynthOptions &o = *options;
+    const int k = coveringPower(o.width, o.height);
     const int n = (1 << k) + 1;
-    maps::RasterLimits limits;
-    limits.bytesPerCell = 8.0 * n * n / (double(width) * height) + 4.0 + 4.0 + 3.0 + 1.0 + 1.0;
-    limits.purpose = "generating the maps";
-    maps::checkRasterSize("--width " + std::to_string(width) + " --height " + std::to_string(height), width, height,
-                          limits);
-    if (!std::filesystem::is_directory(out))
-        throw std::invalid_argument("--out " + out + ": not a folder");
+    checkCanGenerate(o, n);
 
-    Rng rng(seed);
-    const cv::Mat roads = roadNetwork(rng, width, height);
+    Rng rng(o.seed);
+    const cv::Mat roads = roadNetwork(rng, o.width, o.height);
     // The terrain: fractal, cropped from the smallest (2^k + 1) square that covers the map.
-    const auto field = diamondSquare(rng, k, relief, 0.55);
-    std::vector<float> dem(static_cast<std::size_t>(width) * height);
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x)
-        {
-            const float z = static_cast<float>(field[static_cast<std::size_t>(y) * n + x]);
-            if (!std::isfinite(z))
-            {
-                std::ostringstream msg;
-                msg << "--relief " << relief << " [m] gives elevations beyond the range of the DEM's floats";
-                throw std::invalid_argument(msg.str());
-            }
-            dem[static_cast<std::size_t>(y) * width + x] = z;
-        }
-    // The terrain's road mask: every road of the network (white on black).
-    cv::Mat mask;
-    cv::inRange(roads, cv::Scalar(0, 150, 0), cv::Scalar(255, 255, 255), mask);
-    cv::Mat river;
-    cv::inRange(roads, RIVER, RIVER, river);
-    mask.setTo(0, river);
-
-    OutputSet outputs;
-    writePng(outputs.add(out + "/demo_roads.png"), roads);
-    writeText(outputs.add(out + "/demo_roads.legend"),
-              "# terraplan legend for demo_roads.png: r g b weight (first match wins)\n"
-              "0-9     180-255 0-9     1        # green: paved\n"
-              "200-255 180-220 0-9     5        # yellow: gravel\n"
-              "250-255 250-255 250-255 20       # white: track\n"
-              "0-9     0-9     0-9     blocked  # black: no road\n"
-              "0-9     0-9     150-255 blocked  # blue: river\n");
-    writeDem(outputs.add(out + "/demo_dem.tif"), dem, width, height, cell);
-    writePng(outputs.add(out + "/demo_terrain_roads.png"), mask);
-    outputs.commit();
-    std::cout << "wrote " << out << "/demo_roads.png, demo_roads.legend, demo_dem.tif, demo_terrain_roads.png (seed "
-              << seed << ")\n";
+    const auto field = diamondSquare(rng, k, o.relief, 0.55);
+    writeMaps(o, roads, cropDem(field, n, o), terrainRoadMask(roads));
+    std::cout << "wrote " << o.out << "/demo_roads.png, demo_roads.legend, demo_dem.tif, demo_terrain_roads.png (seed "
+              << o.seed << ")\n";
     return 0;
 }
