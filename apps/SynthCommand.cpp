@@ -174,12 +174,14 @@ namespace
         SynthOptions o;
         std::string seedText;
         po::options_description desc("options");
-        desc.add_options()("seed", po::value(&seedText),
-                           "random seed (default 1; 0 to 2^64 - 1): the same seed gives the same bytes")(
-            "out", po::value(&o.out), "output folder (default maps/data)")(
-            "width", po::value(&o.width), "columns (200)")("height", po::value(&o.height), "rows (150)")(
-            "cell-size", po::value(&o.cell), "DEM cell size [m] (2)")("relief", po::value(&o.relief),
-                                                                      "DEM relief [m] (60)")("help", "print this help");
+        auto add = desc.add_options();
+        add("seed", po::value(&seedText), "random seed (default 1; 0 to 2^64 - 1): the same seed gives the same bytes");
+        add("out", po::value(&o.out), "output folder (default maps/data)");
+        add("width", po::value(&o.width), "columns (200)");
+        add("height", po::value(&o.height), "rows (150)");
+        add("cell-size", po::value(&o.cell), "DEM cell size [m] (2)");
+        add("relief", po::value(&o.relief), "DEM relief [m] (60)");
+        add("help", "print this help");
         po::variables_map vm;
         po::store(po::command_line_parser(args).options(desc).run(), vm);
         po::notify(vm);
