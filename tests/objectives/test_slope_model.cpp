@@ -2,6 +2,8 @@
 // (1 + k_up max(g,0) + k_down max(-g,0)) sqrt(1 + g^2).
 #include <terraplan/objectives/SlopeModel.h>
 
+#include "tests/support/TestTerrain.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,17 +13,7 @@
 
 namespace to = terraplan::objectives;
 
-namespace
-{
-    to::SlopeParams params(double kUp, double kDown, double maxGrade)
-    {
-        to::SlopeParams p;
-        p.kUp = kUp;
-        p.kDown = kDown;
-        p.maxGrade = maxGrade;
-        return p;
-    }
-}  // namespace
+using terraplan::test::slopeParams;
 
 TEST(SlopeModel, FactorIsTheDefinition)
 {
@@ -50,10 +42,10 @@ TEST(SlopeModel, ParametersAreChecked)
 {
     const double inf = std::numeric_limits<double>::infinity();
     EXPECT_NO_THROW(to::SlopeParams{}.check());
-    EXPECT_NO_THROW(params(0, 0, inf).check());
-    EXPECT_NO_THROW(params(10, 3, 0.01).check());
-    for (const auto &p :
-         {params(-1, 0, inf), params(0, -1, inf), params(NAN, 0, inf), params(0, NAN, inf), params(inf, 0, inf),
-          params(0, inf, inf), params(1, 0, 0), params(1, 0, -0.5), params(1, 0, NAN)})
+    EXPECT_NO_THROW(slopeParams(0, 0, inf).check());
+    EXPECT_NO_THROW(slopeParams(10, 3, 0.01).check());
+    for (const auto &p : {slopeParams(-1, 0, inf), slopeParams(0, -1, inf), slopeParams(NAN, 0, inf),
+                          slopeParams(0, NAN, inf), slopeParams(inf, 0, inf), slopeParams(0, inf, inf),
+                          slopeParams(1, 0, 0), slopeParams(1, 0, -0.5), slopeParams(1, 0, NAN)})
         EXPECT_THROW(p.check(), std::invalid_argument) << p.kUp << " " << p.kDown << " " << p.maxGrade;
 }

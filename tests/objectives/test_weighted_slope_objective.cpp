@@ -23,6 +23,8 @@ using terraplan::test::demOf;
 using terraplan::test::openRoads;
 using terraplan::test::Terrain;
 
+using terraplan::test::slopeParams;
+
 namespace
 {
     const double INF = std::numeric_limits<double>::infinity();
@@ -44,21 +46,13 @@ namespace
         return (1 + p.kUp * std::max(g, 0.0) + p.kDown * std::max(-g, 0.0)) * std::sqrt(1 + g * g);
     }
 
-    to::SlopeParams params(double kUp, double kDown, double maxGrade = INF)
-    {
-        to::SlopeParams p;
-        p.kUp = kUp;
-        p.kDown = kDown;
-        p.maxGrade = maxGrade;
-        return p;
-    }
 }  // namespace
 
 TEST(WeightedSlopeObjective, TiltedPlaneAlongAnAxisUpAndDown)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     const double a = 0.2, cell = 2.0;  // grade 0.2 along x, 2 m cells
-    const auto p = params(3.0, 0.5);
+    const auto p = slopeParams(3.0, 0.5);
     const Terrain t(openRoads(12, 1, cell), demOf(12, 1, cell, [&](double x, double) { return a * x; }), p);
     const double run = 10 * cell;  // (0.5,0.5) -> (10.5,0.5)
     const double up = run * (1 + p.kUp * a) * std::sqrt(1 + a * a);
@@ -74,7 +68,7 @@ TEST(WeightedSlopeObjective, TiltedPlaneAtAnAngle)
     // z = X / 4 - Y / 8 [m] on 2 m cells: every centre's z is exact in float32, and bilinear
     // interpolation reproduces a plane, so each piece has the plane's grade along the motion.
     const double cell = 2.0;
-    const auto p = params(2.5, 0.75);
+    const auto p = slopeParams(2.5, 0.75);
     const Terrain t(openRoads(10, 6, cell), demOf(10, 6, cell, [](double x, double y) { return x / 4 - y / 8; }), p);
     const double run = std::hypot(8.0, 4.0) * cell;  // (0.5,0.5) -> (8.5,4.5) [m]
     const double g = (8 * cell / 4 - 4 * cell / 8) / run;
@@ -89,7 +83,7 @@ TEST(WeightedSlopeObjective, EqualKIsSymmetric)
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const Terrain t(openRoads(9, 7, 1.5), demOf(9, 7, 1.5, [&](double, double) { return 2.0 * u(rng); }),
-                    params(1.5, 1.5));
+                    slopeParams(1.5, 1.5));
     EXPECT_TRUE(t.opt->isSymmetric());
     for (int i = 0; i < 50; ++i)
     {
@@ -107,7 +101,7 @@ TEST(WeightedSlopeObjective, GradeChangesPieceByPieceAlongEitherAxis)
     // over a cell long) would average the climbs and descents and cost less.
     const double cell = 1.5;
     const double h[4] = {0.0, 1.0, -0.5, 2.0};
-    const auto p = params(2.0, 0.5);
+    const auto p = slopeParams(2.0, 0.5);
     const double piece = std::hypot(3.0, 1.0) / 3 * cell;  // [m]
     double expected = 0.0;
     for (int i = 0; i < 3; ++i)
@@ -127,7 +121,7 @@ TEST(WeightedSlopeObjective, RoadWeightsScaleTheLineIntegral)
     // Weights 1..5 along a row of a plane of grade a: cost = cell (w0/2 + w1 + w2 + w3 + w4/2)
     // x the slope factor of a.
     const double a = 0.25, cell = 2.0;
-    const auto p = params(4.0, 1.0);
+    const auto p = slopeParams(4.0, 1.0);
     auto roads = std::make_shared<mp::RoadMap>(5, 1, std::vector<float>{1, 2, 3, 4, 5}, cell, "weights");
     const Terrain t(roads, demOf(5, 1, cell, [&](double x, double) { return a * x; }), p);
     const double road = cell * (0.5 + 2 + 3 + 4 + 2.5);
@@ -139,13 +133,13 @@ TEST(WeightedSlopeObjective, APieceSteeperThanMaxGradeCostsInfinity)
 {
     // A plane of grade exactly 0.5 (z = X / 2 on 1 m cells, exact in float32).
     const auto plane = demOf(6, 1, 1.0, [](double x, double) { return x / 2; });
-    EXPECT_NEAR(cost(Terrain(openRoads(6, 1, 1.0), plane, params(1, 0, 0.5)), 0.5, 0.5, 5.5, 0.5),
-                5 * factor(0.5, params(1, 0)), 1e-12);  // max_grade itself is allowed
-    EXPECT_EQ(cost(Terrain(openRoads(6, 1, 1.0), plane, params(1, 0, 0.499)), 0.5, 0.5, 5.5, 0.5), INF);
-    EXPECT_EQ(cost(Terrain(openRoads(6, 1, 1.0), plane, params(1, 0, 0.499)), 5.5, 0.5, 0.5, 0.5), INF);
+    EXPECT_NEAR(cost(Terrain(openRoads(6, 1, 1.0), plane, slopeParams(1, 0, 0.5)), 0.5, 0.5, 5.5, 0.5),
+                5 * factor(0.5, slopeParams(1, 0)), 1e-12);  // max_grade itself is allowed
+    EXPECT_EQ(cost(Terrain(openRoads(6, 1, 1.0), plane, slopeParams(1, 0, 0.499)), 0.5, 0.5, 5.5, 0.5), INF);
+    EXPECT_EQ(cost(Terrain(openRoads(6, 1, 1.0), plane, slopeParams(1, 0, 0.499)), 5.5, 0.5, 0.5, 0.5), INF);
     // A wall 3 m high along column 3: crossing it is out, running along its top is not.
     const Terrain wall(openRoads(6, 4, 1.0), demOf(6, 4, 1.0, [](double x, double) { return x > 3 && x < 4 ? 3 : 0; }),
-                       params(1, 0, 1.0));
+                       slopeParams(1, 0, 1.0));
     EXPECT_EQ(cost(wall, 0.5, 1.5, 5.5, 1.5), INF);
     EXPECT_NEAR(cost(wall, 3.5, 0.5, 3.5, 3.5), 3.0, 1e-12);
     EXPECT_NEAR(cost(wall, 0.5, 0.5, 2.5, 3.5), std::hypot(2.0, 3.0), 1e-12);
@@ -155,7 +149,7 @@ TEST(WeightedSlopeObjective, NoDataOrABlockedCellCostsInfinity)
 {
     auto dem = std::make_shared<mp::ElevationMap>(4, 1, std::vector<float>{0, 0, NAN, 0}, 1.0, "hole");
     auto roads = openRoads(4, 1, 1.0);
-    const auto p = params(1, 1);
+    const auto p = slopeParams(1, 1);
     EXPECT_EQ(to::weightedSlopeSegmentCost(*roads, *dem, p, 0.5, 0.5, 3.5, 0.5), INF);  // through the hole
     EXPECT_NEAR(to::weightedSlopeSegmentCost(*roads, *dem, p, 0.5, 0.5, 1.5, 0.5), 1.0, 1e-12);
     auto blocked = std::make_shared<mp::RoadMap>(4, 1, std::vector<float>{1, mp::BLOCKED, 1, 1}, 1.0, "blocked");
@@ -178,7 +172,7 @@ TEST(WeightedSlopeObjective, LatticeEdgesAreMotionCostsBetweenCentres)
         v = u(rng) < 0.08 ? NAN : static_cast<float>(2.0 * u(rng));
     z[0] = 0.f;
     const Terrain t(std::make_shared<mp::RoadMap>(w, h, weight, 1.25, "weights"),
-                    std::make_shared<mp::ElevationMap>(w, h, z, 1.25, "random"), params(3.0, 1.0, 0.9));
+                    std::make_shared<mp::ElevationMap>(w, h, z, 1.25, "random"), slopeParams(3.0, 1.0, 0.9));
     const auto view = t.opt->latticeView();
     const auto &kernel = std::get<to::WeightedSlopeKernel>(view->kernel());
     int edges = 0, missing = 0;
@@ -214,7 +208,7 @@ TEST(WeightedSlopeObjective, HeuristicIsALowerBound)
         v = static_cast<float>(0.5 + u(rng));
     const Terrain t(std::make_shared<mp::RoadMap>(10, 10, weight, 2.0, "weights"),
                     demOf(10, 10, 2.0, [&](double x, double y) { return std::sin(x / 3) * std::cos(y / 4) * 3; }),
-                    params(2.0, 0.5));
+                    slopeParams(2.0, 0.5));
     ob::ScopedState<> a(t.si), b(t.si);
     for (int i = 0; i < 200; ++i)
     {
@@ -225,7 +219,7 @@ TEST(WeightedSlopeObjective, HeuristicIsALowerBound)
         EXPECT_LE(t.opt->motionCostHeuristic(a.get(), b.get()).value(), t.opt->motionCost(a.get(), b.get()).value());
     }
     // Flat ground of the lightest weight: the bound is the cost.
-    const Terrain flat(openRoads(5, 5, 2.0), demOf(5, 5, 2.0, [](double, double) { return 1.0; }), params(2, 2));
+    const Terrain flat(openRoads(5, 5, 2.0), demOf(5, 5, 2.0, [](double, double) { return 1.0; }), slopeParams(2, 2));
     ob::ScopedState<> s(flat.si), g(flat.si);
     s[0] = 0.5;
     s[1] = 1.0;
@@ -237,16 +231,16 @@ TEST(WeightedSlopeObjective, HeuristicIsALowerBound)
 
 TEST(WeightedSlopeObjective, RefusesBadParametersAndSizes)
 {
-    const Terrain t(openRoads(3, 3, 1.0), demOf(3, 3, 1.0, [](double, double) { return 0.0; }), params(1, 0));
+    const Terrain t(openRoads(3, 3, 1.0), demOf(3, 3, 1.0, [](double, double) { return 0.0; }), slopeParams(1, 0));
     const auto make = [&](const to::SlopeParams &p, const mp::ElevationMapPtr &dem)
     { return std::make_shared<to::WeightedSlopeObjective>(t.si, t.roads, dem, p); };
-    EXPECT_NO_THROW(make(params(0, 0), t.dem));
-    EXPECT_THROW(make(params(-1, 0), t.dem), std::invalid_argument);
-    EXPECT_THROW(make(params(0, -0.5), t.dem), std::invalid_argument);
-    EXPECT_THROW(make(params(NAN, 0), t.dem), std::invalid_argument);
-    EXPECT_THROW(make(params(INF, 0), t.dem), std::invalid_argument);
-    EXPECT_THROW(make(params(1, 0, 0.0), t.dem), std::invalid_argument);
-    EXPECT_THROW(make(params(1, 0, NAN), t.dem), std::invalid_argument);
-    EXPECT_THROW(make(params(1, 0), demOf(4, 3, 1.0, [](double, double) { return 0.0; })), std::invalid_argument);
-    EXPECT_THROW(make(params(1, 0), nullptr), std::invalid_argument);
+    EXPECT_NO_THROW(make(slopeParams(0, 0), t.dem));
+    EXPECT_THROW(make(slopeParams(-1, 0), t.dem), std::invalid_argument);
+    EXPECT_THROW(make(slopeParams(0, -0.5), t.dem), std::invalid_argument);
+    EXPECT_THROW(make(slopeParams(NAN, 0), t.dem), std::invalid_argument);
+    EXPECT_THROW(make(slopeParams(INF, 0), t.dem), std::invalid_argument);
+    EXPECT_THROW(make(slopeParams(1, 0, 0.0), t.dem), std::invalid_argument);
+    EXPECT_THROW(make(slopeParams(1, 0, NAN), t.dem), std::invalid_argument);
+    EXPECT_THROW(make(slopeParams(1, 0), demOf(4, 3, 1.0, [](double, double) { return 0.0; })), std::invalid_argument);
+    EXPECT_THROW(make(slopeParams(1, 0), nullptr), std::invalid_argument);
 }

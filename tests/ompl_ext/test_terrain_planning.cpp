@@ -33,16 +33,20 @@ namespace
     using terraplan::test::openRoads;
     using terraplan::test::Terrain;
 
+    /** GridAStar or GridDijkstra on \e si. */
+    ob::PlannerPtr gridPlanner(const ob::SpaceInformationPtr &si, bool astar)
+    {
+        if (astar)
+            return std::make_shared<te::GridAStar>(si);
+        return std::make_shared<te::GridDijkstra>(si);
+    }
+
     /** Solve with a grid planner; returns the solution cost (inf if none). */
     double plan(const Terrain &t, bool astar, double sx, double sy, double gx, double gy,
                 ompl::geometric::PathGeometric *pathOut = nullptr)
     {
         const auto pdef = terraplan::state_spaces::makeRasterProblem(t.si, sx, sy, gx, gy, t.opt);
-        ob::PlannerPtr planner;
-        if (astar)
-            planner = std::make_shared<te::GridAStar>(t.si);
-        else
-            planner = std::make_shared<te::GridDijkstra>(t.si);
+        const ob::PlannerPtr planner = gridPlanner(t.si, astar);
         planner->setProblemDefinition(pdef);
         if (planner->solve(10.0) != ob::PlannerStatus::EXACT_SOLUTION)
             return std::numeric_limits<double>::infinity();
@@ -265,11 +269,7 @@ TEST(TerrainPlanning, GoalRegionOnRandomDemsAgainstBruteForce)
         {
             const auto pdef = terraplan::state_spaces::makeRasterProblem(t.si, sx + 0.5, sy + 0.5, gx, h / 2.0, t.opt);
             pdef->setGoal(std::make_shared<RightOf>(t.si, gx));
-            ob::PlannerPtr planner;
-            if (astar)
-                planner = std::make_shared<te::GridAStar>(t.si);
-            else
-                planner = std::make_shared<te::GridDijkstra>(t.si);
+            const ob::PlannerPtr planner = gridPlanner(t.si, astar);
             planner->setProblemDefinition(pdef);
             ASSERT_EQ(planner->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION) << "trial " << trial;
             EXPECT_NEAR(pdef->getSolutionPath()->cost(t.opt).value(), expected, 1e-9 * expected)

@@ -11,6 +11,7 @@
 
 #include <ompl/base/SpaceInformation.h>
 
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -35,6 +36,17 @@ namespace terraplan
 
         /** \brief A terrain problem: \e roads restricted to the DEM's data, the terrain
             SpaceInformation with the parameters' max grade, and the weighted-slope objective. */
+        /** Slope parameters k_up, k_down and max_grade. */
+        inline objectives::SlopeParams slopeParams(double kUp, double kDown,
+                                                   double maxGrade = std::numeric_limits<double>::infinity())
+        {
+            objectives::SlopeParams p;
+            p.kUp = kUp;
+            p.kDown = kDown;
+            p.maxGrade = maxGrade;
+            return p;
+        }
+
         struct Terrain
         {
             maps::RoadMapPtr roads;
