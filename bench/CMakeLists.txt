@@ -1,4 +1,4 @@
-# Benchmarks print figures; they assert nothing (see README, Performance).
+# Benchmarks print figures; they assert nothing (docs/benchmarks.md).
 add_executable(grid_bench grid_bench.cpp)
 target_link_libraries(grid_bench PRIVATE terraplan)
 target_include_directories(grid_bench PRIVATE ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,7 @@
 // A real Slurm: tests/slurm/local-slurm.sh starts munged, slurmctld and slurmd (Debian's
 // slurm-wlm) on this machine in a temporary folder, the test submits
 // scripts/slurm/bench-array.sbatch as a 2-task array over maps/demo.cfg and
-// scripts/slurm/bench-merge.sbatch as the job depending on it, as the README says, waits for
+// scripts/slurm/bench-merge.sbatch as the job depending on it, as docs/bench.md says, waits for
 // them, and compares the merged database with one unsharded run of the same config. Skipped,
 // saying why, where Slurm cannot start (no packages, not root, daemons not coming up).
 #include "tests/support/CliRunner.h"

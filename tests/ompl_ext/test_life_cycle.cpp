@@ -21,7 +21,7 @@
 #include <cctype>
 #include <random>
 
-// --- the README example, verbatim (README "Using it from your own OMPL program") ---------
+// --- the README example, verbatim (README.md, "The library") ---------
 #include <terraplan/maps/RoadMapIO.h>
 #include <terraplan/objectives/RoadCostObjective.h>
 #include <terraplan/ompl_ext/GridAStar.h>
@@ -109,7 +109,7 @@ TEST(LifeCycle, ReadmeCarriesTheTestedExample)
     ASSERT_GT(example.size(), 500u);
     const std::string readme = squeezed(terraplan::test::readFile(std::string(TERRAPLAN_SOURCE_DIR) + "/README.md"));
     EXPECT_NE(readme.find(example), std::string::npos)
-        << "README.md's \"Planner life cycle\" snippet differs from the tested code in test_life_cycle.cpp";
+        << "README.md's \"The library\" snippet differs from the tested code in test_life_cycle.cpp";
 }
 
 namespace

@@ -22,7 +22,7 @@ namespace terraplan
                 c - h'(a) + h'(b) are >= s c >= s c_min, so buckets of width s c_min serve it
                 exactly, as for Dijkstra: the same costs as an exact heap on f. The price is a
                 slightly weaker heuristic (a few per cent more expansions on the paper's queries,
-                see README-queue.md); the gain, no sifting. A* works with any consistent heuristic,
+                see docs/benchmarks.md); the gain, no sifting. A* works with any consistent heuristic,
                 so closed cells keep their exact costs. Weighted A* (keys not monotone) and
                 kernels without a bound use a BinaryHeapQueue instead. */
             class AStarQueue
