@@ -115,6 +115,9 @@ TEST(PlannerFigures, NoSolutionNoBestCost)
 
 TEST(PlannerFigures, HeapInUseSeesAnAllocation)
 {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer replaces malloc: glibc's mallinfo2 does not see its blocks";
+#endif
     // Small blocks: glibc serves large ones by mmap, outside the heap mallinfo2 counts.
     const std::size_t before = te::heapInUse();
     std::vector<std::unique_ptr<char[]>> blocks;
