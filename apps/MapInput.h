@@ -14,14 +14,14 @@ namespace terraplan
         /** \brief How the command line names a road map. */
         struct MapInput
         {
-            std::string map;                 ///< --map: colour-coded image (with legend) or weight raster
-            std::string legend;              ///< --legend: "paper" or a legend file; empty = weight raster
-            std::string mask;                ///< --mask: binary road mask
-            std::optional<float> weight;     ///< --weight: uniform weight on the mask
-            std::string weights;             ///< --weights: weight raster on the mask
-            std::optional<double> noData;    ///< --nodata: weight value meaning blocked
-            std::optional<double> cellSize;  ///< --cell-size [m]
-            maps::RasterLimits limits;       ///< --max-cells; the largest raster loaded (DEM too)
+            std::string map;                         ///< --map: colour-coded image (with legend) or weight raster
+            std::string legend;                      ///< --legend: "paper" or a legend file; empty = weight raster
+            std::string mask;                        ///< --mask: binary road mask
+            std::optional<float> weight;             ///< --weight: uniform weight on the mask
+            std::string weights;                     ///< --weights: weight raster on the mask
+            std::optional<double> noData;            ///< --nodata: weight value meaning blocked
+            std::optional<maps::CellSize> cellSize;  ///< --cell-size DX[,DY] [m]
+            maps::RasterLimits limits;               ///< --max-cells; the largest raster loaded (DEM too)
         };
 
         /** \brief Load the map the input names; throws std::exception with a clear message. */

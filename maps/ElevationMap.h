@@ -21,13 +21,15 @@ namespace terraplan
             /** \brief A DEM of the given size, z row by row [m] (NaN = no data), cell size [m].
                 Throws MapError naming \e source if sizes disagree, the cell size is not finite
                 and > 0, or no cell has data. */
-            ElevationMap(int width, int height, std::vector<float> z, double cellSize, std::string source = "");
+            ElevationMap(int width, int height, std::vector<float> z, CellSize cellSize, std::string source = "");
 
             int width() const { return width_; }
             int height() const { return height_; }
             std::size_t size() const { return z_.size(); }
-            /** \brief Side of a cell [m]. */
-            double cellSize() const { return cellSize_; }
+            /** \brief Size of a cell [m] (dx, dy). */
+            const CellSize &cell() const { return cellSize_; }
+            /** \brief Legacy square-cell accessor (dx); every user moves to cell(). */
+            double cellSize() const { return cellSize_.dx; }
             const std::string &source() const { return source_; }
 
             /** \brief z at the centre of an inside cell [m] (NaN = no data). */
@@ -53,7 +55,7 @@ namespace terraplan
             int width_;
             int height_;
             std::vector<float> z_;
-            double cellSize_;
+            CellSize cellSize_;
             std::string source_;
             float minZ_{0.f};
             float maxZ_{0.f};

@@ -17,11 +17,11 @@ namespace terraplan
         /** \brief How to read a DEM. */
         struct DemOptions
         {
-            double zScale{1.0};              ///< metres per raster unit (grey level for 8/16-bit images)
-            double zOffset{0.0};             ///< metres added after scaling
-            std::optional<double> noData;    ///< raster value meaning no data (default: the band's own)
-            std::optional<double> cellSize;  ///< [m]; default from the georeference
-            RasterLimits limits;             ///< the largest DEM read (checked before any pixel is)
+            double zScale{1.0};                ///< metres per raster unit (grey level for 8/16-bit images)
+            double zOffset{0.0};               ///< metres added after scaling
+            std::optional<double> noData;      ///< raster value meaning no data (default: the band's own)
+            std::optional<CellSize> cellSize;  ///< [m]; default from the georeference
+            RasterLimits limits;               ///< the largest DEM read (checked before any pixel is)
         };
 
         /** \brief Read a one-band DEM through GDAL (float GeoTIFF, 8/16-bit grey PNG/JPEG/TIFF;

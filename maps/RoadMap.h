@@ -20,7 +20,8 @@ namespace terraplan
             /** \brief A map of the given size with every weight given row by row (BLOCKED for
                 blocked cells). Throws MapError (naming \e source) if a weight is NaN, <= 0 or
                 -inf, if the size does not match, or if no cell is free. */
-            RoadMap(int width, int height, std::vector<float> weights, double cellSize = 1.0, std::string source = "");
+            RoadMap(int width, int height, std::vector<float> weights, CellSize cellSize = 1.0,
+                    std::string source = "");
 
             /** \brief Number of columns. */
             int width() const { return width_; }
@@ -28,8 +29,10 @@ namespace terraplan
             int height() const { return height_; }
             /** \brief Number of cells. */
             std::size_t size() const { return weights_.size(); }
-            /** \brief Side of a cell [m]. */
-            double cellSize() const { return cellSize_; }
+            /** \brief Size of a cell [m] (dx, dy). */
+            const CellSize &cell() const { return cellSize_; }
+            /** \brief Legacy square-cell accessor (dx); every user moves to cell(). */
+            double cellSize() const { return cellSize_.dx; }
             /** \brief Where the map came from (file name), for messages. */
             const std::string &source() const { return source_; }
 
@@ -62,7 +65,7 @@ namespace terraplan
             int width_;
             int height_;
             std::vector<float> weights_;
-            double cellSize_;
+            CellSize cellSize_;
             std::string source_;
             float minWeight_{BLOCKED};
             float maxWeight_{0.f};

@@ -2,6 +2,7 @@
 #define TERRAPLAN_MAPS_TYPES_H
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -20,6 +21,27 @@ namespace terraplan
             int y{0};
             bool operator==(const Cell &o) const { return x == o.x && y == o.y; }
             bool operator!=(const Cell &o) const { return !(*this == o); }
+        };
+
+        /** \brief The size of a cell [m]: dx along x (columns, east-west on a north-up map), dy
+            along y (rows). Cells need not be square; every length in an objective, validator or
+            heuristic is measured with these. A single number means a square cell. */
+        struct CellSize
+        {
+            double dx{1.0};  ///< [m] along x (one column)
+            double dy{1.0};  ///< [m] along y (one row)
+            CellSize() = default;
+            /** \brief A square cell of side \e side [m]. */
+            CellSize(double side) : dx(side), dy(side) {}  // NOLINT: implicit on purpose
+            CellSize(double x, double y) : dx(x), dy(y) {}
+            /** \brief Whether dx == dy. */
+            bool isSquare() const { return dx == dy; }
+            /** \brief Whether both sides are finite and > 0. */
+            bool isValid() const { return dx > 0.0 && dy > 0.0 && dx < HUGE_VAL && dy < HUGE_VAL; }
+            /** \brief Length [m] of a displacement of (px, py) cells. */
+            double length(double px, double py) const { return std::hypot(px * dx, py * dy); }
+            bool operator==(const CellSize &o) const { return dx == o.dx && dy == o.dy; }
+            bool operator!=(const CellSize &o) const { return !(*this == o); }
         };
 
         /** \brief Weight of a blocked cell; every free weight is finite and > 0. */

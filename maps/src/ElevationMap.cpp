@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <limits>
 
-terraplan::maps::ElevationMap::ElevationMap(int width, int height, std::vector<float> z, double cellSize,
+terraplan::maps::ElevationMap::ElevationMap(int width, int height, std::vector<float> z, CellSize cellSize,
                                             std::string source)
     : width_(width), height_(height), z_(std::move(z)), cellSize_(cellSize), source_(std::move(source))
 {
@@ -14,7 +14,7 @@ terraplan::maps::ElevationMap::ElevationMap(int width, int height, std::vector<f
     if (static_cast<std::size_t>(width) * static_cast<std::size_t>(height) != z_.size())
         throw MapError(source_, "DEM of " + std::to_string(width) + " x " + std::to_string(height) + " cells has " +
                                     std::to_string(z_.size()) + " values");
-    if (!(cellSize > 0.0) || !std::isfinite(cellSize))
+    if (!cellSize.isValid())
         throw MapError(source_, "DEM cell size must be finite and > 0 [m]");
     minZ_ = std::numeric_limits<float>::infinity();
     maxZ_ = -minZ_;

@@ -18,6 +18,7 @@
 
 namespace
 {
+    using terraplan::maps::CellSize;
     using terraplan::maps::ElevationMap;
     using terraplan::maps::MapError;
 
@@ -124,7 +125,7 @@ terraplan::maps::ElevationMap terraplan::maps::loadElevationMap(const std::strin
     const auto geo = raster.geoReference();
     if (!options.cellSize && !geo)
         throw MapError(path, "DEM has no georeference: give its cell size [m] (grades depend on it)");
-    const double cellSize = raster.cellSize(options.cellSize);
+    const CellSize cellSize = raster.cellSize(options.cellSize);
     const auto noData = options.noData ? options.noData : raster.noData(1);
     const auto values = raster.readBand(1);
     std::vector<float> z(values.size());

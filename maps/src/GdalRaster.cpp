@@ -203,11 +203,11 @@ std::optional<terraplan::maps::GeoReference> terraplan::maps::detail::GdalRaster
     return geo;
 }
 
-double terraplan::maps::detail::GdalRaster::cellSize(std::optional<double> given) const
+terraplan::maps::CellSize terraplan::maps::detail::GdalRaster::cellSize(std::optional<CellSize> given) const
 {
     if (given)
     {
-        if (!(*given > 0.0) || !std::isfinite(*given))
+        if (!given->isValid())
             throw MapError(path_, "cell size must be finite and > 0 [m]");
         return *given;
     }

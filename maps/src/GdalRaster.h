@@ -54,7 +54,7 @@ namespace terraplan
                 std::optional<GeoReference> geoReference() const;
                 /** \brief Cell size [m]: \e given if set, else from the geotransform (square,
                     north-up, projected CRS), else 1 m. Throws if the geotransform gives none. */
-                double cellSize(std::optional<double> given) const;
+                CellSize cellSize(std::optional<CellSize> given) const;
 
             private:
                 std::string path_;

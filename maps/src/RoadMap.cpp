@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-terraplan::maps::RoadMap::RoadMap(int width, int height, std::vector<float> weights, double cellSize,
+terraplan::maps::RoadMap::RoadMap(int width, int height, std::vector<float> weights, CellSize cellSize,
                                   std::string source)
     : width_(width), height_(height), weights_(std::move(weights)), cellSize_(cellSize), source_(std::move(source))
 {
@@ -14,8 +14,9 @@ terraplan::maps::RoadMap::RoadMap(int width, int height, std::vector<float> weig
     if (static_cast<std::size_t>(width) * static_cast<std::size_t>(height) != weights_.size())
         throw MapError(source_, "map of " + std::to_string(width) + " x " + std::to_string(height) + " cells has " +
                                     std::to_string(weights_.size()) + " weights");
-    if (!(cellSize > 0.0) || !std::isfinite(cellSize))
-        throw MapError(source_, "cell size must be finite and > 0, got " + std::to_string(cellSize));
+    if (!cellSize.isValid())
+        throw MapError(source_, "cell size must be finite and > 0, got " + std::to_string(cellSize.dx) + " x " +
+                                    std::to_string(cellSize.dy) + " m");
     for (std::size_t i = 0; i < weights_.size(); ++i)
     {
         const float w = weights_[i];

@@ -36,7 +36,7 @@ namespace
     }
 
     terraplan::maps::RoadMap finish(const GdalRaster &raster, int w, int h, std::vector<float> weights,
-                                    std::optional<double> cellSize)
+                                    std::optional<terraplan::maps::CellSize> cellSize)
     {
         terraplan::maps::RoadMap map(w, h, std::move(weights), raster.cellSize(cellSize), raster.path());
         map.setGeoReference(raster.geoReference());
@@ -115,7 +115,8 @@ std::vector<bool> terraplan::maps::readMask(const std::string &maskPath, int &wi
 }
 
 terraplan::maps::RoadMap terraplan::maps::loadColourMap(const std::string &path, const Legend &legend,
-                                                        std::optional<double> cellSize, const RasterLimits &limits)
+                                                        std::optional<terraplan::maps::CellSize> cellSize,
+                                                        const RasterLimits &limits)
 {
     GdalRaster raster(path);
     checkSize(raster, limits);
@@ -160,7 +161,8 @@ terraplan::maps::RoadMap terraplan::maps::loadColourMap(const std::string &path,
 }
 
 terraplan::maps::RoadMap terraplan::maps::loadWeightRaster(const std::string &path, std::optional<double> noData,
-                                                           std::optional<double> cellSize, const RasterLimits &limits)
+                                                           std::optional<terraplan::maps::CellSize> cellSize,
+                                                           const RasterLimits &limits)
 {
     GdalRaster raster(path);
     checkSize(raster, limits);
@@ -169,7 +171,8 @@ terraplan::maps::RoadMap terraplan::maps::loadWeightRaster(const std::string &pa
 }
 
 terraplan::maps::RoadMap terraplan::maps::loadMaskMap(const std::string &maskPath, float weight,
-                                                      std::optional<double> cellSize, const RasterLimits &limits)
+                                                      std::optional<terraplan::maps::CellSize> cellSize,
+                                                      const RasterLimits &limits)
 {
     if (!(weight > 0.f) || !std::isfinite(weight))
         throw MapError(maskPath, "uniform road weight must be finite and > 0");
@@ -183,7 +186,8 @@ terraplan::maps::RoadMap terraplan::maps::loadMaskMap(const std::string &maskPat
 }
 
 terraplan::maps::RoadMap terraplan::maps::loadMaskMap(const std::string &maskPath, const std::string &weightPath,
-                                                      std::optional<double> noData, std::optional<double> cellSize,
+                                                      std::optional<double> noData,
+                                                      std::optional<terraplan::maps::CellSize> cellSize,
                                                       const RasterLimits &limits)
 {
     GdalRaster maskRaster(maskPath);
