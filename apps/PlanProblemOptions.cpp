@@ -24,7 +24,7 @@ namespace
                 return po::value<double>();
             case Kind::FLOAT:
                 return po::value<float>();
-            default:  // text, and --max-cells read by wholeArgument (po's unsigned types take -1)
+            default:  // text, --max-cells read by wholeArgument (po's unsigned types take -1), --cell-size
                 return po::value<std::string>();
         }
     }
@@ -51,6 +51,16 @@ void terraplan::apps::readProblemOptions(const po::variables_map &vm, ProblemSpe
             case Kind::FLOAT:
                 key.set(spec, value.as<float>());
                 break;
+            case Kind::CELL:
+            {
+                const std::string text = value.as<std::string>();
+                const auto cell = parseCellSize(text);
+                if (!cell)
+                    throw std::invalid_argument(std::string("--") + key.cli + " " + echoedText(text) + " " +
+                                                CELL_SIZE_EXPECTED);
+                key.set(spec, *cell);
+                break;
+            }
             case Kind::CELLS:
                 key.set(spec, wholeArgument(std::string("--") + key.cli, value.as<std::string>(), 1,
                                             maps::MAX_INDEXABLE_CELLS));

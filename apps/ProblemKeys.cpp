@@ -51,8 +51,9 @@ namespace
          [](ProblemSpec &p, const ProblemValue &v) { p.map.weight = std::get<float>(v); }},
         {"nodata", "nodata", Kind::NUMBER, "weight value meaning blocked", "the raster's nodata", true,
          [](ProblemSpec &p, const ProblemValue &v) { p.map.noData = number(v); }},
-        {"cell_size", "cell-size", Kind::NUMBER, "cell size [m]", "from the georeference, else 1; a DEM needs one",
-         true, [](ProblemSpec &p, const ProblemValue &v) { p.map.cellSize = number(v); }},
+        {"cell_size", "cell-size", Kind::CELL, "cell size [m]: DX (square) or DX,DY (along x, along y)",
+         "from the georeference, else 1; a DEM needs one", true,
+         [](ProblemSpec &p, const ProblemValue &v) { p.map.cellSize = std::get<terraplan::maps::CellSize>(v); }},
         {"dem", "dem", Kind::PATH, "elevation model: plan on terrain with the weighted-slope cost", "", true,
          [](ProblemSpec &p, const ProblemValue &v) { p.dem = text(v); }},
         {"z_scale", "z-scale", Kind::NUMBER, "DEM metres per raster unit", "1", true,
@@ -73,6 +74,30 @@ namespace
     };
     // clang-format on
 }  // namespace
+
+const char *const terraplan::apps::CELL_SIZE_EXPECTED = "is not a cell size (DX or DX,DY, each a number > 0 [m])";
+
+std::optional<terraplan::maps::CellSize> terraplan::apps::parseCellSize(const std::string &text)
+{
+    const auto comma = text.find(',');
+    const auto side = [](const std::string &part) -> std::optional<double>
+    {
+        const auto v = maps::parseFiniteNumber(part);
+        if (!v || !(*v > 0.0))
+            return std::nullopt;
+        return v;
+    };
+    if (comma == std::string::npos)
+    {
+        const auto d = side(text);
+        return d ? std::optional<maps::CellSize>(maps::CellSize(*d)) : std::nullopt;
+    }
+    const auto dx = side(text.substr(0, comma));
+    const auto dy = side(text.substr(comma + 1));  // "1,2,3": "2,3" is not a number
+    if (!dx || !dy)
+        return std::nullopt;
+    return maps::CellSize(*dx, *dy);
+}
 
 const std::vector<terraplan::apps::ProblemKey> &terraplan::apps::problemKeys()
 {
@@ -116,6 +141,13 @@ terraplan::apps::ProblemValue terraplan::apps::iniProblemValue(const ProblemKey 
             if (!v)
                 throw std::invalid_argument(echoedText(text) + " is not a number");
             return key.kind == Kind::FLOAT ? ProblemValue(static_cast<float>(*v)) : ProblemValue(*v);
+        }
+        case Kind::CELL:
+        {
+            const auto c = parseCellSize(text);
+            if (!c)
+                throw std::invalid_argument(echoedText(text) + " " + CELL_SIZE_EXPECTED);
+            return *c;
         }
         case Kind::CELLS:
         {

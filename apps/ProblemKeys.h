@@ -4,7 +4,10 @@
 #include "apps/IniFile.h"
 #include "apps/Problem.h"
 
+#include <terraplan/maps/Types.h>
+
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -21,12 +24,23 @@ namespace terraplan
             COST,    ///< exact | paper | slope
             NUMBER,  ///< a double (plan: as boost::program_options reads it; bench: finite)
             FLOAT,   ///< a float (the same)
-            CELLS    ///< a whole number of cells from 1 to maps::MAX_INDEXABLE_CELLS
+            CELLS,   ///< a whole number of cells from 1 to maps::MAX_INDEXABLE_CELLS
+            CELL     ///< a cell size [m]: DX (square) or DX,DY, each finite and > 0 (parseCellSize)
         };
 
         /** \brief A problem key's value once read: std::string for PATH, LEGEND and COST, double
-            for NUMBER, float for FLOAT, std::uint64_t for CELLS. */
-        using ProblemValue = std::variant<std::string, double, float, std::uint64_t>;
+            for NUMBER, float for FLOAT, std::uint64_t for CELLS, maps::CellSize for CELL. */
+        using ProblemValue = std::variant<std::string, double, float, std::uint64_t, maps::CellSize>;
+
+        /** \brief A cell size [m] as plan's --cell-size and bench's cell_size give it: "DX" (a
+            square cell) or "DX,DY" (DX along x, east-west; DY along y), each a finite number > 0
+            (no spaces, at most one comma); nullopt for anything else ("0", "-1", "nan", "1,",
+            "1,2,3"). */
+        std::optional<maps::CellSize> parseCellSize(const std::string &text);
+
+        /** \brief What a refused cell size is not, after its echoed text: "is not a cell size
+            (DX or DX,DY, each a number > 0 [m])". */
+        extern const char *const CELL_SIZE_EXPECTED;
 
         /** \brief One key of the problem (what to plan on), in both dialects: `terraplan plan
             --cli-name VALUE` and bench's `[problem] ini_name = VALUE`. The one list of them is

@@ -2,6 +2,7 @@
 terraplan_library(maps
   SOURCES
     src/Clearance.cpp
+    src/DistanceTransform.cpp
     src/ElevationMap.cpp
     src/ElevationMapIO.cpp
     src/GdalMessages.cpp
@@ -13,6 +14,7 @@ terraplan_library(maps
     src/TerrainRoads.cpp
   HEADERS
     Clearance.h
+    DistanceTransform.h
     ElevationMap.h
     ElevationMapIO.h
     GdalMessages.h

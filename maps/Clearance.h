@@ -10,8 +10,8 @@ namespace terraplan
     namespace maps
     {
         /** \brief Per cell, the Euclidean distance [m] from the cell centre to the nearest point
-            of a blocked cell or of the map's outside (exact distance transform between centres,
-            minus half a cell); 0 on blocked cells. */
+            of a blocked cell or of the map's outside, on the map's cells dx x dy (an exact
+            anisotropic distance transform, maps::distanceToBlocked); 0 on blocked cells. */
         std::vector<float> clearanceMap(const RoadMap &map);
     }  // namespace maps
 }  // namespace terraplan

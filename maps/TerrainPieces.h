@@ -15,8 +15,9 @@ namespace terraplan
             along either axis (so every lattice edge, orthogonal or diagonal, is exactly one
             piece), and calls visit(xa, ya, xb, yb, grade) for each, in order. z is the DEM's
             bilinear elevation at the piece ends (exact at cell centres); grade = dz / horizontal
-            length [rise/run, both m]; NaN when an end has no data, 0 for a zero-length motion.
-            The visitor returns false to stop; the function returns false if it was stopped. */
+            length [rise/run, both m], the length measured on the DEM's cells (dx, dy); NaN when
+            an end has no data, 0 for a zero-length motion. The visitor returns false to stop;
+            the function returns false if it was stopped. */
         template <class Visitor>
         bool forEachTerrainPiece(const ElevationMap &dem, double x0, double y0, double x1, double y1, Visitor &&visit)
         {
@@ -26,7 +27,11 @@ namespace terraplan
             if (!std::isfinite(span))
                 return false;
             const int n = std::max(1, static_cast<int>(std::ceil(span)));
-            const double runPerPiece = std::hypot(dx, dy) / n * dem.cellSize();  // [m]
+            // Horizontal length of a piece [m]: hypot(dx (x1 - x0), dy (y1 - y0)) / n (on a square
+            // cell hypot(x1 - x0, y1 - y0) / n x side, the order square maps always used).
+            const CellSize &cell = dem.cell();
+            const double runPerPiece =
+                cell.isSquare() ? std::hypot(dx, dy) / n * cell.dx : std::hypot(dx * cell.dx, dy * cell.dy) / n;
             double xa = x0, ya = y0;
             double za = dem.at(x0, y0);
             for (int i = 1; i <= n; ++i)

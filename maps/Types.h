@@ -40,6 +40,13 @@ namespace terraplan
             bool isValid() const { return dx > 0.0 && dy > 0.0 && dx < HUGE_VAL && dy < HUGE_VAL; }
             /** \brief Length [m] of a displacement of (px, py) cells. */
             double length(double px, double py) const { return std::hypot(px * dx, py * dy); }
+            /** \brief \e factor x the length [m] of a displacement of (px, py) cells. On a square
+                cell it is factor x hypot(px, py) x dx, in that order, as square maps were always
+                measured (so their costs keep every digit); else factor x hypot(px dx, py dy). */
+            double scaledLength(double factor, double px, double py) const
+            {
+                return isSquare() ? factor * std::hypot(px, py) * dx : factor * std::hypot(px * dx, py * dy);
+            }
             bool operator==(const CellSize &o) const { return dx == o.dx && dy == o.dy; }
             bool operator!=(const CellSize &o) const { return !(*this == o); }
         };

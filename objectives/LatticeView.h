@@ -26,6 +26,11 @@ namespace terraplan
             return d >= 4;
         }
 
+        /** \brief The class of each direction's step: 0 = E-W (dx long), 1 = N-S (dy long),
+            2 = diagonal (hypot(dx, dy) long). Kernels keep one entry per direction, filled by
+            class, so an edge costs a table look-up and no branch. */
+        constexpr int LATTICE_STEP_CLASS[8] = {0, 0, 1, 1, 2, 2, 2, 2};
+
         /** \brief Octile distance between cells with the given costs per orthogonal and per
             diagonal step: the cheapest 8-connected step count when every step costs its minimum. */
         inline double octile(int x, int y, int gx, int gy, double orth, double diag)
@@ -35,57 +40,72 @@ namespace terraplan
             return ax > ay ? orth * (ax - ay) + diag * ay : orth * (ay - ax) + diag * ax;
         }
 
+        /** \brief Octile distance over rectangular cells: the least cost of an 8-connected path
+            from (x, y) to (gx, gy) when an E-W step costs \e ew, a N-S step \e ns and a diagonal
+            \e diag, with max(ew, ns) <= diag <= ew + ns (true of w_min x the step lengths dx, dy,
+            hypot(dx, dy)): min(ax, ay) diagonals, the rest straight,
+            min(ax, ay) diag + (ax - min) ew + (ay - min) ns. With ew == ns it is octile() to the
+            last digit. */
+        inline double octile(int x, int y, int gx, int gy, double ew, double ns, double diag)
+        {
+            const int ax = x > gx ? x - gx : gx - x;
+            const int ay = y > gy ? y - gy : gy - y;
+            return ax > ay ? ew * (ax - ay) + diag * ay : ns * (ay - ax) + diag * ax;
+        }
+
         /** \brief Edge costs of the exact road cost on the lattice: an edge between the centres
             of cells a and b is a segment that spends half its length in each, so its line
-            integral is step (w(a) + w(b)) / 2 x cell size, step 1 or sqrt(2). */
+            integral is (w(a) + w(b)) / 2 x its length: dx (E-W), dy (N-S) or hypot(dx, dy). */
         struct LineIntegralKernel
         {
             const std::uint8_t *neighbours;  ///< per cell, bit d set: edge to direction d exists
             const float *weight;             ///< per cell weight (BLOCKED on blocked cells)
-            double halfStep[2];              ///< [orthogonal, diagonal] step length / 2 [m]
-            double hOrth, hDiag;             ///< heuristic per orthogonal / diagonal step
+            double halfStep[8];              ///< per direction d: its step length / 2 [m]
+            double hx, hy, hDiag;            ///< w_min x the E-W, N-S, diagonal step length [m]
 
             std::uint8_t edges(CellIndex c) const { return neighbours[c]; }
             double edge(CellIndex a, CellIndex b, int d) const
             {
-                return halfStep[isDiagonal(d)] * (double(weight[a]) + double(weight[b]));
+                return halfStep[d] * (double(weight[a]) + double(weight[b]));
             }
-            /** \brief Admissible and consistent lower bound from cell (x, y) to cell (gx, gy):
-                octile distance x w_min. */
-            double heuristic(int x, int y, int gx, int gy) const { return octile(x, y, gx, gy, hOrth, hDiag); }
-            /** \brief A lower bound of every edge cost: w_min x the orthogonal step. */
-            double minEdgeCost() const { return std::min(hOrth, hDiag); }
+            /** \brief Admissible and consistent lower bound from cell (x, y) to cell (gx, gy): the
+                octile distance over dx, dy x w_min (the exact cost-to-go on a uniform map). */
+            double heuristic(int x, int y, int gx, int gy) const { return octile(x, y, gx, gy, hx, hy, hDiag); }
+            /** \brief A lower bound of every edge cost: w_min x min(dx, dy). */
+            double minEdgeCost() const { return std::min(std::min(hx, hy), hDiag); }
         };
 
         /** \brief Edge costs of the paper's step model: a step into b costs w(b) orthogonally,
-            1.4 w(b) diagonally; the start cell is not charged. Unitless (cells). */
+            1.4 w(b) diagonally; the start cell is not charged. Unitless (cells) whatever the cell
+            size, as the paper defines it. */
         struct PaperStepKernel
         {
             const std::uint8_t *neighbours;
             const float *weight;
-            double hOrth, hDiag;
+            double hx, hy, hDiag;  ///< w_min, w_min, 1.4 w_min: the least cost of each step
 
             std::uint8_t edges(CellIndex c) const { return neighbours[c]; }
             double edge(CellIndex, CellIndex b, int d) const { return (isDiagonal(d) ? 1.4 : 1.0) * weight[b]; }
             /** \brief Admissible and consistent: w_min (max + 0.4 min) of the cell differences. */
-            double heuristic(int x, int y, int gx, int gy) const { return octile(x, y, gx, gy, hOrth, hDiag); }
+            double heuristic(int x, int y, int gx, int gy) const { return octile(x, y, gx, gy, hx, hy, hDiag); }
             /** \brief A lower bound of every edge cost: w_min. */
-            double minEdgeCost() const { return std::min(hOrth, hDiag); }
+            double minEdgeCost() const { return std::min(std::min(hx, hy), hDiag); }
         };
 
         /** \brief Edge costs of the weighted-slope cost on the lattice: an edge is one terrain
             piece (maps::forEachTerrainPiece), so its cost is the road line integral times
-            slopeFactor(g) with g = (z(b) - z(a)) / (step x cell size), z the DEM at the centres.
-            Edges steeper than max_grade are absent from the masks. */
+            slopeFactor(g) with g = (z(b) - z(a)) / run, run its horizontal length (dx, dy or
+            hypot(dx, dy)) and z the DEM at the centres. Edges steeper than max_grade are absent
+            from the masks. */
         struct WeightedSlopeKernel
         {
             const std::uint8_t *neighbours;
             const float *weight;
             const float *z;        ///< per cell elevation [m]
-            double halfStep[2];    ///< [orthogonal, diagonal] step length / 2 [m]
-            double inverseRun[2];  ///< 1 / step length [1/m]
+            double halfStep[8];    ///< per direction d: its run / 2 [m]
+            double inverseRun[8];  ///< per direction d: 1 / its run [1/m]
             double kUp, kDown;
-            double hOrth, hDiag;  ///< w_min x step [m]: the slope factor is at least 1
+            double hx, hy, hDiag;  ///< w_min x the E-W, N-S, diagonal run [m]: the slope factor is >= 1
 
             /** \brief A square root per edge: planners evaluate a cell's edges before relaxing them. */
             static constexpr bool COSTLY_EDGES = true;
@@ -93,14 +113,23 @@ namespace terraplan
             std::uint8_t edges(CellIndex c) const { return neighbours[c]; }
             double edge(CellIndex a, CellIndex b, int d) const
             {
-                const bool diag = isDiagonal(d);
-                const double g = (double(z[b]) - double(z[a])) * inverseRun[diag];
-                return halfStep[diag] * (double(weight[a]) + double(weight[b])) * slopeFactor(g, kUp, kDown);
+                const double g = (double(z[b]) - double(z[a])) * inverseRun[d];
+                return halfStep[d] * (double(weight[a]) + double(weight[b])) * slopeFactor(g, kUp, kDown);
             }
-            double heuristic(int x, int y, int gx, int gy) const { return octile(x, y, gx, gy, hOrth, hDiag); }
-            /** \brief A lower bound of every edge cost: w_min x the orthogonal step (slope factor >= 1). */
-            double minEdgeCost() const { return std::min(hOrth, hDiag); }
+            /** \brief Admissible and consistent: the octile distance over dx, dy x w_min. */
+            double heuristic(int x, int y, int gx, int gy) const { return octile(x, y, gx, gy, hx, hy, hDiag); }
+            /** \brief A lower bound of every edge cost: w_min x min(dx, dy) (slope factor >= 1). */
+            double minEdgeCost() const { return std::min(std::min(hx, hy), hDiag); }
         };
+
+        /** \brief Per direction d, the value of its step class (LATTICE_STEP_CLASS):
+            {ew, ew, ns, ns, diag, diag, diag, diag}, into \e out (a kernel's table). */
+        inline void fillByStepClass(double (&out)[8], double ew, double ns, double diag)
+        {
+            const double byClass[3] = {ew, ns, diag};
+            for (int d = 0; d < 8; ++d)
+                out[d] = byClass[LATTICE_STEP_CLASS[d]];
+        }
 
         /** \brief The cell graph an objective offers grid planners: width x height cells, linear
             index y * width + x, cell (x, y) at the state (x + 0.5, y + 0.5); 8-connected edges

@@ -11,9 +11,13 @@ namespace terraplan
         OMPL_CLASS_FORWARD(TerrainStateSpace);
 
         /** \brief A RasterStateSpace whose states know their elevation (the DEM's bilinear z) and
-            whose distance includes the elevation change: sqrt(dx^2 + dy^2 + (dz / cell size)^2)
-            [cells]. It is a metric (the Euclidean distance of the points lifted onto the
-            terrain surface), so nearest-neighbour structures stay correct. */
+            whose distance is the Euclidean distance [m] of the points lifted onto the terrain,
+            divided by the shorter cell side u = min(dx, dy): sqrt((X dx)^2 + (Y dy)^2 + Z^2) / u
+            for a displacement of (X, Y) cells climbing Z [m]. On square cells it is
+            sqrt(X^2 + Y^2 + (Z / side)^2) [cells], as it always was (so OMPL's ranges, which
+            are fractions of the extent, keep their meaning in cells). It is a metric, so
+            nearest-neighbour structures stay correct, and distance x u is a lower bound of any
+            path's length over the terrain [m] (what the goal-region heuristics use). */
         class TerrainStateSpace : public RasterStateSpace
         {
         public:
@@ -22,7 +26,7 @@ namespace terraplan
 
             /** \brief Elevation of a state [m] (NaN where the DEM has no data). */
             double elevation(const ompl::base::State *state) const;
-            /** \brief Distance including the elevation change [cells]. */
+            /** \brief Distance including the elevation change [units of min(dx, dy)]. */
             double distance(const ompl::base::State *a, const ompl::base::State *b) const override;
             /** \brief Largest distance between two states of the space. */
             double getMaximumExtent() const override;

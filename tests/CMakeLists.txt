@@ -23,6 +23,7 @@ terraplan_test(test_maps
   maps/test_legend.cpp
   maps/test_road_map_io.cpp
   maps/test_clearance.cpp
+  maps/test_distance_transform.cpp
   maps/test_elevation_map.cpp
   maps/test_elevation_map_io.cpp
   maps/test_raster_limits.cpp

@@ -80,7 +80,7 @@ namespace
     {
         // DEMProcessing works in the dataset's units: give it a metric geotransform.
         terraplan::maps::GeoReference geo;
-        geo.geoTransform = {{0.0, dem.cellSize(), 0.0, 0.0, 0.0, -dem.cellSize()}};
+        geo.geoTransform = {{0.0, dem.cell().dx, 0.0, 0.0, 0.0, -dem.cell().dy}};
         Dataset src = memFloat(dem.width(), dem.height(), dem.values(), &geo);
         args.insert(args.begin(), {"-of", "MEM", "-compute_edges"});
         std::vector<char *> argv;
@@ -180,7 +180,7 @@ terraplan::maps::ElevationMap terraplan::maps::alignToRoads(const ElevationMap &
         *note = "DEM " + dem.source() + " (" + sizeText(dem.width(), dem.height()) +
                 ") resampled bilinearly onto the grid of " + roads.source() + " (" +
                 sizeText(roads.width(), roads.height()) + ")";
-    ElevationMap out(roads.width(), roads.height(), std::move(z), roads.cellSize(), dem.source());
+    ElevationMap out(roads.width(), roads.height(), std::move(z), roads.cell(), dem.source());
     out.setGeoReference(rg);
     return out;
 }

@@ -216,7 +216,7 @@ terraplan::maps::RoadMap terraplan::maps::applyMask(const RoadMap &weights, cons
     for (std::size_t i = 0; i < w.size(); ++i)
         if (!road[i])
             w[i] = BLOCKED;
-    RoadMap out(weights.width(), weights.height(), std::move(w), weights.cellSize(),
+    RoadMap out(weights.width(), weights.height(), std::move(w), weights.cell(),
                 weights.source() + " masked by " + maskPath);
     out.setGeoReference(weights.geoReference() ? weights.geoReference() : maskRaster.geoReference());
     return out;

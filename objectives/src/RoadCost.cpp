@@ -75,7 +75,6 @@ terraplan::objectives::CostModel terraplan::objectives::costModelFromString(cons
 
 double terraplan::objectives::exactSegmentCost(const RoadMap &map, double x0, double y0, double x1, double y1)
 {
-    const double length = std::hypot(x1 - x0, y1 - y0);
     double sum = 0.0;  // sum of w x fraction of the segment
     const bool ok = maps::traverseSegment(x0, y0, x1, y1,
                                           [&](int cx, int cy, double tIn, double tOut, maps::Step)
@@ -91,7 +90,8 @@ double terraplan::objectives::exactSegmentCost(const RoadMap &map, double x0, do
                                           });
     if (!ok && sum != INF)
         return INF;
-    return sum * length * map.cellSize();
+    // sum x the segment's length [m]: hypot(dx (x1 - x0), dy (y1 - y0)).
+    return map.cell().scaledLength(sum, x1 - x0, y1 - y0);
 }
 
 double terraplan::objectives::paperSegmentCost(const RoadMap &map, double x0, double y0, double x1, double y1)

@@ -4,6 +4,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace
@@ -44,8 +45,8 @@ ompl::base::Cost terraplan::objectives::RoadCostObjective::motionCostHeuristic(c
     const double *a = xy(s1);
     const double *b = xy(s2);
     const double wMin = map_->minWeight();
-    if (model_ == CostModel::EXACT)
-        return ompl::base::Cost(wMin * std::hypot(b[0] - a[0], b[1] - a[1]) * map_->cellSize());
+    if (model_ == CostModel::EXACT)  // w_min x the straight length [m]
+        return ompl::base::Cost(map_->cell().scaledLength(wMin, b[0] - a[0], b[1] - a[1]));
     // Paper: the chain needs at least max(|dcx|, |dcy|) steps between the two cells, of which
     // min(...) can be diagonal at 1.4 each: w_min (max + 0.4 min).
     const double dcx = std::abs(std::floor(b[0]) - std::floor(a[0]));
@@ -61,8 +62,9 @@ ompl::base::Cost terraplan::objectives::RoadCostObjective::goalHeuristic(const o
         return identityCost();
     const double d = std::max(0.0, region->distanceGoal(s));  // [cells]
     const double wMin = map_->minWeight();
+    // A path d cells long in pixel coordinates is at least d x min(dx, dy) metres long.
     if (model_ == CostModel::EXACT)
-        return ompl::base::Cost(wMin * d * map_->cellSize());
+        return ompl::base::Cost(wMin * d * std::min(map_->cell().dx, map_->cell().dy));
     // Paper: cells at Euclidean distance d differ by at least d / sqrt(2) - 1 in the larger
     // coordinate, and every step costs at least w_min.
     return ompl::base::Cost(wMin * std::max(0.0, d / std::sqrt(2.0) - 1.0));
@@ -84,15 +86,22 @@ terraplan::objectives::LatticeViewPtr terraplan::objectives::RoadCostObjective::
             const double wMin = map_->minWeight();
             if (model_ == CostModel::EXACT)
             {
-                const double cell = map_->cellSize();
-                view->setKernel(LineIntegralKernel{view->neighbours(),
-                                                   map_->weights().data(),
-                                                   {0.5 * cell, 0.5 * std::sqrt(2.0) * cell},
-                                                   wMin * cell,
-                                                   wMin * std::sqrt(2.0) * cell});
+                // Step lengths [m]: E-W dx, N-S dy, diagonal hypot(dx, dy). On a square cell the
+                // diagonal is sqrt(2) x side, in the order of operations square maps always used.
+                const maps::CellSize &cell = map_->cell();
+                const bool square = cell.isSquare();
+                LineIntegralKernel k{};
+                k.neighbours = view->neighbours();
+                k.weight = map_->weights().data();
+                fillByStepClass(k.halfStep, 0.5 * cell.dx, 0.5 * cell.dy,
+                                square ? 0.5 * std::sqrt(2.0) * cell.dx : 0.5 * std::hypot(cell.dx, cell.dy));
+                k.hx = wMin * cell.dx;
+                k.hy = wMin * cell.dy;
+                k.hDiag = square ? wMin * std::sqrt(2.0) * cell.dx : wMin * std::hypot(cell.dx, cell.dy);
+                view->setKernel(k);
             }
             else
-                view->setKernel(PaperStepKernel{view->neighbours(), map_->weights().data(), wMin, 1.4 * wMin});
+                view->setKernel(PaperStepKernel{view->neighbours(), map_->weights().data(), wMin, wMin, 1.4 * wMin});
             lattice_ = std::move(view);
         });
     return lattice_;

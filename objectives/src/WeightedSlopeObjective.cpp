@@ -6,6 +6,7 @@
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -49,7 +50,13 @@ terraplan::objectives::WeightedSlopeObjective::WeightedSlopeObjective(const ompl
             const auto *region = dynamic_cast<const ompl::base::GoalRegion *>(goal);
             if (!region)
                 return identityCost();
-            return ompl::base::Cost(roads_->minWeight() * std::max(0.0, region->distanceGoal(s)) * roads_->cellSize());
+            // distanceGoal is in the space's units: the lifted distance / min(dx, dy) on a
+            // TerrainStateSpace, pixels on a plain raster space; either way a path that far is at
+            // least distanceGoal x min(dx, dy) metres long over the terrain, and every piece costs at
+            // least w_min x its length over the terrain (the slope factor is >= sqrt(1 + g^2)).
+            const maps::CellSize &cell = roads_->cell();
+            return ompl::base::Cost(roads_->minWeight() * std::max(0.0, region->distanceGoal(s)) *
+                                    std::min(cell.dx, cell.dy));
         });
 }
 
@@ -72,53 +79,63 @@ ompl::base::Cost terraplan::objectives::WeightedSlopeObjective::motionCostHeuris
     // Planar distance: TerrainStateSpace's distance includes dz, which the road integral does not.
     const double *a = xy(s1);
     const double *b = xy(s2);
-    return ompl::base::Cost(roads_->minWeight() * std::hypot(b[0] - a[0], b[1] - a[1]) * roads_->cellSize());
+    return ompl::base::Cost(roads_->cell().scaledLength(roads_->minWeight(), b[0] - a[0], b[1] - a[1]));
 }
 
 terraplan::objectives::LatticeViewPtr terraplan::objectives::WeightedSlopeObjective::latticeView() const
 {
-    std::call_once(latticeOnce_,
-                   [this]
-                   {
-                       const int w = roads_->width();
-                       const int h = roads_->height();
-                       const double cell = roads_->cellSize();
-                       const double run[2] = {cell, std::sqrt(2.0) * cell};
-                       const auto &z = dem_->values();
-                       std::vector<std::uint8_t> free(roads_->size());
-                       for (std::size_t i = 0; i < free.size(); ++i)
-                           free[i] = roads_->weights()[i] != maps::BLOCKED && !std::isnan(z[i]);
-                       auto edges = latticeEdges(w, h, free);
-                       // Drop edges steeper than max_grade: the motion validator rejects them too.
-                       for (int y = 0; y < h; ++y)
-                           for (int x = 0; x < w; ++x)
-                           {
-                               const std::size_t c = static_cast<std::size_t>(y) * w + x;
-                               for (int d = 0; d < 8; ++d)
-                               {
-                                   if (!(edges[c] & (1u << d)))
-                                       continue;
-                                   const std::size_t n =
-                                       static_cast<std::size_t>(y + LATTICE_DY[d]) * w + (x + LATTICE_DX[d]);
-                                   const double g = (double(z[n]) - double(z[c])) / run[isDiagonal(d)];
-                                   if (!(std::abs(g) <= params_.maxGrade))
-                                       edges[c] &= static_cast<std::uint8_t>(~(1u << d));
-                               }
-                           }
-                       auto view = std::make_shared<LatticeView>(
-                           w, h, std::move(edges), std::move(free),
-                           std::make_shared<std::pair<maps::RoadMapPtr, maps::ElevationMapPtr>>(roads_, dem_));
-                       const double wMin = roads_->minWeight();
-                       view->setKernel(WeightedSlopeKernel{view->neighbours(),
-                                                           roads_->weights().data(),
-                                                           z.data(),
-                                                           {0.5 * run[0], 0.5 * run[1]},
-                                                           {1.0 / run[0], 1.0 / run[1]},
-                                                           params_.kUp,
-                                                           params_.kDown,
-                                                           wMin * run[0],
-                                                           wMin * run[1]});
-                       lattice_ = std::move(view);
-                   });
+    std::call_once(
+        latticeOnce_,
+        [this]
+        {
+            const int w = roads_->width();
+            const int h = roads_->height();
+            // Runs [m]: E-W dx, N-S dy, diagonal hypot(dx, dy) (sqrt(2) x side on a
+            // square cell, in the order of operations square maps always used).
+            const maps::CellSize &cell = roads_->cell();
+            const double diagonal = cell.isSquare() ? std::sqrt(2.0) * cell.dx : std::hypot(cell.dx, cell.dy);
+            double run[8];
+            fillByStepClass(run, cell.dx, cell.dy, diagonal);
+            const auto &z = dem_->values();
+            std::vector<std::uint8_t> free(roads_->size());
+            for (std::size_t i = 0; i < free.size(); ++i)
+                free[i] = roads_->weights()[i] != maps::BLOCKED && !std::isnan(z[i]);
+            auto edges = latticeEdges(w, h, free);
+            // Drop edges steeper than max_grade: the motion validator rejects them too.
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x)
+                {
+                    const std::size_t c = static_cast<std::size_t>(y) * w + x;
+                    for (int d = 0; d < 8; ++d)
+                    {
+                        if (!(edges[c] & (1u << d)))
+                            continue;
+                        const std::size_t n = static_cast<std::size_t>(y + LATTICE_DY[d]) * w + (x + LATTICE_DX[d]);
+                        const double g = (double(z[n]) - double(z[c])) / run[d];
+                        if (!(std::abs(g) <= params_.maxGrade))
+                            edges[c] &= static_cast<std::uint8_t>(~(1u << d));
+                    }
+                }
+            auto view = std::make_shared<LatticeView>(
+                w, h, std::move(edges), std::move(free),
+                std::make_shared<std::pair<maps::RoadMapPtr, maps::ElevationMapPtr>>(roads_, dem_));
+            const double wMin = roads_->minWeight();
+            WeightedSlopeKernel k{};
+            k.neighbours = view->neighbours();
+            k.weight = roads_->weights().data();
+            k.z = z.data();
+            k.kUp = params_.kUp;
+            k.kDown = params_.kDown;
+            for (int d = 0; d < 8; ++d)
+            {
+                k.halfStep[d] = 0.5 * run[d];
+                k.inverseRun[d] = 1.0 / run[d];
+            }
+            k.hx = wMin * cell.dx;
+            k.hy = wMin * cell.dy;
+            k.hDiag = wMin * diagonal;
+            view->setKernel(k);
+            lattice_ = std::move(view);
+        });
     return lattice_;
 }

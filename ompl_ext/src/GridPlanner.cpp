@@ -25,12 +25,13 @@ namespace
     using terraplan::objectives::CellIndex;
 
     /** A lower bound of a kernel's cost per unit of Euclidean length [cost / state-space unit]:
-        an orthogonal edge (length 1) costs at least hOrth, a diagonal one (length sqrt 2) at
-        least hDiag. */
+        an E-W edge (length 1) costs at least hx, a N-S one (length 1) hy, a diagonal one (length
+        sqrt 2) hDiag. With cells dx x dy that is w_min x min(dx, dy), the same bound the
+        objectives' goal-region heuristics use. */
     template <class Kernel>
     double costPerUnitLength(const Kernel &k)
     {
-        return std::max(0.0, std::min(k.hOrth, k.hDiag / std::sqrt(2.0)));
+        return std::max(0.0, std::min(std::min(k.hx, k.hy), k.hDiag / std::sqrt(2.0)));
     }
 }  // namespace
 

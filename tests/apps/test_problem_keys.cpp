@@ -92,7 +92,7 @@ TEST(ProblemKeys, EveryNumberKeyRefusesTextNamingItsKeyInBothCommands)
     for (const auto &key : problemKeys())
     {
         if (key.kind != ProblemValueKind::NUMBER && key.kind != ProblemValueKind::FLOAT &&
-            key.kind != ProblemValueKind::CELLS)
+            key.kind != ProblemValueKind::CELLS && key.kind != ProblemValueKind::CELL)
             continue;
         SCOPED_TRACE(key.ini);
         const std::string plan = planError(key.cli, "abc");
@@ -133,7 +133,10 @@ TEST(ProblemKeys, BenchReadsValuesRelativeToTheConfigAndChecksThem)
     EXPECT_EQ(std::get<std::string>(iniProblemValue(key("dem"), "/abs/d.tif", "cfg")), "/abs/d.tif");
     EXPECT_EQ(std::get<std::string>(iniProblemValue(key("legend"), "paper", "cfg")), "paper");
     EXPECT_EQ(std::get<std::string>(iniProblemValue(key("legend"), "l.txt", "cfg")), "cfg/l.txt");
-    EXPECT_EQ(std::get<double>(iniProblemValue(key("cell_size"), "0.5", "")), 0.5);
+    EXPECT_EQ(std::get<terraplan::maps::CellSize>(iniProblemValue(key("cell_size"), "0.5", "")),
+              terraplan::maps::CellSize(0.5));
+    EXPECT_EQ(std::get<terraplan::maps::CellSize>(iniProblemValue(key("cell_size"), "0.59,0.55", "")),
+              terraplan::maps::CellSize(0.59, 0.55));
     EXPECT_EQ(std::get<float>(iniProblemValue(key("weight"), "2.5", "")), 2.5f);
     EXPECT_EQ(std::get<std::uint64_t>(iniProblemValue(key("max_cells"), "4096", "")), 4096u);
     const auto message = [&](const char *ini, const std::string &text)
@@ -154,6 +157,7 @@ TEST(ProblemKeys, BenchReadsValuesRelativeToTheConfigAndChecksThem)
     EXPECT_EQ(message("max_cells", "-1"), "'-1' is not a whole number from 1 to 4294967295");
     EXPECT_EQ(message("cost", "fast"), "'fast' is not exact, paper or slope");
     EXPECT_EQ(message("cost", "slope"), "(no error)");
+    EXPECT_EQ(message("cell_size", "1,2,3"), "'1,2,3' is not a cell size (DX or DX,DY, each a number > 0 [m])");
 }
 
 TEST(ProblemKeys, EachKeySetsItsField)
@@ -168,7 +172,7 @@ TEST(ProblemKeys, EachKeySetsItsField)
     EXPECT_EQ(spec.map.weights, "no_such_file.png");
     EXPECT_EQ(spec.map.weight, 1.f);
     EXPECT_EQ(spec.map.noData, 1.0);
-    EXPECT_EQ(spec.map.cellSize, 1.0);
+    EXPECT_EQ(spec.map.cellSize, terraplan::maps::CellSize(1.0));
     EXPECT_EQ(spec.dem, "no_such_file.png");
     EXPECT_EQ(spec.map.limits.maxCells, 100u);
     EXPECT_EQ(spec.cost, "exact");
@@ -190,5 +194,32 @@ TEST(ProblemKeys, EachKeySetsItsField)
     catch (const std::invalid_argument &e)
     {
         EXPECT_STREQ(e.what(), "x.cfg:3: [problem] objective: cost and objective disagree");
+    }
+}
+
+TEST(ProblemKeys, CellSizeIsOneOrTwoPositiveNumbers)
+{
+    using terraplan::apps::parseCellSize;
+    using terraplan::maps::CellSize;
+    EXPECT_EQ(parseCellSize("2"), CellSize(2.0));
+    EXPECT_TRUE(parseCellSize("2")->isSquare());
+    EXPECT_EQ(parseCellSize("0.59,0.55"), CellSize(0.59, 0.55));
+    EXPECT_EQ(parseCellSize("1e-3,30"), CellSize(0.001, 30.0));
+    for (const char *bad :
+         {"", "0", "-1", "nan", "inf", "1,", ",1", "1,2,3", "1,0", "0,1", "1,-2", "1;2", "a,b", "1,nan"})
+        EXPECT_FALSE(parseCellSize(bad)) << "'" << bad << "'";
+}
+
+TEST(ProblemKeys, BadCellSizesAreRefusedInOneLineByBothCommands)
+{
+    for (const std::string bad : {"0", "-1", "nan", "1,2,3", "1,"})
+    {
+        SCOPED_TRACE(bad);
+        const std::string plan = planError("cell-size", bad);
+        EXPECT_TRUE(has(plan, "--cell-size '" + bad + "' is not a cell size (DX or DX,DY")) << plan;
+        EXPECT_EQ(plan.find('\n'), plan.size() - 1) << plan;  // one line
+        const std::string bench = benchError("cell_size", bad);
+        EXPECT_TRUE(has(bench, ":2: [problem] cell_size: '" + bad + "' is not a cell size")) << bench;
+        EXPECT_EQ(bench.find('\n'), bench.size() - 1) << bench;
     }
 }

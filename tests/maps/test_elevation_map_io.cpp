@@ -23,7 +23,7 @@ TEST(ElevationMapIO, FloatGeoTiffWithNodata)
 {
     const auto path = tt::writeFloatTiff("dem.tif", 3, 2, {10.f, 11.f, -9999.f, 12.f, NAN, 14.f}, -9999.0, GT, 32633);
     const auto dem = mp::loadElevationMap(path);
-    EXPECT_EQ(dem.cellSize(), 2.0);
+    EXPECT_EQ(dem.cell(), terraplan::maps::CellSize(2.0));
     EXPECT_EQ(dem.z(1, 0), 11.f);
     EXPECT_FALSE(dem.hasData(2, 0));  // nodata
     EXPECT_FALSE(dem.hasData(1, 1));  // NaN

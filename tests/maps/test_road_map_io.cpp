@@ -52,7 +52,7 @@ TEST(RoadMapIO, ColourMapWithPaperLegendPngAndTiff)
         EXPECT_FALSE(map.isFree(3, 2));
         EXPECT_EQ(map.freeCount(), 7u);
         EXPECT_EQ(map.minWeight(), 1.f);
-        EXPECT_EQ(map.cellSize(), 1.0);  // no georeference: 1 m
+        EXPECT_EQ(map.cell(), terraplan::maps::CellSize(1.0));  // no georeference: 1 m
         EXPECT_FALSE(map.geoReference());
     }
 }
@@ -65,7 +65,7 @@ TEST(RoadMapIO, GreyImageWithLegendFile)
     EXPECT_EQ(map.weight(0, 0), 1.f);
     EXPECT_EQ(map.weight(1, 0), 1.f);
     EXPECT_EQ(map.weight(2, 0), 100.f);
-    EXPECT_EQ(map.cellSize(), 0.5);
+    EXPECT_EQ(map.cell(), terraplan::maps::CellSize(0.5));
 }
 
 TEST(RoadMapIO, UnknownColourNamesPixelColourAndCount)
@@ -92,7 +92,7 @@ TEST(RoadMapIO, WeightRasterWithNodataAndGeoreference)
     const auto map = mp::loadWeightRaster(path);
     EXPECT_EQ(map.weight(1, 0), 2.5f);
     EXPECT_FALSE(map.isFree(2, 0));
-    EXPECT_EQ(map.cellSize(), 2.0);
+    EXPECT_EQ(map.cell(), terraplan::maps::CellSize(2.0));
     ASSERT_TRUE(map.geoReference());
     const auto m = map.geoReference()->toMap(0.5, 0.5);
     EXPECT_DOUBLE_EQ(m[0], 500001.0);
@@ -188,5 +188,5 @@ TEST(RoadMapIO, GeographicCrsNeedsACellSize)
     const std::array<double, 6> gt{{10.0, 0.001, 0.0, 50.0, 0.0, -0.001}};
     const auto path = tt::writeFloatTiff("geo.tif", 2, 1, {1.f, 1.f}, std::nullopt, gt, 4326);
     EXPECT_TRUE(has(mapErrorOf([&] { mp::loadWeightRaster(path); }), "geographic CRS"));
-    EXPECT_EQ(mp::loadWeightRaster(path, std::nullopt, 30.0).cellSize(), 30.0);
+    EXPECT_EQ(mp::loadWeightRaster(path, std::nullopt, 30.0).cell(), terraplan::maps::CellSize(30.0));
 }

@@ -143,3 +143,44 @@ TEST(TerrainPieces, TheVisitorStopsTheWalk)
     EXPECT_FALSE(
         mp::forEachTerrainPiece(dem, 0.5, 0.5, inf, 0.5, [](double, double, double, double, double) { return true; }));
 }
+
+TEST(TerrainPieces, RunsInMetresOnRectangularCells)
+{
+    // 1 m x 2 m cells. z = 0.5 X (X [m] east): grade 0.5 along x, 0 along y, and along a
+    // diagonal 0.5 dx / hypot(dx, dy). z = 0.25 Y: grade 0.25 along y (the run of a row is 2 m).
+    const mp::CellSize cell(1.0, 2.0);
+    const int w = 8, h = 6;
+    std::vector<float> zx, zy;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+        {
+            zx.push_back(0.5f * (x + 0.5f) * 1.f);
+            zy.push_back(0.25f * (y + 0.5f) * 2.f);
+        }
+    const mp::ElevationMap demX(w, h, zx, cell), demY(w, h, zy, cell);
+    const auto grades = [](const mp::ElevationMap &dem, double x0, double y0, double x1, double y1)
+    {
+        std::vector<double> g;
+        for (const auto &p : piecesOf(dem, x0, y0, x1, y1))
+            g.push_back(p.grade);
+        return g;
+    };
+    for (double g : grades(demX, 0.5, 0.5, 6.5, 0.5))
+        EXPECT_NEAR(g, 0.5, 1e-12);
+    for (double g : grades(demX, 0.5, 0.5, 0.5, 5.5))
+        EXPECT_NEAR(g, 0.0, 1e-12);
+    for (double g : grades(demX, 0.5, 0.5, 4.5, 4.5))
+        EXPECT_NEAR(g, 0.5 / std::sqrt(5.0), 1e-12);
+    for (double g : grades(demY, 0.5, 0.5, 0.5, 5.5))
+        EXPECT_NEAR(g, 0.25, 1e-12);
+    for (double g : grades(demY, 6.5, 5.5, 6.5, 0.5))
+        EXPECT_NEAR(g, -0.25, 1e-12);
+    for (double g : grades(demY, 0.5, 0.5, 6.5, 0.5))
+        EXPECT_NEAR(g, 0.0, 1e-12);
+    // A free-angle motion: n = ceil(max(|dx|, |dy|)) pieces in cells, each run hypot(dx ex, dy ey) / n.
+    const auto pieces = piecesOf(demY, 0.5, 0.5, 3.5, 5.0);
+    ASSERT_EQ(pieces.size(), 5u);
+    const double run = std::hypot(3.0 * cell.dx, 4.5 * cell.dy) / 5, rise = 0.25 * 4.5 * cell.dy / 5;
+    for (const auto &p : pieces)
+        EXPECT_NEAR(p.grade, rise / run, 1e-12);
+}

@@ -19,7 +19,7 @@ TEST(TerrainRoads, CellsWithoutDataAreBlocked)
     const float expected[6] = {1, mp::BLOCKED, mp::BLOCKED, 4, 5, mp::BLOCKED};
     for (int i = 0; i < 6; ++i)
         EXPECT_EQ(out.weights()[i], expected[i]) << i;
-    EXPECT_EQ(out.cellSize(), 2.5);  // grades and lengths use the DEM's cell size
+    EXPECT_EQ(out.cell(), terraplan::maps::CellSize(2.5));  // grades and lengths use the DEM's cell size
     EXPECT_EQ(out.source(), "roads.png");
 }
 

@@ -83,3 +83,28 @@ TEST(ScorePath, BothModelsAndStartWeight)
     EXPECT_EQ(s.cells, 4u);
     EXPECT_EQ(s.startWeight, 1.f);
 }
+
+TEST(ExactSegmentCost, RectangularCellsClosedForms)
+{
+    // Uniform weight 2 on 1 m x 2 m cells: w x hypot(dx (x1 - x0), dy (y1 - y0)).
+    const terraplan::maps::CellSize cell(1.0, 2.0);
+    const auto uniform = mapFromArt({"2222", "2222", "2222", "2222"}, cell);
+    EXPECT_DOUBLE_EQ(exactSegmentCost(*uniform, 0.5, 0.5, 3.5, 0.5), 2 * 3.0);
+    EXPECT_DOUBLE_EQ(exactSegmentCost(*uniform, 0.5, 0.5, 0.5, 3.5), 2 * 6.0);
+    EXPECT_NEAR(exactSegmentCost(*uniform, 0.5, 0.5, 3.5, 2.5), 2 * std::hypot(3.0, 4.0), 1e-12);
+    EXPECT_NEAR(exactSegmentCost(*uniform, 0.2, 3.9, 3.7, 0.1), 2 * std::hypot(3.5, 7.6), 1e-12);
+    // Two weights, 1 west of x = 2 and 3 east of it: the segment (0.5, 0.5) -> (3.5, 2.5) spends
+    // half its length on each side whatever the cell's shape.
+    for (const terraplan::maps::CellSize c :
+         {terraplan::maps::CellSize(1.0), cell, terraplan::maps::CellSize(0.59, 0.55)})
+    {
+        const auto two = mapFromArt({"1133", "1133", "1133"}, c);
+        const double length = std::hypot(3.0 * c.dx, 2.0 * c.dy);
+        EXPECT_NEAR(exactSegmentCost(*two, 0.5, 0.5, 3.5, 2.5), length * (0.5 * 1 + 0.5 * 3), 1e-12 * length);
+        EXPECT_NEAR(exactSegmentCost(*two, 3.5, 2.5, 0.5, 0.5), length * (0.5 * 1 + 0.5 * 3), 1e-12 * length);
+        // Along y inside column 3 (weight 3): 2 rows.
+        EXPECT_NEAR(exactSegmentCost(*two, 3.5, 0.5, 3.5, 2.5), 3 * 2 * c.dy, 1e-12);
+    }
+    // The paper's chain stays unitless: a diagonal step costs 1.4 w whatever the cell.
+    EXPECT_DOUBLE_EQ(paperSegmentCost(*uniform, 0.5, 0.5, 1.5, 1.5), 1.4 * 2);
+}

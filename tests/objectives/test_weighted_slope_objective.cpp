@@ -3,9 +3,11 @@
 // (1 + k_up max(g,0) + k_down max(-g,0)) sqrt(1 + g^2), pieces at most one cell along either axis.
 #include <terraplan/maps/TerrainRoads.h>
 #include <terraplan/objectives/WeightedSlopeObjective.h>
+#include "tests/support/BruteForce.h"
 #include "tests/support/TestTerrain.h"
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/util/Console.h>
 
 #include <gtest/gtest.h>
@@ -162,61 +164,72 @@ TEST(WeightedSlopeObjective, LatticeEdgesAreMotionCostsBetweenCentres)
 {
     // Every lattice edge is one piece, so its cost is motionCost between the two centres; an edge
     // the lattice leaves out (too steep, no data) is a motion of infinite cost.
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    const int w = 8, h = 6;
-    std::vector<float> weight(w * h), z(w * h);
-    for (auto &v : weight)
-        v = static_cast<float>(1 + 3 * u(rng));
-    for (auto &v : z)
-        v = u(rng) < 0.08 ? NAN : static_cast<float>(2.0 * u(rng));
-    z[0] = 0.f;
-    const Terrain t(std::make_shared<mp::RoadMap>(w, h, weight, 1.25, "weights"),
-                    std::make_shared<mp::ElevationMap>(w, h, z, 1.25, "random"), slopeParams(3.0, 1.0, 0.9));
-    const auto view = t.opt->latticeView();
-    const auto &kernel = std::get<to::WeightedSlopeKernel>(view->kernel());
-    int edges = 0, missing = 0;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            for (int d = 0; d < 8; ++d)
-            {
-                const int nx = x + to::LATTICE_DX[d], ny = y + to::LATTICE_DY[d];
-                if (nx < 0 || ny < 0 || nx >= w || ny >= h)
-                    continue;
-                const double motion = cost(t, x + 0.5, y + 0.5, nx + 0.5, ny + 0.5);
-                if (kernel.edges(y * w + x) & (1u << d))
+    for (const mp::CellSize cell : {mp::CellSize(1.25), mp::CellSize(1.0, 2.0), mp::CellSize(0.59, 0.55)})
+    {
+        SCOPED_TRACE(cell.dx);
+        std::mt19937 rng(11);
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        const int w = 8, h = 6;
+        std::vector<float> weight(w * h), z(w * h);
+        for (auto &v : weight)
+            v = static_cast<float>(1 + 3 * u(rng));
+        for (auto &v : z)
+            v = u(rng) < 0.08 ? NAN : static_cast<float>(2.0 * u(rng));
+        z[0] = 0.f;
+        const Terrain t(std::make_shared<mp::RoadMap>(w, h, weight, cell, "weights"),
+                        std::make_shared<mp::ElevationMap>(w, h, z, cell, "random"), slopeParams(3.0, 1.0, 0.9));
+        const auto view = t.opt->latticeView();
+        const auto &kernel = std::get<to::WeightedSlopeKernel>(view->kernel());
+        int edges = 0, missing = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                for (int d = 0; d < 8; ++d)
                 {
-                    EXPECT_NEAR(kernel.edge(y * w + x, ny * w + nx, d), motion, 1e-12 * motion) << x << "," << y;
-                    ++edges;
+                    const int nx = x + to::LATTICE_DX[d], ny = y + to::LATTICE_DY[d];
+                    if (nx < 0 || ny < 0 || nx >= w || ny >= h)
+                        continue;
+                    const double motion = cost(t, x + 0.5, y + 0.5, nx + 0.5, ny + 0.5);
+                    if (kernel.edges(y * w + x) & (1u << d))
+                    {
+                        EXPECT_NEAR(kernel.edge(y * w + x, ny * w + nx, d), motion, 1e-12 * motion) << x << "," << y;
+                        ++edges;
+                    }
+                    else
+                    {
+                        EXPECT_EQ(motion, INF) << x << "," << y << " direction " << d;
+                        ++missing;
+                    }
                 }
-                else
-                {
-                    EXPECT_EQ(motion, INF) << x << "," << y << " direction " << d;
-                    ++missing;
-                }
-            }
-    EXPECT_GT(edges, 100);
-    EXPECT_GT(missing, 20);
+        EXPECT_GT(edges, 100);
+        EXPECT_GT(missing, 20);
+    }
 }
 
 TEST(WeightedSlopeObjective, HeuristicIsALowerBound)
 {
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    std::vector<float> weight(10 * 10);
-    for (auto &v : weight)
-        v = static_cast<float>(0.5 + u(rng));
-    const Terrain t(std::make_shared<mp::RoadMap>(10, 10, weight, 2.0, "weights"),
-                    demOf(10, 10, 2.0, [&](double x, double y) { return std::sin(x / 3) * std::cos(y / 4) * 3; }),
-                    slopeParams(2.0, 0.5));
-    ob::ScopedState<> a(t.si), b(t.si);
-    for (int i = 0; i < 200; ++i)
+    for (const mp::CellSize cell : {mp::CellSize(2.0), mp::CellSize(1.0, 2.0), mp::CellSize(3.0, 0.5)})
     {
-        a[0] = 0.5 + 9 * u(rng);
-        a[1] = 0.5 + 9 * u(rng);
-        b[0] = 0.5 + 9 * u(rng);
-        b[1] = 0.5 + 9 * u(rng);
-        EXPECT_LE(t.opt->motionCostHeuristic(a.get(), b.get()).value(), t.opt->motionCost(a.get(), b.get()).value());
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        std::vector<float> weight(10 * 10);
+        for (auto &v : weight)
+            v = static_cast<float>(0.5 + u(rng));
+        const Terrain t(std::make_shared<mp::RoadMap>(10, 10, weight, cell, "weights"),
+                        demOf(10, 10, cell, [&](double x, double y) { return std::sin(x / 3) * std::cos(y / 4) * 3; }),
+                        slopeParams(2.0, 0.5));
+        ob::ScopedState<> a(t.si), b(t.si);
+        for (int i = 0; i < 200; ++i)
+        {
+            a[0] = 0.5 + 9 * u(rng);
+            a[1] = 0.5 + 9 * u(rng);
+            b[0] = 0.5 + 9 * u(rng);
+            b[1] = 0.5 + 9 * u(rng);
+            const double motion = t.opt->motionCost(a.get(), b.get()).value();
+            EXPECT_LE(t.opt->motionCostHeuristic(a.get(), b.get()).value(), motion);
+            ob::GoalState goal(t.si);  // the goal-region bound, through the terrain space's distance
+            goal.setState(b);
+            EXPECT_LE(t.opt->costToGo(a.get(), &goal).value(), motion * (1 + 1e-12));
+        }
     }
     // Flat ground of the lightest weight: the bound is the cost.
     const Terrain flat(openRoads(5, 5, 2.0), demOf(5, 5, 2.0, [](double, double) { return 1.0; }), slopeParams(2, 2));
@@ -243,4 +256,79 @@ TEST(WeightedSlopeObjective, RefusesBadParametersAndSizes)
     EXPECT_THROW(make(slopeParams(1, 0, NAN), t.dem), std::invalid_argument);
     EXPECT_THROW(make(slopeParams(1, 0), demOf(4, 3, 1.0, [](double, double) { return 0.0; })), std::invalid_argument);
     EXPECT_THROW(make(slopeParams(1, 0), nullptr), std::invalid_argument);
+}
+
+TEST(WeightedSlopeObjective, TiltedPlanesAlongXAndAlongYOnRectangularCells)
+{
+    // 1 m x 2 m cells. z = a X rises along x only, z = b Y along y only (X, Y in metres): a motion
+    // along x on the first climbs a per metre of run, along y on the second b per metre; across
+    // each, nothing.
+    const mp::CellSize cell(1.0, 2.0);
+    const double a = 0.25, b = 0.125;
+    const auto p = slopeParams(3.0, 0.5);
+    const Terrain alongX(openRoads(12, 8, cell), demOf(12, 8, cell, [&](double x, double) { return a * x; }), p);
+    const Terrain alongY(openRoads(12, 8, cell), demOf(12, 8, cell, [&](double, double y) { return b * y; }), p);
+    const double runX = 10 * cell.dx, runY = 6 * cell.dy;  // (0.5,0.5) -> (10.5,0.5), (0.5,0.5) -> (0.5,6.5)
+    EXPECT_NEAR(cost(alongX, 0.5, 0.5, 10.5, 0.5), runX * factor(a, p), 1e-12 * runX);
+    EXPECT_NEAR(cost(alongX, 10.5, 0.5, 0.5, 0.5), runX * factor(-a, p), 1e-12 * runX);
+    EXPECT_NEAR(cost(alongX, 0.5, 0.5, 0.5, 6.5), runY, 1e-12 * runY);  // across the fall line
+    EXPECT_NEAR(cost(alongY, 0.5, 0.5, 0.5, 6.5), runY * factor(b, p), 1e-12 * runY);
+    EXPECT_NEAR(cost(alongY, 0.5, 6.5, 0.5, 0.5), runY * factor(-b, p), 1e-12 * runY);
+    EXPECT_NEAR(cost(alongY, 0.5, 0.5, 10.5, 0.5), runX, 1e-12 * runX);
+    // A diagonal on z = a X: run hypot(dx, dy) per cell, rise a dx per cell.
+    const double runD = 6 * std::hypot(cell.dx, cell.dy), gD = a * 6 * cell.dx / runD;
+    EXPECT_NEAR(cost(alongX, 0.5, 0.5, 6.5, 6.5), runD * factor(gD, p), 1e-12 * runD);
+    // The lattice edges are the same pieces: E-W, N-S and diagonal on both planes.
+    for (const Terrain *t : {&alongX, &alongY})
+    {
+        const auto view = t->opt->latticeView();
+        const auto &k = std::get<to::WeightedSlopeKernel>(view->kernel());
+        const int w = 12, c = 3 * w + 4;  // cell (4, 3)
+        for (int d = 0; d < 8; ++d)
+        {
+            const int nx = 4 + to::LATTICE_DX[d], ny = 3 + to::LATTICE_DY[d];
+            EXPECT_NEAR(k.edge(c, ny * w + nx, d), cost(*t, 4.5, 3.5, nx + 0.5, ny + 0.5), 1e-12) << d;
+        }
+    }
+    // A max grade between the two planes' grades: the x plane has no E-W edges, the y plane has.
+    const Terrain steep(openRoads(12, 8, cell), demOf(12, 8, cell, [&](double x, double) { return a * x; }),
+                        slopeParams(1.0, 1.0, 0.2));
+    const auto view = steep.opt->latticeView();
+    EXPECT_FALSE(view->neighbours()[3 * 12 + 4] & 1u);        // E: grade 0.25
+    EXPECT_TRUE(view->neighbours()[3 * 12 + 4] & (1u << 2));  // S: flat
+    EXPECT_TRUE(view->neighbours()[3 * 12 + 4] & (1u << 4));  // SE: 0.25 / sqrt(5) = 0.11
+}
+
+TEST(WeightedSlopeObjective, LatticeHeuristicNeverAboveTheCostToGoOnRectangularCells)
+{
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int compared = 0;
+    for (const mp::CellSize cell : {mp::CellSize(1.0, 2.0), mp::CellSize(2.0, 0.7), mp::CellSize(0.59, 0.55)})
+        for (int trial = 0; trial < 4; ++trial)
+        {
+            const int w = 9, h = 7;
+            std::vector<float> weight(w * h);
+            for (auto &v : weight)
+                v = u(rng) < 0.15 ? mp::BLOCKED : static_cast<float>(0.5 + 4 * u(rng));
+            weight[0] = 1.f;
+            const double phase = 6 * u(rng);
+            const Terrain t(std::make_shared<mp::RoadMap>(w, h, weight, cell, "weights"),
+                            demOf(w, h, cell, [&](double x, double y) { return 2 * std::sin(x / 2 + phase) + y / 3; }),
+                            slopeParams(2.0, 0.5, 1.5));
+            const auto view = t.opt->latticeView();
+            const auto &k = std::get<to::WeightedSlopeKernel>(view->kernel());
+            const int gx = trial * 2, gy = trial + 1;
+            if (!t.roads->isFree(gx, gy))
+                continue;
+            const auto toGo = terraplan::test::costsToGoSlope(*t.roads, *t.dem, t.opt->params(), gx, gy);
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x)
+                    if (std::isfinite(toGo[y * w + x]))
+                    {
+                        EXPECT_LE(k.heuristic(x, y, gx, gy), toGo[y * w + x] * (1 + 1e-12)) << x << "," << y;
+                        ++compared;
+                    }
+        }
+    EXPECT_GT(compared, 300);
 }

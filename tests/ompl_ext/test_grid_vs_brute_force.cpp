@@ -1,19 +1,77 @@
 // GridDijkstra and GridAStar against Bellman-Ford on hundreds of random small maps, both cost
-// models: equal costs, and A* equal to Dijkstra every time.
+// models and terrain, square and rectangular cells: equal costs, and A* equal to Dijkstra every time.
 #include <terraplan/ompl_ext/GridAStar.h>
 #include <terraplan/ompl_ext/GridDijkstra.h>
 #include "tests/support/BruteForce.h"
 #include "tests/support/PlanningProblem.h"
 #include "tests/support/TestRasters.h"
+#include "tests/support/TestTerrain.h"
+
+#include <terraplan/maps/MapError.h>
+#include <terraplan/state_spaces/RasterProblem.h>
+
+#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <ompl/util/Console.h>
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
+namespace mp = terraplan::maps;
+namespace ob = ompl::base;
 namespace to = terraplan::objectives;
 namespace te = terraplan::ompl_ext;
+
+namespace
+{
+    /** Rectangular cells: taller, wider, and a geographic DEM's pixel near 21.5 deg S [m]. */
+    const mp::CellSize RECTANGLES[] = {{1.0, 2.0}, {2.5, 0.4}, {0.59, 0.55}};
+
+    /** Free cells of \e map. */
+    std::vector<std::pair<int, int>> freeCells(const mp::RoadMap &map)
+    {
+        std::vector<std::pair<int, int>> free;
+        for (int y = 0; y < map.height(); ++y)
+            for (int x = 0; x < map.width(); ++x)
+                if (map.isFree(x, y))
+                    free.emplace_back(x, y);
+        return free;
+    }
+
+    /** Solve \e pdef with GridDijkstra (0) or GridAStar (1); the cost (inf if unsolved). */
+    double solve(const ob::SpaceInformationPtr &si, const ob::ProblemDefinitionPtr &pdef, int which,
+                 const ob::OptimizationObjectivePtr &opt)
+    {
+        ob::PlannerPtr planner;
+        if (which == 0)
+            planner = std::make_shared<te::GridDijkstra>(si);
+        else
+            planner = std::make_shared<te::GridAStar>(si);
+        planner->setProblemDefinition(pdef);
+        if (planner->solve(5.0) != ob::PlannerStatus::EXACT_SOLUTION)
+            return std::numeric_limits<double>::infinity();
+        EXPECT_TRUE(pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->check());
+        return pdef->getSolutionPath()->cost(opt).value();
+    }
+
+    /** The goal region of every state at x >= gx [pixels]: on rectangular cells a distance of
+        gx - x pixels is at most (gx - x) dx / min(dx, dy) units of either space. */
+    class RightOf : public ob::GoalRegion
+    {
+    public:
+        RightOf(const ob::SpaceInformationPtr &si, double gx) : ob::GoalRegion(si), gx_(gx) { setThreshold(0.0); }
+        double distanceGoal(const ob::State *s) const override
+        {
+            return std::max(0.0, gx_ - s->as<ob::RealVectorStateSpace::StateType>()->values[0]);
+        }
+
+    private:
+        double gx_;
+    };
+}  // namespace
 
 TEST(GridVsBruteForce, RandomMapsBothModels)
 {
@@ -75,4 +133,113 @@ TEST(GridVsBruteForce, RandomMapsBothModels)
     // The random maps exercise both outcomes.
     EXPECT_GT(solved, 500);
     EXPECT_GT(unreachable, 10);
+}
+
+TEST(GridVsBruteForce, RectangularCellsBothModelsAndTerrain)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    std::mt19937 rng(1313);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int solved = 0, unreachable = 0, terrain = 0;
+    for (int trial = 0; trial < 240; ++trial)
+    {
+        const mp::CellSize cell = RECTANGLES[trial % 3];
+        const int w = std::uniform_int_distribution<int>(2, 13)(rng);
+        const int h = std::uniform_int_distribution<int>(2, 13)(rng);
+        const auto map = terraplan::test::randomMap(rng, w, h, 0.3, trial % 2 == 0, cell);
+        const auto free = freeCells(*map);
+        const auto s = free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng)];
+        const auto g = free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng)];
+        for (auto model : {to::CostModel::EXACT, to::CostModel::PAPER})
+        {
+            const double expected = terraplan::test::bellmanFord(*map, model, s.first, s.second, g.first, g.second);
+            double costs[2];
+            for (int which = 0; which < 2; ++which)
+            {
+                terraplan::test::PlanningProblem p(map, model, s.first + 0.5, s.second + 0.5, g.first + 0.5,
+                                                   g.second + 0.5);
+                costs[which] = solve(p.si, p.pdef, which, p.opt);
+                EXPECT_NEAR(costs[which], expected, 1e-9 * std::max(1.0, expected))
+                    << "trial " << trial << " planner " << which << " model " << to::toString(model);
+            }
+            if (std::isinf(expected))
+            {
+                EXPECT_TRUE(std::isinf(costs[1])) << trial;
+                ++unreachable;
+                continue;
+            }
+            EXPECT_NEAR(costs[1], costs[0], 1e-9 * std::max(1.0, expected)) << "A* != Dijkstra, trial " << trial;
+            ++solved;
+        }
+        // The same roads over a random DEM with the weighted-slope cost.
+        std::vector<float> z(std::size_t(w) * h);
+        for (auto &v : z)
+            v = u(rng) < 0.05 ? NAN : static_cast<float>(2.0 * u(rng));
+        z[map->index(s.first, s.second)] = 1.f;
+        const auto params =
+            terraplan::test::slopeParams(3.0 * u(rng), 1.5 * u(rng), trial % 3 ? 0.6 + u(rng) : INFINITY);
+        std::unique_ptr<terraplan::test::Terrain> t;
+        try
+        {
+            t = std::make_unique<terraplan::test::Terrain>(map, std::make_shared<mp::ElevationMap>(w, h, z, cell),
+                                                           params);
+        }
+        catch (const mp::MapError &)
+        {
+            continue;
+        }
+        if (!t->roads->isFree(g.first, g.second))
+            continue;
+        const double expected =
+            terraplan::test::bellmanFordSlope(*t->roads, *t->dem, params, s.first, s.second, g.first, g.second);
+        double costs[2];
+        for (int which = 0; which < 2; ++which)
+        {
+            const auto pdef = terraplan::state_spaces::makeRasterProblem(t->si, s.first + 0.5, s.second + 0.5,
+                                                                         g.first + 0.5, g.second + 0.5, t->opt);
+            costs[which] = solve(t->si, pdef, which, t->opt);
+            EXPECT_NEAR(costs[which], expected, 1e-9 * std::max(1.0, expected)) << "terrain trial " << trial;
+        }
+        if (std::isfinite(expected))
+            EXPECT_NEAR(costs[1], costs[0], 1e-9 * std::max(1.0, expected)) << "terrain trial " << trial;
+        ++terrain;
+    }
+    EXPECT_GT(solved, 250);
+    EXPECT_GT(unreachable, 10);
+    EXPECT_GT(terrain, 150);
+}
+
+TEST(GridVsBruteForce, GoalRegionOnRectangularCells)
+{
+    // A goal region (every centre at x >= gx): A* then uses the region bound w_min x min(dx, dy)
+    // per unit of distance, and must still return Dijkstra's cost, the cheapest goal cell's.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    std::mt19937 rng(31);
+    int solved = 0;
+    for (int trial = 0; trial < 36; ++trial)
+    {
+        const mp::CellSize cell = RECTANGLES[trial % 3];
+        const int w = 14, h = 10;
+        const double gx = w - 3.5;
+        const auto map = terraplan::test::randomMap(rng, w, h, 0.2, true, cell);
+        const auto model = trial % 2 ? to::CostModel::EXACT : to::CostModel::PAPER;
+        const auto free = freeCells(*map);
+        const auto s = free[std::uniform_int_distribution<std::size_t>(0, free.size() / 3)(rng)];
+        double expected = std::numeric_limits<double>::infinity();
+        for (const auto &c : free)
+            if (c.first + 0.5 >= gx)
+                expected =
+                    std::min(expected, terraplan::test::bellmanFord(*map, model, s.first, s.second, c.first, c.second));
+        if (std::isinf(expected))
+            continue;
+        for (int which = 0; which < 2; ++which)
+        {
+            terraplan::test::PlanningProblem p(map, model, s.first + 0.5, s.second + 0.5, gx, h / 2.0);
+            p.pdef->setGoal(std::make_shared<RightOf>(p.si, gx));
+            EXPECT_NEAR(solve(p.si, p.pdef, which, p.opt), expected, 1e-9 * expected)
+                << "trial " << trial << " planner " << which;
+        }
+        ++solved;
+    }
+    EXPECT_GE(solved, 25);
 }

@@ -102,3 +102,23 @@ TEST(TerrainStateSpace, MaximumExtentCountsTheRelief)
     EXPECT_NEAR(space->getMaximumExtent(), std::sqrt(16.0 + 9.0 + 9.0), 1e-12);
     EXPECT_LE(space->distance(at(space, 0.5, 0.5).get(), at(space, 3.5, 2.5).get()), space->getMaximumExtent());
 }
+
+TEST(TerrainStateSpace, RectangularCellsInUnitsOfTheShorterSide)
+{
+    // 1 m x 2 m cells, u = 1 m: a row is 2 units, a column 1, a metre of climb 1.
+    const mp::CellSize cell(1.0, 2.0);
+    const double a = 0.25;
+    auto space = std::make_shared<TerrainStateSpace>(demOf(8, 6, cell, [&](double, double y) { return a * y; }));
+    space->setup();
+    const auto s = at(space, 0.5, 0.5);
+    EXPECT_NEAR(space->distance(s.get(), at(space, 6.5, 0.5).get()), 6.0, 1e-12);  // flat along x
+    // 5 rows north: 10 m of run, 2.5 m of climb.
+    EXPECT_NEAR(space->distance(s.get(), at(space, 0.5, 5.5).get()), std::hypot(10.0, 2.5), 1e-6);
+    EXPECT_NEAR(space->distance(s.get(), at(space, 3.5, 4.5).get()), std::sqrt(9.0 + 64.0 + 4.0), 1e-6);
+    // The extent: 8 m x 12 m, relief 0.25 x (5.5 - 0.5) x 2 m.
+    EXPECT_NEAR(space->getMaximumExtent(), std::sqrt(64.0 + 144.0 + 2.5 * 2.5), 1e-6);
+    // Units of the shorter side whichever it is: 3 m x 0.5 m cells, u = 0.5 m.
+    auto wide =
+        std::make_shared<TerrainStateSpace>(demOf(4, 4, mp::CellSize(3.0, 0.5), [](double, double) { return 7.0; }));
+    EXPECT_NEAR(wide->distance(at(wide, 0.5, 0.5).get(), at(wide, 1.5, 1.5).get()), std::hypot(3.0, 0.5) / 0.5, 1e-12);
+}

@@ -130,7 +130,7 @@ std::string terraplan::test::writeTextFile(const std::string &name, const std::s
     return path;
 }
 
-terraplan::maps::RoadMapPtr terraplan::test::mapFromArt(const std::vector<std::string> &rows, double cellSize)
+terraplan::maps::RoadMapPtr terraplan::test::mapFromArt(const std::vector<std::string> &rows, maps::CellSize cellSize)
 {
     const int h = static_cast<int>(rows.size());
     const int w = static_cast<int>(rows.at(0).size());
@@ -142,7 +142,7 @@ terraplan::maps::RoadMapPtr terraplan::test::mapFromArt(const std::vector<std::s
 }
 
 terraplan::maps::RoadMapPtr terraplan::test::randomMap(std::mt19937 &rng, int width, int height, double pBlocked,
-                                                       bool continuous)
+                                                       bool continuous, maps::CellSize cell)
 {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const float classes[] = {1.f, 2.f, 5.f, 10.f, 100.f};
@@ -158,7 +158,7 @@ terraplan::maps::RoadMapPtr terraplan::test::randomMap(std::mt19937 &rng, int wi
     }
     // Keep at least one free cell so the map is valid.
     weights[0] = weights[0] == maps::BLOCKED ? 1.f : weights[0];
-    return std::make_shared<maps::RoadMap>(width, height, std::move(weights), 1.0, "random");
+    return std::make_shared<maps::RoadMap>(width, height, std::move(weights), cell, "random");
 }
 
 std::string terraplan::test::paperDir()

@@ -42,14 +42,16 @@ namespace terraplan
 
         /** \brief A map from ASCII art: '#' blocked, '.' weight 1, digits 1-9 that weight, one
             string per row. */
-        maps::RoadMapPtr mapFromArt(const std::vector<std::string> &rows, double cellSize = 1.0);
+        maps::RoadMapPtr mapFromArt(const std::vector<std::string> &rows, maps::CellSize cellSize = 1.0);
 
         /** \brief 40 x 12 art for mapFromArt: two walls with gaps and a dear patch (weight 5). */
         const std::vector<std::string> &twoWallsArt();
 
         /** \brief A random map: each cell blocked with probability \e pBlocked, else a weight
-            drawn from {1, 2, 5, 10, 100} (or continuous in [0.5, 20] if \e continuous). */
-        maps::RoadMapPtr randomMap(std::mt19937 &rng, int width, int height, double pBlocked, bool continuous);
+            drawn from {1, 2, 5, 10, 100} (or continuous in [0.5, 20] if \e continuous); cells of
+            \e cell [m]. */
+        maps::RoadMapPtr randomMap(std::mt19937 &rng, int width, int height, double pBlocked, bool continuous,
+                                   maps::CellSize cell = 1.0);
 
         /** \brief The message of the maps::MapError \e f throws, or "(no error)". */
         std::string mapErrorOf(const std::function<void()> &f);

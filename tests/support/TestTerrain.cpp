@@ -3,7 +3,7 @@
 #include <terraplan/maps/TerrainRoads.h>
 #include <terraplan/state_spaces/TerrainSpaceInformation.h>
 
-terraplan::maps::RoadMapPtr terraplan::test::openRoads(int w, int h, double cell)
+terraplan::maps::RoadMapPtr terraplan::test::openRoads(int w, int h, maps::CellSize cell)
 {
     return std::make_shared<maps::RoadMap>(w, h, std::vector<float>(std::size_t(w) * h, 1.f), cell, "open");
 }

@@ -20,17 +20,17 @@ namespace terraplan
     namespace test
     {
         /** \brief A w x h road map of weight 1 everywhere, \e cell m cells. */
-        maps::RoadMapPtr openRoads(int w, int h, double cell);
+        maps::RoadMapPtr openRoads(int w, int h, maps::CellSize cell);
 
-        /** \brief A w x h DEM of \e cell m cells holding z(X, Y) at each cell centre, where X, Y
-            are the centre's coordinates in metres ((c + 0.5) cell, (r + 0.5) cell). */
+        /** \brief A w x h DEM of \e cell m cells (dx x dy) holding z(X, Y) at each cell centre,
+            where X, Y are the centre's coordinates in metres ((c + 0.5) dx, (r + 0.5) dy). */
         template <class Z>
-        maps::ElevationMapPtr demOf(int w, int h, double cell, Z &&z)
+        maps::ElevationMapPtr demOf(int w, int h, maps::CellSize cell, Z &&z)
         {
             std::vector<float> v;
             for (int y = 0; y < h; ++y)
                 for (int x = 0; x < w; ++x)
-                    v.push_back(static_cast<float>(z((x + 0.5) * cell, (y + 0.5) * cell)));
+                    v.push_back(static_cast<float>(z((x + 0.5) * cell.dx, (y + 0.5) * cell.dy)));
             return std::make_shared<maps::ElevationMap>(w, h, std::move(v), cell, "dem");
         }
 

@@ -36,7 +36,7 @@ namespace terraplan
                     const std::uint32_t *hop;
                     int width;
                     const std::vector<std::pair<int, int>> &goalXY;  // empty: no heuristic
-                    double h1;                                       // heuristic of one orthogonal step
+                    double h1;  // heuristic of the cheaper orthogonal step (E-W or N-S: dx != dy)
                     Power powAlpha, powBeta;
                     int offset[8];
 
@@ -44,7 +44,7 @@ namespace terraplan
                            const std::vector<std::pair<int, int>> &g, double alpha, double beta)
                         : kernel(k), flags(f), tau(t), hop(hp), width(w), goalXY(g), powAlpha(alpha), powBeta(beta)
                     {
-                        h1 = k.heuristic(0, 0, 1, 0);
+                        h1 = std::min(k.heuristic(0, 0, 1, 0), k.heuristic(0, 0, 0, 1));
                         if (!(h1 > 0.0))
                             h1 = 1.0;  // no usable heuristic: eta from the edge cost alone
                         for (int d = 0; d < 8; ++d)
