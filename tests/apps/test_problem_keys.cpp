@@ -3,10 +3,12 @@
 
 #include "apps/ProblemKeys.h"
 #include "tests/support/CliRunner.h"
+#include "tests/support/JsonReader.h"
 #include "tests/support/TestRasters.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -222,4 +224,26 @@ TEST(ProblemKeys, BadCellSizesAreRefusedInOneLineByBothCommands)
         EXPECT_TRUE(has(bench, ":2: [problem] cell_size: '" + bad + "' is not a cell size")) << bench;
         EXPECT_EQ(bench.find('\n'), bench.size() - 1) << bench;
     }
+}
+
+TEST(ProblemKeys, CellSizeReachesTheCostsOfPlan)
+{
+    // Weight 1 everywhere, no georeference: with --cell-size 1,2 a column is 1 m and a row 2 m.
+    const std::string map =
+        terraplan::test::writeFloatTiff("uniform_for_cell_size.tif", 12, 8, std::vector<float>(12 * 8, 1.f));
+    const auto figure =
+        [&](const std::string &cell, const std::string &goal, const std::string &model, const std::string &name)
+    {
+        const auto r = runCli(TERRAPLAN_BINARY, {"plan", "--map", map, "--start", "1,1", "--goal", goal, "--planner",
+                                                 "GridDijkstra", "--cost", model, "--cell-size", cell, "--json"});
+        EXPECT_EQ(r.code, 0) << r.err;
+        return std::stod(terraplan::test::parseJsonObject(r.out)[name]);
+    };
+    EXPECT_NEAR(figure("1,2", "1,6", "exact", "cost"), 5 * 2.0, 1e-7);  // 5 rows north-south
+    EXPECT_NEAR(figure("1,2", "6,1", "exact", "cost"), 5 * 1.0, 1e-7);  // 5 columns east-west
+    EXPECT_NEAR(figure("1,2", "6,6", "exact", "cost"), 5 * std::sqrt(5.0), 1e-7);
+    EXPECT_NEAR(figure("2", "6,1", "exact", "cost"), 5 * 2.0, 1e-7);
+    // The step model stays unitless: 5 diagonal steps of 1.4 whatever the cell.
+    EXPECT_NEAR(figure("1,2", "6,6", "paper", "paper_cost"), 5 * 1.4, 1e-7);
+    EXPECT_NEAR(figure("3,0.5", "6,6", "paper", "paper_cost"), 5 * 1.4, 1e-7);
 }

@@ -57,19 +57,32 @@ namespace
         return pdef->getSolutionPath()->cost(opt).value();
     }
 
-    /** The goal region of every state at x >= gx [pixels]: on rectangular cells a distance of
-        gx - x pixels is at most (gx - x) dx / min(dx, dy) units of either space. */
-    class RightOf : public ob::GoalRegion
+    /** The planner's cost is the brute force's: both infinite, or equal to 1e-9. */
+    ::testing::AssertionResult sameCost(double got, double expected)
+    {
+        if (std::isinf(expected) ? std::isinf(got) : std::abs(got - expected) <= 1e-9 * std::max(1.0, expected))
+            return ::testing::AssertionSuccess();
+        return ::testing::AssertionFailure() << "cost " << got << ", brute force " << expected;
+    }
+
+    /** The goal region of every state at x >= g (axis 0) or y >= g (axis 1) [pixels], with
+        threshold 1/4. On cells dx x dy a state g - x pixels away along x is at least (g - x) dx
+        metres away, at least (g - x) units of either space: a valid distanceGoal. */
+    class Strip : public ob::GoalRegion
     {
     public:
-        RightOf(const ob::SpaceInformationPtr &si, double gx) : ob::GoalRegion(si), gx_(gx) { setThreshold(0.0); }
+        Strip(const ob::SpaceInformationPtr &si, int axis, double g) : ob::GoalRegion(si), axis_(axis), g_(g)
+        {
+            setThreshold(0.25);
+        }
         double distanceGoal(const ob::State *s) const override
         {
-            return std::max(0.0, gx_ - s->as<ob::RealVectorStateSpace::StateType>()->values[0]);
+            return std::max(0.0, g_ - s->as<ob::RealVectorStateSpace::StateType>()->values[axis_]);
         }
 
     private:
-        double gx_;
+        int axis_;
+        double g_;
     };
 }  // namespace
 
@@ -159,7 +172,7 @@ TEST(GridVsBruteForce, RectangularCellsBothModelsAndTerrain)
                 terraplan::test::PlanningProblem p(map, model, s.first + 0.5, s.second + 0.5, g.first + 0.5,
                                                    g.second + 0.5);
                 costs[which] = solve(p.si, p.pdef, which, p.opt);
-                EXPECT_NEAR(costs[which], expected, 1e-9 * std::max(1.0, expected))
+                EXPECT_TRUE(sameCost(costs[which], expected))
                     << "trial " << trial << " planner " << which << " model " << to::toString(model);
             }
             if (std::isinf(expected))
@@ -198,10 +211,12 @@ TEST(GridVsBruteForce, RectangularCellsBothModelsAndTerrain)
             const auto pdef = terraplan::state_spaces::makeRasterProblem(t->si, s.first + 0.5, s.second + 0.5,
                                                                          g.first + 0.5, g.second + 0.5, t->opt);
             costs[which] = solve(t->si, pdef, which, t->opt);
-            EXPECT_NEAR(costs[which], expected, 1e-9 * std::max(1.0, expected)) << "terrain trial " << trial;
+            EXPECT_TRUE(sameCost(costs[which], expected)) << "terrain trial " << trial;
         }
         if (std::isfinite(expected))
+        {
             EXPECT_NEAR(costs[1], costs[0], 1e-9 * std::max(1.0, expected)) << "terrain trial " << trial;
+        }
         ++terrain;
     }
     EXPECT_GT(solved, 250);
@@ -211,35 +226,50 @@ TEST(GridVsBruteForce, RectangularCellsBothModelsAndTerrain)
 
 TEST(GridVsBruteForce, GoalRegionOnRectangularCells)
 {
-    // A goal region (every centre at x >= gx): A* then uses the region bound w_min x min(dx, dy)
-    // per unit of distance, and must still return Dijkstra's cost, the cheapest goal cell's.
+    // A goal region (a strip of columns at x >= g, or of rows at y >= g): A* then bounds each cell
+    // by w_min x min(dx, dy) per unit of distance to the region, and must still return Dijkstra's
+    // cost, the cheapest goal cell's. A bound of w_min x dx would overestimate across rows when
+    // dy < dx (the 2.5 m x 0.4 m cells).
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     std::mt19937 rng(31);
     int solved = 0;
-    for (int trial = 0; trial < 36; ++trial)
+    for (int trial = 0; trial < 48; ++trial)
     {
         const mp::CellSize cell = RECTANGLES[trial % 3];
-        const int w = 14, h = 10;
-        const double gx = w - 3.5;
-        const auto map = terraplan::test::randomMap(rng, w, h, 0.2, true, cell);
-        const auto model = trial % 2 ? to::CostModel::EXACT : to::CostModel::PAPER;
-        const auto free = freeCells(*map);
-        const auto s = free[std::uniform_int_distribution<std::size_t>(0, free.size() / 3)(rng)];
+        const int axis = (trial / 3) % 2;
+        const int w = 14, h = 12;
+        const double g = (axis == 0 ? w : h) - 3.5;
+        // Weights 1 - 1.3 (and some blocked cells): costs close to the bound, so that a bound too
+        // large would show.
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        std::vector<float> weights(std::size_t(w) * h);
+        for (auto &v : weights)
+            v = u(rng) < 0.15 ? mp::BLOCKED : static_cast<float>(1.0 + 0.3 * u(rng));
+        weights[0] = 1.f;
+        const auto map = std::make_shared<mp::RoadMap>(w, h, std::move(weights), cell, "weights");
+        const auto model = (trial / 6) % 2 ? to::CostModel::EXACT : to::CostModel::PAPER;
+        std::vector<std::pair<int, int>> starts;
+        for (const auto &c : freeCells(*map))
+            if ((axis == 0 ? c.first : c.second) < 3)
+                starts.push_back(c);
+        if (starts.empty())
+            continue;
+        const auto s = starts[std::uniform_int_distribution<std::size_t>(0, starts.size() - 1)(rng)];
         double expected = std::numeric_limits<double>::infinity();
-        for (const auto &c : free)
-            if (c.first + 0.5 >= gx)
+        for (const auto &c : freeCells(*map))
+            if ((axis == 0 ? c.first : c.second) + 0.5 >= g)
                 expected =
                     std::min(expected, terraplan::test::bellmanFord(*map, model, s.first, s.second, c.first, c.second));
         if (std::isinf(expected))
             continue;
         for (int which = 0; which < 2; ++which)
         {
-            terraplan::test::PlanningProblem p(map, model, s.first + 0.5, s.second + 0.5, gx, h / 2.0);
-            p.pdef->setGoal(std::make_shared<RightOf>(p.si, gx));
-            EXPECT_NEAR(solve(p.si, p.pdef, which, p.opt), expected, 1e-9 * expected)
-                << "trial " << trial << " planner " << which;
+            terraplan::test::PlanningProblem p(map, model, s.first + 0.5, s.second + 0.5, w / 2.0, h / 2.0);
+            p.pdef->setGoal(std::make_shared<Strip>(p.si, axis, g));
+            EXPECT_TRUE(sameCost(solve(p.si, p.pdef, which, p.opt), expected))
+                << "trial " << trial << " planner " << which << " axis " << axis;
         }
         ++solved;
     }
-    EXPECT_GE(solved, 25);
+    EXPECT_GE(solved, 35);
 }
