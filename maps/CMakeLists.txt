@@ -1,6 +1,7 @@
 # terraplan::maps — rasters, no OMPL: road maps, legends, loaders (GDAL), raster geometry.
 terraplan_library(maps
   SOURCES
+    src/CellGeometry.cpp
     src/Clearance.cpp
     src/ElevationMap.cpp
     src/ElevationMapIO.cpp
@@ -8,10 +9,12 @@ terraplan_library(maps
     src/GdalRaster.cpp
     src/Legend.cpp
     src/RasterLimits.cpp
+    src/RasterWarp.cpp
     src/RoadMap.cpp
     src/RoadMapIO.cpp
     src/TerrainRoads.cpp
   HEADERS
+    CellGeometry.h
     Clearance.h
     ElevationMap.h
     ElevationMapIO.h
@@ -20,6 +23,7 @@ terraplan_library(maps
     Legend.h
     MapError.h
     RasterLimits.h
+    RasterWarp.h
     RoadMap.h
     RoadMapIO.h
     TerrainPieces.h

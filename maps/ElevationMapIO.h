@@ -30,9 +30,12 @@ namespace terraplan
             given: a DEM without one is an error (grades would be meaningless). */
         ElevationMap loadElevationMap(const std::string &path, const DemOptions &options = {});
 
-        /** \brief The DEM on the road map's grid: unchanged when the sizes match; resampled
-            bilinearly with GDAL onto the road grid when both are georeferenced (\e note then says
-            so); otherwise a MapError naming both files and sizes. */
+        /** \brief The DEM on the road map's grid. Both georeferenced: unchanged on the same grid
+            (size, CRS, geotransform), else warped bilinearly with GDAL onto the road grid, \e note
+            saying so and how many cells got no elevation (outside the DEM or on its nodata: they
+            are blocked by roadsWithElevation); a MapError naming both extents (in the road map's
+            CRS) when they do not overlap. Either not georeferenced: unchanged when the sizes match,
+            else a MapError naming both files and sizes. */
         ElevationMap alignToRoads(const ElevationMap &dem, const RoadMap &roads, std::string *note = nullptr);
 
         /** \brief Grade (rise/run) per cell from GDAL's DEMProcessing "slope" (Horn); NaN where

@@ -1,6 +1,7 @@
 #include <terraplan/maps/ElevationMapIO.h>
 
 #include <terraplan/maps/MapError.h>
+#include <terraplan/maps/RasterWarp.h>
 #include <terraplan/maps/src/GdalRaster.h>
 
 #include <gdal_alg.h>
@@ -20,7 +21,9 @@ namespace
 {
     using terraplan::maps::CellSize;
     using terraplan::maps::ElevationMap;
+    using terraplan::maps::Extent;
     using terraplan::maps::MapError;
+    using terraplan::maps::RasterFrame;
 
     /** A number as a person reads it back (shortest round trip, e.g. 1e+308, 0.5, nan). */
     std::string numberText(double v)
@@ -154,19 +157,32 @@ terraplan::maps::ElevationMap terraplan::maps::loadElevationMap(const std::strin
 terraplan::maps::ElevationMap terraplan::maps::alignToRoads(const ElevationMap &dem, const RoadMap &roads,
                                                             std::string *note)
 {
-    if (dem.width() == roads.width() && dem.height() == roads.height())
-        return dem;
     const auto &dg = dem.geoReference();
     const auto &rg = roads.geoReference();
     if (!dg || !rg)
+    {
+        // Nothing says where either is: cells are matched by index, so the sizes must agree.
+        if (dem.width() == roads.width() && dem.height() == roads.height())
+            return dem;
         throw MapError(dem.source(), "DEM is " + sizeText(dem.width(), dem.height()) + " cells but road map " +
                                          roads.source() + " is " + sizeText(roads.width(), roads.height()) +
                                          " (resampling needs both georeferenced)");
+    }
+    const RasterFrame demFrame{dem.width(), dem.height(), dg};
+    const RasterFrame roadFrame{roads.width(), roads.height(), rg};
+    if (sameGrid(demFrame, roadFrame))
+        return dem;
+    // A georeference without a CRS is taken to be in the other's CRS.
+    const std::string dstWkt = rg->crsWkt.empty() ? dg->crsWkt : rg->crsWkt;
+    const std::string srcWkt = dg->crsWkt.empty() ? dstWkt : dg->crsWkt;
+    const Extent roadExtent = gridExtent(*rg, roads.width(), roads.height());
+    const Extent demExtent = gridExtentIn(*dg, dem.width(), dem.height(), dstWkt, dem.source());
+    if (!demExtent.overlaps(roadExtent))
+        throw MapError(dem.source(), "DEM covers " + extentText(demExtent, dstWkt) + " but road map " + roads.source() +
+                                         " covers " + extentText(roadExtent, dstWkt) + ": they do not overlap");
     Dataset src = memFloat(dem.width(), dem.height(), dem.values(), &*dg);
     Dataset dst = memFloat(roads.width(), roads.height(),
                            std::vector<float>(roads.size(), std::numeric_limits<float>::quiet_NaN()), &*rg);
-    const std::string srcWkt = dg->crsWkt.empty() ? rg->crsWkt : dg->crsWkt;
-    const std::string dstWkt = rg->crsWkt.empty() ? srcWkt : rg->crsWkt;
     const CPLErr err = GDALReprojectImage(GDALDataset::ToHandle(src.get()), srcWkt.empty() ? nullptr : srcWkt.c_str(),
                                           GDALDataset::ToHandle(dst.get()), dstWkt.empty() ? nullptr : dstWkt.c_str(),
                                           GRA_Bilinear, 0.0, 0.125, nullptr, nullptr, nullptr);
@@ -176,11 +192,29 @@ terraplan::maps::ElevationMap terraplan::maps::alignToRoads(const ElevationMap &
     if (dst->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, roads.width(), roads.height(), z.data(), roads.width(),
                                         roads.height(), GDT_Float32, 0, 0) != CE_None)
         throw MapError(dem.source(), "GDAL could not read the resampled DEM");
+    std::size_t missing = 0, missingRoads = 0;
+    for (int y = 0; y < roads.height(); ++y)
+        for (int x = 0; x < roads.width(); ++x)
+            if (std::isnan(z[static_cast<std::size_t>(y) * roads.width() + x]))
+            {
+                ++missing;
+                missingRoads += roads.isFree(x, y) ? 1 : 0;
+            }
+    if (missing == z.size())
+        throw MapError(dem.source(), "DEM covers " + extentText(demExtent, dstWkt) + " but gives no elevation on " +
+                                         "the grid of road map " + roads.source() + " (" +
+                                         extentText(roadExtent, dstWkt) + "): only its nodata overlaps");
     if (note)
-        *note = "DEM " + dem.source() + " (" + sizeText(dem.width(), dem.height()) +
-                ") resampled bilinearly onto the grid of " + roads.source() + " (" +
-                sizeText(roads.width(), roads.height()) + ")";
-    ElevationMap out(roads.width(), roads.height(), std::move(z), roads.cellSize(), dem.source());
+    {
+        *note = "DEM " + dem.source() + " (" + crsText(dg->crsWkt) + ", " + sizeText(dem.width(), dem.height()) +
+                " cells) warped bilinearly onto the grid of road map " + roads.source() + " (" + crsText(rg->crsWkt) +
+                ", " + sizeText(roads.width(), roads.height()) + " cells)";
+        if (missing > 0)
+            *note += ": " + std::to_string(missing) + " of its " + std::to_string(z.size()) +
+                     " cells have no elevation (outside the DEM or on its nodata), " + std::to_string(missingRoads) +
+                     " of them road cells, which are blocked";
+    }
+    ElevationMap out(roads.width(), roads.height(), std::move(z), roads.cell(), dem.source());
     out.setGeoReference(rg);
     return out;
 }

@@ -1,5 +1,6 @@
 #include <terraplan/maps/src/GdalRaster.h>
 
+#include <terraplan/maps/CellGeometry.h>
 #include <terraplan/maps/GdalMessages.h>
 #include <terraplan/maps/MapError.h>
 
@@ -213,27 +214,6 @@ terraplan::maps::CellSize terraplan::maps::detail::GdalRaster::cellSize(std::opt
     }
     const auto geo = geoReference();
     if (!geo)
-        return 1.0;  // documented default for rasters without a georeference
-    const auto &t = geo->geoTransform;
-    if (t[2] != 0.0 || t[4] != 0.0)
-        throw MapError(path_, "rotated geotransform is not supported; give the cell size [m]");
-    const double sx = std::abs(t[1]);
-    const double sy = std::abs(t[5]);
-    if (std::abs(sx - sy) > 1e-6 * std::max(sx, sy))
-        throw MapError(path_, "pixels are not square (" + std::to_string(sx) + " x " + std::to_string(sy) +
-                                  "); resample the raster or give the cell size [m]");
-    double toMetres = 1.0;
-    if (!geo->crsWkt.empty())
-    {
-        OGRSpatialReference srs;
-        if (srs.importFromWkt(geo->crsWkt.c_str()) == OGRERR_NONE)
-        {
-            if (srs.IsGeographic())
-                throw MapError(path_,
-                               "geographic CRS (cells in degrees); reproject to a projected CRS or give "
-                               "the cell size [m]");
-            toMetres = srs.GetLinearUnits();
-        }
-    }
-    return sx * toMetres;
+        return 1.0;                                          // documented default for rasters without a georeference
+    return cellGeometry(*geo, width_, height_, path_).cell;  // maps/CellGeometry.h
 }

@@ -52,8 +52,9 @@ namespace terraplan
 
                 /** \brief Georeference, if the file has a geotransform. */
                 std::optional<GeoReference> geoReference() const;
-                /** \brief Cell size [m]: \e given if set, else from the geotransform (square,
-                    north-up, projected CRS), else 1 m. Throws if the geotransform gives none. */
+                /** \brief Cell size [m]: \e given if set, else from the georeference (see
+                    maps::cellGeometry: projected or geographic CRS, north-up), else 1 m. Throws if
+                    the georeference gives none (rotated). */
                 CellSize cellSize(std::optional<CellSize> given) const;
 
             private:

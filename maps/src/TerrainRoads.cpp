@@ -13,7 +13,7 @@ terraplan::maps::RoadMap terraplan::maps::roadsWithElevation(const RoadMap &road
         if (std::isnan(dem.values()[i]))
             w[i] = BLOCKED;
     // On terrain the DEM's cell size rules: grades and lengths must agree.
-    RoadMap out(roads.width(), roads.height(), std::move(w), dem.cellSize(), roads.source());
+    RoadMap out(roads.width(), roads.height(), std::move(w), dem.cell(), roads.source());
     out.setGeoReference(roads.geoReference());
     return out;
 }

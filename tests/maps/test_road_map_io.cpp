@@ -183,10 +183,11 @@ TEST(RoadMapIO, MaskAndWeightsOfDifferentSizes)
     EXPECT_TRUE(has(msg, weights)) << msg;
 }
 
-TEST(RoadMapIO, GeographicCrsNeedsACellSize)
+TEST(RoadMapIO, GeographicCrsGivesMetresOrTheGivenCellSize)
 {
     const std::array<double, 6> gt{{10.0, 0.001, 0.0, 50.0, 0.0, -0.001}};
     const auto path = tt::writeFloatTiff("geo.tif", 2, 1, {1.f, 1.f}, std::nullopt, gt, 4326);
-    EXPECT_TRUE(has(mapErrorOf([&] { mp::loadWeightRaster(path); }), "geographic CRS"));
+    // 0.001 deg of longitude at 49.9995 deg N on WGS 84 (maps/CellGeometry.h; tests/maps/test_cell_geometry.cpp).
+    EXPECT_NEAR(mp::loadWeightRaster(path).cell().dx, 71.696, 1e-2);
     EXPECT_EQ(mp::loadWeightRaster(path, std::nullopt, 30.0).cellSize(), 30.0);
 }
