@@ -2,6 +2,7 @@
 
 #include "apps/Phase.h"
 #include "apps/PointText.h"
+#include "apps/WarpInput.h"
 #include <terraplan/maps/GdalMessages.h>
 #include <terraplan/maps/TerrainRoads.h>
 #include <terraplan/objectives/RoadCostObjective.h>
@@ -10,6 +11,7 @@
 #include <terraplan/state_spaces/TerrainSpaceInformation.h>
 
 #include <cmath>
+#include <memory>
 #include <new>
 #include <stdexcept>
 
@@ -78,9 +80,14 @@ terraplan::apps::Problem terraplan::apps::buildProblem(const ProblemSpec &spec)
     // one line: into the error when loading fails, else into the note.
     maps::takeGdalMessages();  // not ours
     Problem p;
+    std::unique_ptr<PreparedInputs> inputs;  // warped rasters, removed once the maps are loaded
     try
     {
-        p = loadProblem(spec);
+        ProblemSpec prepared = spec;
+        inputs = std::make_unique<PreparedInputs>(prepared);
+        p = loadProblem(prepared);
+        if (!inputs->note().empty())
+            p.note = inputs->note() + (p.note.empty() ? "" : "; ") + p.note;
     }
     catch (const std::bad_alloc &)
     {

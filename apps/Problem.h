@@ -27,6 +27,7 @@ namespace terraplan
             maps::DemOptions demOptions;    ///< --z-scale, --z-offset (cell size from --cell-size)
             objectives::SlopeParams slope;  ///< --k-up, --k-down, --max-grade
             std::string cost;               ///< exact | paper (2D), slope (terrain); empty = default
+            std::string warp;               ///< --warp: "utm" warps every raster to UTM first (apps/WarpInput.h)
         };
 
         /** \brief A planning problem wired for OMPL: map(s), space information and objective. */

@@ -2,6 +2,7 @@
 
 #include "apps/CommandLine.h"
 #include "apps/IniFile.h"
+#include "apps/WarpInput.h"
 #include <terraplan/maps/RasterLimits.h>
 #include <terraplan/maps/TextNumber.h>
 
@@ -70,6 +71,9 @@ namespace
         {"cost", "cost", Kind::COST,
          "cost model optimised: exact (line integral), paper (step model) or slope (weighted slope, with --dem)",
          "exact; slope with --dem", true, [](ProblemSpec &p, const ProblemValue &v) { p.cost = text(v); }},
+        {"warp", "warp", Kind::WARP,
+         "utm: first warp every raster to the UTM zone of the road map's centre (roads nearest, DEM bilinear)",
+         "none", true, [](ProblemSpec &p, const ProblemValue &v) { p.warp = text(v); }},
     };
     // clang-format on
 }  // namespace
@@ -108,6 +112,10 @@ terraplan::apps::ProblemValue terraplan::apps::iniProblemValue(const ProblemKey 
         case Kind::COST:
             if (text != "exact" && text != "paper" && text != "slope")
                 throw std::invalid_argument(echoedText(text) + " is not exact, paper or slope");
+            return text;
+        case Kind::WARP:
+            if (!isWarpValue(text))
+                throw std::invalid_argument(echoedText(text) + " is not utm or none");
             return text;
         case Kind::NUMBER:
         case Kind::FLOAT:

@@ -21,10 +21,11 @@ namespace terraplan
             COST,    ///< exact | paper | slope
             NUMBER,  ///< a double (plan: as boost::program_options reads it; bench: finite)
             FLOAT,   ///< a float (the same)
-            CELLS    ///< a whole number of cells from 1 to maps::MAX_INDEXABLE_CELLS
+            CELLS,   ///< a whole number of cells from 1 to maps::MAX_INDEXABLE_CELLS
+            WARP     ///< utm | none (apps/WarpInput.h)
         };
 
-        /** \brief A problem key's value once read: std::string for PATH, LEGEND and COST, double
+        /** \brief A problem key's value once read: std::string for PATH, LEGEND, COST and WARP, double
             for NUMBER, float for FLOAT, std::uint64_t for CELLS. */
         using ProblemValue = std::variant<std::string, double, float, std::uint64_t>;
 

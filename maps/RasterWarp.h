@@ -53,6 +53,9 @@ namespace terraplan
             else "no CRS". */
         std::string crsText(const std::string &crsWkt);
 
+        /** \brief The WKT of the CRS EPSG:\e epsg; MapError if GDAL does not know it. */
+        std::string epsgWkt(int epsg);
+
         /** \brief Whether two CRSs are the same (GDAL's IsSame); an empty CRS matches any. */
         bool sameCrs(const std::string &aWkt, const std::string &bWkt);
 

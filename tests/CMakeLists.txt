@@ -19,6 +19,8 @@ function(terraplan_test name)
 endfunction()
 
 terraplan_test(test_maps
+  maps/test_cell_geometry.cpp
+  maps/test_raster_warp.cpp
   maps/test_grid_traversal.cpp
   maps/test_legend.cpp
   maps/test_road_map_io.cpp
@@ -31,6 +33,7 @@ terraplan_test(test_maps
   maps/test_text_escape.cpp
   maps/test_text_file.cpp
   maps/test_text_number.cpp)
+target_link_libraries(test_maps PRIVATE GDAL::GDAL)  # test_cell_geometry checks against GDAL's transformations
 terraplan_test(test_state_spaces
   state_spaces/test_raster_state_space.cpp
   state_spaces/test_road_validity_checker.cpp
@@ -75,10 +78,12 @@ terraplan_test(test_apps apps/test_plan_cli.cpp apps/test_bench_cli.cpp apps/tes
                apps/test_plan_figures_cli.cpp
                apps/test_ini_file.cpp
                apps/test_problem_keys.cpp
+               apps/test_warp_input_cli.cpp
                ${PROJECT_SOURCE_DIR}/apps/CommandLine.cpp
                ${PROJECT_SOURCE_DIR}/apps/IniFile.cpp
                ${PROJECT_SOURCE_DIR}/apps/ProblemKeys.cpp
-               ${PROJECT_SOURCE_DIR}/apps/RunLimits.cpp)
+               ${PROJECT_SOURCE_DIR}/apps/RunLimits.cpp
+               ${PROJECT_SOURCE_DIR}/apps/WarpInput.cpp)
 target_compile_definitions(test_apps PRIVATE TERRAPLAN_BINARY="$<TARGET_FILE:terraplan_app>")
 target_link_libraries(test_apps PRIVATE GDAL::GDAL)
 add_dependencies(test_apps terraplan_app)

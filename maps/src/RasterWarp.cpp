@@ -128,6 +128,18 @@ std::string terraplan::maps::crsText(const std::string &crsWkt)
     return name ? name : "unnamed CRS";
 }
 
+std::string terraplan::maps::epsgWkt(int epsg)
+{
+    OGRSpatialReference srs;
+    if (srs.importFromEPSG(epsg) != OGRERR_NONE)
+        throw MapError("", "GDAL does not know the CRS EPSG:" + std::to_string(epsg));
+    char *text = nullptr;
+    srs.exportToWkt(&text);
+    std::string wkt = text ? text : "";
+    CPLFree(text);
+    return wkt;
+}
+
 bool terraplan::maps::sameCrs(const std::string &aWkt, const std::string &bWkt)
 {
     if (aWkt.empty() || bWkt.empty() || aWkt == bWkt)

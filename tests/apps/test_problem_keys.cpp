@@ -31,6 +31,8 @@ namespace
                 return "exact";
             case ProblemValueKind::CELLS:
                 return "100";
+            case ProblemValueKind::WARP:
+                return "none";
             default:
                 return "1";
         }
@@ -122,7 +124,7 @@ TEST(ProblemKeys, NamesAreUniqueAndEachDialectSpellsItsOwnWay)
     // As bench's "unknown key" message has always listed them (roads is mask's synonym).
     EXPECT_EQ(terraplan::apps::iniProblemKeyList(),
               "map, legend, mask, weights, weight, nodata, cell_size, dem, "
-              "z_scale, z_offset, k_up, k_down, max_grade, max_cells, cost");
+              "z_scale, z_offset, k_up, k_down, max_grade, max_cells, cost, warp");
 }
 
 TEST(ProblemKeys, BenchReadsValuesRelativeToTheConfigAndChecksThem)

@@ -116,3 +116,13 @@ TEST(RasterWarp, WarpsOntoAGivenGrid)
                 }),
             "north-up"));
 }
+
+TEST(RasterWarp, EpsgWktAndSameCrs)
+{
+    const std::string utm = mp::epsgWkt(32734);
+    EXPECT_EQ(mp::crsText(utm), "EPSG:32734");
+    EXPECT_TRUE(mp::sameCrs(utm, mp::epsgWkt(32734)));
+    EXPECT_FALSE(mp::sameCrs(utm, mp::epsgWkt(4326)));
+    EXPECT_TRUE(mp::sameCrs(utm, ""));  // no CRS: taken as the other's
+    EXPECT_TRUE(has(tt::mapErrorOf([] { mp::epsgWkt(999999); }), "EPSG:999999"));
+}
