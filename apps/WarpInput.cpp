@@ -104,7 +104,8 @@ terraplan::apps::PreparedInputs::PreparedInputs(ProblemSpec &spec)
                     throw MapError(*in.path,
                                    std::string(f.geo ? "has a geotransform but no CRS" : "has no georeference") +
                                        ": --warp utm cannot warp it");
-                if (sameCrs(f.geo->crsWkt, epsgWkt(epsg)))
+                const bool rotated = f.geo->geoTransform[2] != 0.0 || f.geo->geoTransform[4] != 0.0;
+                if (!rotated && sameCrs(f.geo->crsWkt, epsgWkt(epsg)))
                 {
                     done += (done.empty() ? "" : ", ") + *in.path + " (already in " + target + ")";
                     continue;

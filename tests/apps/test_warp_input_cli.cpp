@@ -235,3 +235,18 @@ TEST(WarpInputCli, MaskOnAnotherGridIsWarpedOntoTheWeights)
                                " covers [500000, 500020] x [7600000, 7600020] (EPSG:32734)"))
         << r.err;
 }
+
+TEST(WarpInputCli, RotatedRasterIsRefusedAndWarpUtmTurnsItNorthUp)
+{
+    // 20 x 20 cells of 1 m in UTM 34S, rotated by 30 degrees.
+    const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+    const std::array<double, 6> gt{{500000.0, c, s, 7600000.0, s, -c}};
+    const auto path = tt::writeFloatTiff("rotated.tif", 20, 20, std::vector<float>(400, 1.f), std::nullopt, gt, 32734);
+    const auto r = plan({"--map", path, "--start", "10,10", "--goal", "12,12"});
+    EXPECT_EQ(r.code, 2) << describe(r);
+    EXPECT_TRUE(has(r.err, path + ": rotated geotransform")) << r.err;
+    EXPECT_TRUE(has(r.err, "warp it with gdalwarp or --warp utm")) << r.err;
+    const auto w = plan({"--map", path, "--warp", "utm", "--start", "12,12", "--goal", "14,14", "--json"});
+    ASSERT_EQ(w.code, 0) << describe(w);
+    EXPECT_TRUE(has(w.err, path + " (EPSG:32734, nearest) now ")) << w.err;
+}

@@ -119,9 +119,10 @@ TEST(CellGeometry, GeographicNear21_5SouthAgreesWithGdalsUtm)
     const double gy = distance(inEpsg(geo, 0.5 * w, 0.5, 32734), inEpsg(geo, 0.5 * w, h - 0.5, 32734)) / (h - 1);
     EXPECT_NEAR(g.cell.dx / gx, 1.0, 1e-3);
     EXPECT_NEAR(g.cell.dy / gy, 1.0, 1e-3);
-    // UTM lengths are ground lengths times 0.9996 on the central meridian: then they agree to 1e-6.
-    EXPECT_NEAR(g.cell.dx / (gx / 0.9996), 1.0, 1e-6);
-    EXPECT_NEAR(g.cell.dy / (gy / 0.9996), 1.0, 1e-6);
+    // UTM lengths are ground lengths times 0.9996 on the central meridian: then they agree to 1e-8
+    // (measured: 3e-11).
+    EXPECT_NEAR(g.cell.dx / (gx / 0.9996), 1.0, 1e-8);
+    EXPECT_NEAR(g.cell.dy / (gy / 0.9996), 1.0, 1e-8);
     EXPECT_NEAR(g.cell.dx, 0.5906, 1e-4);
     EXPECT_NEAR(g.cell.dy, 0.5536, 1e-4);
     EXPECT_LT(g.worstError, 1e-5);
