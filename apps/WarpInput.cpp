@@ -5,6 +5,7 @@
 #include <terraplan/maps/RasterWarp.h>
 
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 namespace
@@ -26,6 +27,20 @@ namespace
         while (!p.empty() && p.front() == '/')
             p.erase(p.begin());
         return "/vsimem/terraplan/" + std::to_string(++count) + "/" + p + " (" + what + ").vrt";
+    }
+
+    /** The frame of \e path, or nothing if it cannot be read (loading it then says why, after
+        the checks of the options that come first). */
+    std::optional<RasterFrame> frameIfReadable(const std::string &path)
+    {
+        try
+        {
+            return terraplan::maps::readRasterFrame(path);
+        }
+        catch (const terraplan::maps::MapError &)
+        {
+            return std::nullopt;
+        }
     }
 
     /** "W x H cells of DX x DY m" for the warped raster at \e path. */
@@ -126,12 +141,12 @@ terraplan::apps::PreparedInputs::PreparedInputs(ProblemSpec &spec)
         {
             for (const Input &in : inputs)
             {
-                const RasterFrame f = readRasterFrame(*in.path);
-                if (!f.geo)
+                const auto f = frameIfReadable(*in.path);
+                if (!f || !f->geo)
                     continue;
                 try
                 {
-                    add(cellSizeWarning(cellGeometry(*f.geo, f.width, f.height, *in.path), *in.path));
+                    add(cellSizeWarning(cellGeometry(*f->geo, f->width, f->height, *in.path), *in.path));
                 }
                 catch (const MapError &)
                 {
@@ -144,10 +159,11 @@ terraplan::apps::PreparedInputs::PreparedInputs(ProblemSpec &spec)
         std::string *weights = !m.weights.empty() ? &m.weights : !m.map.empty() ? &m.map : nullptr;
         if (weights && !m.mask.empty())
         {
-            const RasterFrame wf = readRasterFrame(*weights);
-            const RasterFrame mf = readRasterFrame(m.mask);
-            if (wf.geo && mf.geo && !sameGrid(wf, mf))
+            const auto w = frameIfReadable(*weights);
+            const auto k = frameIfReadable(m.mask);
+            if (w && k && w->geo && k->geo && !sameGrid(*w, *k))
             {
+                const RasterFrame &wf = *w, &mf = *k;
                 const std::string wkt = wf.geo->crsWkt.empty() ? mf.geo->crsWkt : wf.geo->crsWkt;
                 const Extent we = gridExtent(*wf.geo, wf.width, wf.height);
                 const Extent me = gridExtentIn(*mf.geo, mf.width, mf.height, wkt, m.mask);
