@@ -177,3 +177,18 @@ TEST(CellGeometry, LoadersUseIt)
     EXPECT_EQ(mp::loadWeightRaster(path).cell(), expected);
     EXPECT_EQ(mp::loadElevationMap(path).cell(), expected);
 }
+
+TEST(CellGeometry, AnyGeographicCrsUsesItsOwnEllipsoid)
+{
+    // EPSG:4202 (AGD66) is on the Australian National Spheroid: a = 6378160 m, 1/f = 298.25.
+    const double sx = 0.00001, sy = 0.00002;
+    const auto g = mp::cellGeometry(geoOf({{135.0, sx, 0.0, -25.0, 0.0, -sy}}, 4202), 10, 10, "agd66.tif");
+    EXPECT_TRUE(g.geographic);
+    const double phi = (-25.0 - 5 * sy) * DEG;
+    const auto expected = mp::geographicCellSize(6378160.0, 1.0 / 298.25, phi, sx * DEG, sy * DEG);
+    EXPECT_NEAR(g.cell.dx / expected.dx, 1.0, 1e-12);
+    EXPECT_NEAR(g.cell.dy / expected.dy, 1.0, 1e-12);
+    // ... which is not WGS 84's (by 3.6e-6 here): the CRS's own ellipsoid was used.
+    const auto wgs = mp::geographicCellSize(WGS84_A, WGS84_F, phi, sx * DEG, sy * DEG);
+    EXPECT_GT(std::abs(g.cell.dx / wgs.dx - 1.0), 1e-6);
+}
