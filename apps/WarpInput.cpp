@@ -1,5 +1,7 @@
 #include "apps/WarpInput.h"
 
+#include "apps/IniFile.h"
+
 #include <terraplan/maps/CellGeometry.h>
 #include <terraplan/maps/MapError.h>
 #include <terraplan/maps/RasterWarp.h>
@@ -73,7 +75,7 @@ terraplan::apps::PreparedInputs::PreparedInputs(ProblemSpec &spec)
 {
     using namespace terraplan::maps;
     if (!isWarpValue(spec.warp))
-        throw std::invalid_argument("--warp: '" + spec.warp + "' is not utm or none");
+        throw std::invalid_argument("--warp: " + echoedText(spec.warp) + " is not utm or none");
     MapInput &m = spec.map;
     const bool weightRaster = m.legend.empty();  // --map without --legend: weights
     // (file, what it is, resampling, fill, nodata) of every raster the problem names.
