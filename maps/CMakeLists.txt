@@ -1,6 +1,7 @@
 # terraplan::maps — rasters, no OMPL: road maps, legends, loaders (GDAL), raster geometry.
 terraplan_library(maps
   SOURCES
+    src/CellGeometry.cpp
     src/Clearance.cpp
     src/DistanceTransform.cpp
     src/ElevationMap.cpp
@@ -9,10 +10,12 @@ terraplan_library(maps
     src/GdalRaster.cpp
     src/Legend.cpp
     src/RasterLimits.cpp
+    src/RasterWarp.cpp
     src/RoadMap.cpp
     src/RoadMapIO.cpp
     src/TerrainRoads.cpp
   HEADERS
+    CellGeometry.h
     Clearance.h
     DistanceTransform.h
     ElevationMap.h
@@ -22,6 +25,7 @@ terraplan_library(maps
     Legend.h
     MapError.h
     RasterLimits.h
+    RasterWarp.h
     RoadMap.h
     RoadMapIO.h
     TerrainPieces.h
