@@ -1,12 +1,14 @@
 #include "apps/BenchCommand.h"
 
 #include "apps/BenchConfig.h"
+#include "apps/BenchPicture.h"
 #include "apps/BenchProgress.h"
 #include "apps/BenchResults.h"
 #include "apps/BenchRun.h"
 #include "apps/BenchTable.h"
 #include "apps/CommandLine.h"
 #include "apps/Interrupt.h"
+#include "apps/PathFile.h"
 #include "apps/Phase.h"
 #include "apps/ResultsFolder.h"
 #include "apps/RunLimits.h"
@@ -160,7 +162,8 @@ namespace
         are made from all the logs. */
     std::vector<std::string> rebuiltFiles(const BenchConfig &config, const BenchOptions &o, const std::string &output)
     {
-        std::vector<std::string> rebuilt{"benchmark.db", "plots.pdf", "table.csv", "summary.png", "statistics.txt"};
+        std::vector<std::string> rebuilt{"benchmark.db", "plots.pdf",      "table.csv",
+                                         "summary.png",  "statistics.txt", benchPathsFile(o.suffix())};
         for (const auto &q : config.queries)
         {
             rebuilt.push_back("logs/" + q.name + o.suffix() + ".log");
@@ -187,10 +190,11 @@ namespace
     }
 
     void printResults(const std::string &output, const BenchConfig &config, const BenchOptions &o,
-                      const std::vector<BenchRow> &rows, const std::string &pictures)
+                      const std::vector<BenchRow> &rows, const std::string &pictures, bool georeferenced)
     {
         std::cout << "results in " << output << "/ (logs/, benchmark.db, "
-                  << (o.plots(config) ? "plots.pdf, summary.png, " : "") << "table.csv, one "
+                  << (o.plots(config) ? "plots.pdf, summary.png, " : "") << "table.csv, "
+                  << (georeferenced ? benchPathsFile(o.suffix()) + ", " : "") << "one "
                   << "picture per query" << (o.shards > 1 ? " and shard" : "") << ")\n"
                   << benchSummaryText(rows) << pictures;
     }
@@ -234,6 +238,6 @@ int terraplan::apps::benchCommand(const std::vector<std::string> &args)
     {
         return interrupted(folder, progress);
     }
-    printResults(output, config, o, rows, pictures);
+    printResults(output, config, o, rows, pictures, gridGeoReference(*problem.roads, problem.dem.get()).has_value());
     return 0;
 }

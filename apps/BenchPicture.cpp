@@ -1,6 +1,7 @@
 #include "apps/BenchPicture.h"
 
 #include "apps/AtomicFile.h"
+#include "apps/PathFile.h"
 #include "apps/PathImage.h"
 #include <terraplan/maps/ElevationMapIO.h>
 
@@ -29,6 +30,33 @@ namespace
         }
     }
 }  // namespace
+
+std::string terraplan::apps::benchPathsFile(const std::string &suffix)
+{
+    return "paths" + suffix + ".gpkg";
+}
+
+void terraplan::apps::writeQueryPaths(const BenchConfig &config, const Problem &problem, const BenchQuery &query,
+                                      const std::string &suffix, const std::string &dir,
+                                      const std::map<std::size_t, BestPath> &best)
+{
+    const PathGrid grid{problem.roads.get(), problem.dem.get(), gridGeoReference(*problem.roads, problem.dem.get())};
+    if (!grid.geo)
+        return;  // pixel coordinates: the pictures and paths/ say it all
+    std::vector<PathRecord> records;
+    for (std::size_t index = 0; index < config.planners.size(); ++index)
+    {
+        const auto it = best.find(index);
+        if (it == best.end())
+            continue;
+        const auto &points = it->second.points;
+        const auto score = problem.score(points);
+        records.push_back({points,
+                           {config.planners[index].name, "Exact solution", score.exact, score.paper,
+                            pathLengthMetres(problem.roads->cell(), points)}});
+    }
+    addPathLayer(dir + "/" + benchPathsFile(suffix), query.name, grid, records);
+}
 
 std::array<int, 3> terraplan::apps::plannerColour(const std::string &type, std::size_t index)
 {
@@ -67,6 +95,7 @@ std::vector<std::string> terraplan::apps::writeQueryPicture(const BenchConfig &c
             saved.push_back({index, it->second.run, it->second.points});
     }
     writeSavedPaths(config, query.name + suffix, dir, saved);
+    writeQueryPaths(config, problem, query, suffix, dir, best);
     const auto shade = problem.dem ? maps::hillshadeMap(*problem.dem) : std::vector<std::uint8_t>();
     const std::string picture = dir + "/" + query.name + suffix + ".png";
     writeFileBytes(picture, encodePathImage(picture, *problem.roads, drawn, query.start, query.goal,

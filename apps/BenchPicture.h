@@ -36,12 +36,25 @@ namespace terraplan
             (by the configuration's \e index). */
         std::array<int, 3> plannerColour(const std::string &type, std::size_t index);
 
+        /** \brief The GeoPackage of the best paths in a results folder: paths<suffix>.gpkg
+            (\e suffix: shardSuffix(), "" unsharded). */
+        std::string benchPathsFile(const std::string &suffix);
+
+        /** \brief When the map is georeferenced: the layer \e query.name of \e dir /
+            benchPathsFile(\e suffix), one LineString feature (LineStringZ on terrain) per
+            configuration's best path in the map's CRS, attributes as `plan --path`'s (planner:
+            the configuration's name); the layer is made even when no planner solved. Nothing
+            when the map is not georeferenced. */
+        void writeQueryPaths(const BenchConfig &config, const Problem &problem, const BenchQuery &query,
+                             const std::string &suffix, const std::string &dir,
+                             const std::map<std::size_t, BestPath> &best);
+
         /** \brief What bench leaves of one query besides its log, in \e dir: the picture
             <query><suffix>.png of each configuration's best path (\e best: by index in
-            config.planners) and, as OMPL.app's save_paths, paths/<query><suffix>_geometric_
-            <planner>_<run>.path, one state "x y" a line: \e saved (save_paths = all) or the best
-            paths (save_paths = shortest). Returns the picture's legend (the configurations whose
-            best path it draws). */
+            config.planners), its layer of paths<suffix>.gpkg (writeQueryPaths) and, as OMPL.app's
+            save_paths, paths/<query><suffix>_geometric_<planner>_<run>.path, one state "x y" a
+            line: \e saved (save_paths = all) or the best paths (save_paths = shortest). Returns
+            the picture's legend (the configurations whose best path it draws). */
         std::vector<std::string> writeQueryPicture(const BenchConfig &config, const Problem &problem,
                                                    const BenchQuery &query, const std::string &suffix,
                                                    const std::string &dir, const std::map<std::size_t, BestPath> &best,

@@ -16,6 +16,7 @@ add_executable(terraplan_app
   MapInput.cpp
   MergeCommand.cpp
   OmplAppConfig.cpp
+  PathFile.cpp
   PathImage.cpp
   Phase.cpp
   PlanCommand.cpp

@@ -1,6 +1,7 @@
 #include "apps/MergeCommand.h"
 
 #include "apps/BenchConfig.h"
+#include "apps/BenchPicture.h"
 #include "apps/BenchResults.h"
 #include "apps/BenchTable.h"
 #include "apps/CommandLine.h"
@@ -226,6 +227,11 @@ namespace
                     name->query + terraplan::apps::shardSuffix(name->shard, plan.shards) + ".png";
                 if (markers[k].files.count(picture))
                     plan.files[picture] = (fs::path(dir) / picture).string();
+                // The shard's best paths (georeferenced maps), as its pictures.
+                const std::string paths =
+                    terraplan::apps::benchPathsFile(terraplan::apps::shardSuffix(name->shard, plan.shards));
+                if (markers[k].files.count(paths))
+                    plan.files[paths] = (fs::path(dir) / paths).string();
             }
         }
         return logOf;
@@ -357,10 +363,17 @@ int terraplan::apps::mergeCommand(const std::vector<std::string> &args)
         std::cerr << "terraplan merge: interrupted by " << signalName(signal) << "; nothing written" << std::endl;
         return 128 + signal;
     }
+    bool hasPaths = false;
+    for (const auto &[rel, source] : plan.files)
+        hasPaths = hasPaths || (rel.rfind("paths", 0) == 0 && fs::path(rel).extension() == ".gpkg");
     std::cout << "merged " << plan.shards << " shard" << (plan.shards > 1 ? "s" : "") << " of " << plan.config
               << " from " << o.shards.size() << " folder" << (o.shards.size() > 1 ? "s" : "") << " into " << o.output
               << "/ (logs/, benchmark.db, " << (plots ? "plots.pdf, summary.png, " : "")
-              << "table.csv, one picture per query" << (plan.shards > 1 ? " and shard" : "") << ")\n"
+              << "table.csv, one picture per query" << (plan.shards > 1 ? " and shard" : "")
+              << (hasPaths
+                      ? std::string(", the best paths in paths") + (plan.shards > 1 ? ".shard-I-of-N" : "") + ".gpkg"
+                      : "")
+              << ")\n"
               << benchSummaryText(rows);
     return 0;
 }

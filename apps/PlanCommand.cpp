@@ -7,6 +7,7 @@
 #include "apps/MapInput.h"
 #include "apps/PlanProblemOptions.h"
 #include "apps/Problem.h"
+#include "apps/PathFile.h"
 #include "apps/PathImage.h"
 #include "apps/Phase.h"
 #include "apps/PointText.h"
@@ -29,6 +30,7 @@
 #include <boost/program_options.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -52,6 +54,7 @@ namespace
         std::uint64_t iterations{0};  // 0: no iteration limit
         bool simplify{false};
         std::string pathOut, imageOut;
+        bool pathCells{false};  // --path-cells: every crossed cell instead of the corners
         bool json{false};
     };
 
@@ -73,40 +76,7 @@ namespace
             throw std::invalid_argument("--image " + path + ": no image writer for this file extension (use .png)");
     }
 
-    /** The path as CSV: pixel coordinates, z [m] and the grade of the segment arriving at each
-        point on terrain, map coordinates when georeferenced. */
-    std::string pathCsv(const terraplan::apps::Problem &problem, const std::vector<std::array<double, 2>> &points)
-    {
-        const auto &geo = problem.roads->geoReference();
-        const auto &dem = problem.dem;
-        std::ostringstream csv;
-        csv << std::setprecision(12) << "x,y" << (dem ? ",z,grade" : "") << (geo ? ",map_x,map_y" : "") << "\n";
-        for (std::size_t i = 0; i < points.size(); ++i)
-        {
-            const auto &p = points[i];
-            csv << p[0] << "," << p[1];
-            if (dem)
-            {
-                const double z = dem->at(p[0], p[1]);
-                csv << "," << z << ",";
-                if (i > 0)
-                {
-                    const auto &q = points[i - 1];
-                    const double run = std::hypot(p[0] - q[0], p[1] - q[1]) * dem->cellSize();
-                    csv << (run > 0.0 ? (z - dem->at(q[0], q[1])) / run : 0.0);
-                }
-            }
-            if (geo)
-            {
-                const auto mc = geo->toMap(p[0], p[1]);
-                csv << "," << mc[0] << "," << mc[1];
-            }
-            csv << "\n";
-        }
-        return csv.str();
-    }
-
-    /** A number as JSON: finite values with 10 significant digits, others as null. */
+    /** A number for the text output: finite values with 10 significant digits, others as null. */
     std::string num(double v)
     {
         if (!std::isfinite(v))
@@ -114,6 +84,17 @@ namespace
         std::ostringstream s;
         s << std::setprecision(10) << v;
         return s.str();
+    }
+
+    /** A number as JSON: finite values in the shortest text that reads back as the same double
+        (at most 17 significant digits), others as null. */
+    std::string jsonNumber(double v)
+    {
+        if (!std::isfinite(v))
+            return "null";
+        char text[32];
+        const auto end = std::to_chars(text, text + sizeof(text), v).ptr;
+        return std::string(text, end);
     }
 
     std::string jsonString(const std::string &v)
@@ -147,7 +128,10 @@ namespace
             "simplify", po::bool_switch(&o.simplify),
             "simplify the path with the cost objective (kept only if its cost does not rise)")(
             "seed", po::value<std::string>(), "random seed for sampling planners (0 to 4294967295)")(
-            "path", po::value(&o.pathOut), "write the path as CSV")(
+            "path", po::value(&o.pathOut),
+            "write the path, format by extension: .csv, .geojson, .gpkg or .shp (a LineString in the map's CRS)")(
+            "path-cells", po::bool_switch(&o.pathCells),
+            "--path with every cell the path crosses (their centres) instead of only the polyline's corners")(
             "image", po::value(&o.imageOut), "write a PNG of the path over the map (over a hillshade with --dem)")(
             "json", po::bool_switch(&o.json), "print one JSON object instead of text")(
             "list-planners", "print the planner names and exit")("help", "print this help");
@@ -165,6 +149,19 @@ namespace
             return std::nullopt;
         }
         po::notify(vm);
+        if (!o.pathOut.empty())
+        {
+            try
+            {
+                pathFormat(o.pathOut);  // an unknown extension is refused before anything is read
+            }
+            catch (const std::invalid_argument &e)
+            {
+                throw std::invalid_argument(std::string("--path ") + e.what());
+            }
+        }
+        if (o.pathCells && o.pathOut.empty())
+            throw std::invalid_argument("--path-cells needs --path FILE");
         if (vm.count("mask") && vm.count("roads"))
             throw std::invalid_argument("give --mask or --roads, not both");
         if (vm.count("seed"))
@@ -196,18 +193,24 @@ namespace
         const auto &m = o.problem.map;
         // Outputs that would lose something (a folder, one file for two outputs, an input) are
         // refused before any work.
-        checkOutputs({{"--path", o.pathOut}, {"--image", o.imageOut}},
-                     {{"--map", m.map},
-                      {"--legend", m.legend == "paper" ? "" : m.legend},
-                      {"--mask", m.mask},
-                      {"--weights", m.weights},
-                      {"--dem", o.problem.dem}});
+        std::vector<std::pair<std::string, std::string>> outputs;
+        if (!o.pathOut.empty())
+            for (const auto &f : pathOutputFiles(o.pathOut))  // a shapefile is several files
+                outputs.push_back({"--path", f});
+        outputs.push_back({"--image", o.imageOut});
+        checkOutputs(outputs, {{"--map", m.map},
+                               {"--legend", m.legend == "paper" ? "" : m.legend},
+                               {"--mask", m.mask},
+                               {"--weights", m.weights},
+                               {"--dem", o.problem.dem}});
         checkImageFormat(o.imageOut);
         if (o.seed)
             ompl::RNG::setSeed(*o.seed);  // before any planner makes its RNG
         PlanInput in{buildProblem(o.problem), {}, {}};
         if (!in.problem.note.empty())
             std::cerr << "terraplan: note: " << in.problem.note << std::endl;
+        const auto geo = gridGeoReference(*in.problem.roads, in.problem.dem.get());
+        checkPathSiblings("--path", o.pathOut, geo && !geo->crsWkt.empty());
         in.start = parsePoint(o.start, "start");
         in.goal = parsePoint(o.goal, "goal");
         checkPoint(in.problem, in.start, "start");
@@ -269,24 +272,6 @@ namespace
         return r;
     }
 
-    /** --path and --image, written together or not at all. */
-    void writeOutputs(const PlanOptions &o, const PlanInput &in, const std::vector<std::array<double, 2>> &points)
-    {
-        using namespace terraplan;
-        const apps::Problem &problem = in.problem;
-        apps::OutputSet outputs;
-        if (!o.pathOut.empty())
-            outputs.write(o.pathOut, pathCsv(problem, points));
-        if (!o.imageOut.empty())
-        {
-            const auto shade = problem.dem ? maps::hillshadeMap(*problem.dem) : std::vector<std::uint8_t>();
-            outputs.write(o.imageOut,
-                          apps::encodePathImage(o.imageOut, *problem.roads, {{points, {{0, 0, 230}}, o.planner}},
-                                                in.start, in.goal, problem.dem ? &shade : nullptr));
-        }
-        outputs.commit();
-    }
-
     /** The figures plan prints (NaN and absent where there is no solution). */
     struct PlanReport
     {
@@ -317,6 +302,33 @@ namespace
         return r;
     }
 
+    /** --path and --image, written together or not at all. */
+    void writeOutputs(const PlanOptions &o, const PlanInput &in, const std::vector<std::array<double, 2>> &points,
+                      const PlanReport &report)
+    {
+        using namespace terraplan;
+        const apps::Problem &problem = in.problem;
+        apps::OutputSet outputs;
+        if (!o.pathOut.empty())
+        {
+            const apps::PathGrid grid{problem.roads.get(), problem.dem.get(),
+                                      apps::gridGeoReference(*problem.roads, problem.dem.get())};
+            // length_m is the planned path's, also when the vertices are the crossed cells' centres.
+            const apps::PathAttributes attributes{o.planner, report.status, report.cost, report.paper,
+                                                  apps::pathLengthMetres(problem.roads->cell(), points)};
+            apps::writePathFile(outputs, o.pathOut, grid,
+                                {o.pathCells ? apps::crossedCellCentres(points) : points, attributes});
+        }
+        if (!o.imageOut.empty())
+        {
+            const auto shade = problem.dem ? maps::hillshadeMap(*problem.dem) : std::vector<std::uint8_t>();
+            outputs.write(o.imageOut,
+                          apps::encodePathImage(o.imageOut, *problem.roads, {{points, {{0, 0, 230}}, o.planner}},
+                                                in.start, in.goal, problem.dem ? &shade : nullptr));
+        }
+        outputs.commit();
+    }
+
     std::string optionalText(const std::optional<std::uint64_t> &v, const char *none)
     {
         return v ? std::to_string(*v) : none;
@@ -325,12 +337,12 @@ namespace
     void printJson(const PlanOptions &o, const PlanReport &r)
     {
         std::cout << "{\"planner\": " << jsonString(o.planner) << ", \"status\": " << jsonString(r.status)
-                  << ", \"cost\": " << num(r.cost) << ", \"paper_cost\": " << num(r.paper)
-                  << ", \"time_s\": " << num(r.seconds) << ", \"memory_bytes\": " << r.memory
+                  << ", \"cost\": " << jsonNumber(r.cost) << ", \"paper_cost\": " << jsonNumber(r.paper)
+                  << ", \"time_s\": " << jsonNumber(r.seconds) << ", \"memory_bytes\": " << r.memory
                   << ", \"expansions\": " << optionalText(r.expansions, "null")
                   << ", \"path_cells\": " << optionalText(r.cells, "null");
         if (o.simplify)
-            std::cout << ", \"unsimplified_cost\": " << num(r.unsimplified);
+            std::cout << ", \"unsimplified_cost\": " << jsonNumber(r.unsimplified);
         std::cout << "}" << std::endl;
     }
 
@@ -386,9 +398,9 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     // 4. The path, the outputs, the figures.
     const bool solved = run.status == ompl::base::PlannerStatus::EXACT_SOLUTION;
     const ReportedPath path = solved ? reportedPath(o, problem, *pdef) : ReportedPath{};
-    if (solved)
-        writeOutputs(o, input, path.points);
     const PlanReport report = planReport(problem, *planner, run, path);
+    if (solved)
+        writeOutputs(o, input, path.points, report);
     if (o.json)
         printJson(o, report);
     else

@@ -75,6 +75,9 @@ terraplan_test(test_apps apps/test_plan_cli.cpp apps/test_bench_cli.cpp apps/tes
                apps/test_plan_figures_cli.cpp
                apps/test_ini_file.cpp
                apps/test_problem_keys.cpp
+               apps/test_path_file.cpp
+               ${PROJECT_SOURCE_DIR}/apps/AtomicFile.cpp
+               ${PROJECT_SOURCE_DIR}/apps/PathFile.cpp
                ${PROJECT_SOURCE_DIR}/apps/CommandLine.cpp
                ${PROJECT_SOURCE_DIR}/apps/IniFile.cpp
                ${PROJECT_SOURCE_DIR}/apps/ProblemKeys.cpp

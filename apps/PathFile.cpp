@@ -1,0 +1,424 @@
+#include "apps/PathFile.h"
+
+#include <terraplan/maps/GridTraversal.h>
+
+#include <cpl_conv.h>
+#include <cpl_error.h>
+#include <cpl_string.h>
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
+#include <ogrsf_frmts.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+    using terraplan::apps::PathFormat;
+    using Points = std::vector<std::array<double, 2>>;
+
+    /** The extension of \e path after its last dot, lower case ("" if none). */
+    std::string lowerExtension(const std::string &path)
+    {
+        const auto slash = path.find_last_of('/');
+        const auto dot = path.find_last_of('.');
+        if (dot == std::string::npos || (slash != std::string::npos && dot < slash + 2) || dot == 0)
+            return "";
+        std::string ext = path.substr(dot + 1);
+        for (auto &c : ext)
+            c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        return ext;
+    }
+
+    /** \e path without its extension (the stem a shapefile's siblings share). */
+    std::string withoutExtension(const std::string &path)
+    {
+        return path.substr(0, path.find_last_of('.'));
+    }
+
+    /** The siblings a shapefile may have, besides .shp: those terraplan writes. */
+    const std::vector<std::string> &shapefileSiblings()
+    {
+        static const std::vector<std::string> s{".shx", ".dbf", ".prj", ".cpg"};
+        return s;
+    }
+
+    void registerGdal()
+    {
+        static std::once_flag once;
+        std::call_once(once, [] { GDALAllRegister(); });
+    }
+
+    /** GDAL's last error message, for ours. */
+    std::string gdalReason()
+    {
+        const char *msg = CPLGetLastErrorMsg();
+        return (msg && *msg) ? std::string(" (GDAL: ") + msg + ")" : "";
+    }
+
+    [[noreturn]] void cannotWrite(const std::string &shownAs, const std::string &what)
+    {
+        throw std::runtime_error(shownAs + ": cannot write " + what + gdalReason());
+    }
+
+    struct DatasetCloser
+    {
+        void operator()(GDALDataset *ds) const { GDALClose(GDALDataset::ToHandle(ds)); }
+    };
+    using DatasetPtr = std::unique_ptr<GDALDataset, DatasetCloser>;
+
+    struct FeatureDeleter
+    {
+        void operator()(OGRFeature *f) const { OGRFeature::DestroyFeature(f); }
+    };
+
+    /** Closes \e ds, throwing (naming \e shownAs) if GDAL reported a failure while writing or
+        closing it (a full disk shows at the flush on close). */
+    void closeChecked(DatasetPtr &ds, const std::string &shownAs)
+    {
+        ds.reset();
+        if (CPLGetLastErrorType() == CE_Failure || CPLGetLastErrorType() == CE_Fatal)
+            cannotWrite(shownAs, "the path");
+    }
+
+    /** The CRS of \e grid, x east (or longitude) first; when it has none: null, or for a
+        GeoPackage (\e cartesian) its "Undefined Cartesian SRS" (srs_id -1: plane coordinates of
+        no CRS; without it GDAL would write srs_id 0, the undefined geographic SRS). */
+    std::unique_ptr<OGRSpatialReference> spatialReference(const terraplan::apps::PathGrid &grid, bool cartesian)
+    {
+        if (!grid.geo || grid.geo->crsWkt.empty())
+        {
+            if (!cartesian)
+                return nullptr;
+            auto undefined = std::make_unique<OGRSpatialReference>();
+            undefined->SetLocalCS("Undefined Cartesian SRS");
+            return undefined;
+        }
+        auto srs = std::make_unique<OGRSpatialReference>();
+        if (srs->importFromWkt(grid.geo->crsWkt.c_str()) != OGRERR_NONE)
+            return nullptr;  // GDAL read it from the raster: not expected; write no CRS rather than a wrong one
+        srs->SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);  // the geotransform's x, y
+        return srs;
+    }
+
+    /** The fields of every path layer, in order. */
+    void createFields(OGRLayer &layer, const std::string &shownAs)
+    {
+        const std::pair<const char *, OGRFieldType> fields[] = {{"planner", OFTString},
+                                                                {"status", OFTString},
+                                                                {"cost", OFTReal},
+                                                                {"paper_cost", OFTReal},
+                                                                {"length_m", OFTReal}};
+        for (const auto &[name, type] : fields)
+        {
+            OGRFieldDefn defn(name, type);
+            if (layer.CreateField(&defn) != OGRERR_NONE)
+                cannotWrite(shownAs, std::string("the field ") + name);
+        }
+    }
+
+    /** One feature: the LineString (Z on terrain) of \e record and its attributes. */
+    void addFeature(OGRLayer &layer, const terraplan::apps::PathGrid &grid, const terraplan::apps::PathRecord &record,
+                    const std::string &shownAs)
+    {
+        std::unique_ptr<OGRFeature, FeatureDeleter> feature(OGRFeature::CreateFeature(layer.GetLayerDefn()));
+        const auto &a = record.attributes;
+        feature->SetField("planner", a.planner.c_str());
+        feature->SetField("status", a.status.c_str());
+        const auto real = [&](const char *name, double v)
+        {
+            if (std::isfinite(v))
+                feature->SetField(name, v);
+            else
+                feature->SetFieldNull(feature->GetFieldIndex(name));
+        };
+        real("cost", a.cost);
+        real("paper_cost", a.paperCost);
+        real("length_m", a.lengthMetres);
+        OGRLineString line;
+        for (const auto &p : record.points)
+        {
+            const std::array<double, 2> xy = grid.geo ? grid.geo->toMap(p[0], p[1]) : p;
+            if (grid.dem)
+                line.addPoint(xy[0], xy[1], grid.dem->at(p[0], p[1]));
+            else
+                line.addPoint(xy[0], xy[1]);
+        }
+        if (feature->SetGeometry(&line) != OGRERR_NONE || layer.CreateFeature(feature.get()) != OGRERR_NONE)
+            cannotWrite(shownAs, "the path's feature");
+    }
+
+    /** A layer \e name in \e ds with the path fields and one feature per record. */
+    void writeLayer(GDALDataset &ds, const std::string &name, const terraplan::apps::PathGrid &grid,
+                    const std::vector<terraplan::apps::PathRecord> &records, char **options, const std::string &shownAs)
+    {
+        const auto srs = spatialReference(grid, std::string(ds.GetDriverName()) == "GPKG");
+        OGRLayer *layer = ds.CreateLayer(name.c_str(), srs.get(), grid.dem ? wkbLineString25D : wkbLineString, options);
+        if (!layer)
+            cannotWrite(shownAs, "the layer " + name);
+        createFields(*layer, shownAs);
+        for (const auto &r : records)
+            addFeature(*layer, grid, r, shownAs);
+    }
+
+    /** A new vector dataset at \e path (removed first if there: a temporary name of ours). */
+    DatasetPtr createDataset(const char *driverName, const std::string &path, const std::string &shownAs)
+    {
+        registerGdal();
+        GDALDriver *driver = GetGDALDriverManager()->GetDriverByName(driverName);
+        if (!driver)
+            throw std::runtime_error(shownAs + ": GDAL has no " + driverName + " driver");
+        std::remove(path.c_str());
+        DatasetPtr ds(driver->Create(path.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
+        if (!ds)
+            cannotWrite(shownAs, "a " + std::string(driverName) + " file");
+        return ds;
+    }
+
+    /** One file of one layer at \e temporary, shown as \e shownAs in messages. */
+    void writeSingleFile(const char *driverName, const std::string &temporary, const std::string &shownAs,
+                         const terraplan::apps::PathGrid &grid, const terraplan::apps::PathRecord &record,
+                         const std::string &layer, char **options)
+    {
+        CPLErrorReset();
+        DatasetPtr ds = createDataset(driverName, temporary, shownAs);
+        writeLayer(*ds, layer, grid, {record}, options, shownAs);
+        closeChecked(ds, shownAs);
+    }
+
+    /** A folder of ours (mkdtemp) removed with what it holds unless released. */
+    class TemporaryFolder
+    {
+    public:
+        explicit TemporaryFolder(const std::string &pattern, const std::string &shownAs)
+        {
+            std::vector<char> name(pattern.begin(), pattern.end());
+            name.push_back('\0');
+            if (!::mkdtemp(name.data()))
+                throw std::runtime_error(shownAs + ": cannot make a temporary folder next to it");
+            path_ = name.data();
+        }
+        TemporaryFolder(const TemporaryFolder &) = delete;
+        TemporaryFolder &operator=(const TemporaryFolder &) = delete;
+        ~TemporaryFolder()
+        {
+            std::error_code ec;
+            fs::remove_all(path_, ec);
+        }
+        const std::string &path() const { return path_; }
+
+    private:
+        std::string path_;
+    };
+
+    /** A shapefile: written into a temporary folder next to \e path, then each of its files
+        moved to a temporary name of \e outputs, so that commit() renames them together. */
+    void writeShapefile(terraplan::apps::OutputSet &outputs, const std::string &path,
+                        const terraplan::apps::PathGrid &grid, const terraplan::apps::PathRecord &record)
+    {
+        const std::string stem = withoutExtension(path);
+        const std::string base = fs::path(stem).filename().string();
+        const TemporaryFolder folder(stem + ".tmpshp-XXXXXX", path);
+        char **options = CSLSetNameValue(nullptr, "ENCODING", "UTF-8");
+        try
+        {
+            writeSingleFile("ESRI Shapefile", folder.path() + "/" + base + ".shp", path, grid, record, base, options);
+        }
+        catch (...)
+        {
+            CSLDestroy(options);
+            throw;
+        }
+        CSLDestroy(options);
+        for (const auto &entry : fs::directory_iterator(folder.path()))
+        {
+            const std::string name = entry.path().filename().string();
+            const std::string ext = name.substr(base.size());
+            const std::string final = ext == ".shp" ? path : stem + ext;
+            const std::string temporary = outputs.add(final);
+            if (std::rename(entry.path().c_str(), temporary.c_str()) != 0)
+                throw std::runtime_error(final + ": cannot write (cannot move it out of " + folder.path() + ")");
+        }
+    }
+
+    /** Cells are compared by their integer coordinates; a cell's centre. */
+    std::array<double, 2> centre(int cx, int cy)
+    {
+        return {{cx + 0.5, cy + 0.5}};
+    }
+}  // namespace
+
+terraplan::apps::PathFormat terraplan::apps::pathFormat(const std::string &path)
+{
+    const std::string ext = lowerExtension(path);
+    if (ext == "csv")
+        return PathFormat::CSV;
+    if (ext == "geojson")
+        return PathFormat::GEOJSON;
+    if (ext == "gpkg")
+        return PathFormat::GPKG;
+    if (ext == "shp")
+        return PathFormat::SHAPEFILE;
+    throw std::invalid_argument(path + ": unknown path format " + (ext.empty() ? "(no extension)" : "'." + ext + "'") +
+                                "; use .csv, .geojson, .gpkg or .shp");
+}
+
+std::vector<std::string> terraplan::apps::pathOutputFiles(const std::string &path)
+{
+    std::vector<std::string> files{path};
+    if (pathFormat(path) == PathFormat::SHAPEFILE)
+        for (const auto &ext : shapefileSiblings())
+            files.push_back(withoutExtension(path) + ext);
+    return files;
+}
+
+void terraplan::apps::checkPathSiblings(const std::string &option, const std::string &path, bool withCrs)
+{
+    if (path.empty() || pathFormat(path) != PathFormat::SHAPEFILE)
+        return;
+    const std::string stem = withoutExtension(path);
+    std::error_code ec;
+    if (!withCrs && fs::exists(stem + ".prj", ec))
+        throw std::invalid_argument(option + " " + path + ": " + stem +
+                                    ".prj exists, but the new shapefile has no CRS (the map is not georeferenced) "
+                                    "and would seem to have that one; remove it or write elsewhere");
+    for (const char *ext : {".qix", ".sbn", ".sbx"})
+        if (fs::exists(stem + ext, ec))
+            throw std::invalid_argument(option + " " + path + ": " + stem + ext +
+                                        " (a spatial index of an earlier shapefile) would not match the new one; "
+                                        "remove it or write elsewhere");
+}
+
+std::optional<terraplan::maps::GeoReference> terraplan::apps::gridGeoReference(const maps::RoadMap &roads,
+                                                                               const maps::ElevationMap *dem)
+{
+    if (roads.geoReference())
+        return roads.geoReference();
+    if (dem)
+        return dem->geoReference();
+    return std::nullopt;
+}
+
+std::vector<std::array<double, 2>> terraplan::apps::crossedCellCentres(const std::vector<std::array<double, 2>> &points)
+{
+    Points out;
+    if (points.empty())
+        return out;
+    // As the paper model's chain (objectives/RoadCost.cpp): the start cell, every cell a
+    // segment enters, and the cell of each segment's end (a segment ending on a border enters
+    // no next cell, but its end point lies in it).
+    int px = static_cast<int>(std::floor(points[0][0]));
+    int py = static_cast<int>(std::floor(points[0][1]));
+    out.push_back(centre(px, py));
+    const auto enter = [&](int cx, int cy)
+    {
+        if (cx == px && cy == py)
+            return;
+        out.push_back(centre(cx, cy));
+        px = cx;
+        py = cy;
+    };
+    for (std::size_t i = 1; i < points.size(); ++i)
+    {
+        const auto &a = points[i - 1];
+        const auto &b = points[i];
+        maps::traverseSegment(a[0], a[1], b[0], b[1],
+                              [&](int cx, int cy, double, double, maps::Step)
+                              {
+                                  enter(cx, cy);
+                                  return true;
+                              });
+        enter(static_cast<int>(std::floor(b[0])), static_cast<int>(std::floor(b[1])));
+    }
+    return out;
+}
+
+double terraplan::apps::pathLengthMetres(const maps::CellSize &cell, const std::vector<std::array<double, 2>> &points)
+{
+    double length = 0.0;
+    for (std::size_t i = 1; i < points.size(); ++i)
+        length += cell.length(points[i][0] - points[i - 1][0], points[i][1] - points[i - 1][1]);
+    return length;
+}
+
+std::string terraplan::apps::pathCsv(const PathGrid &grid, const std::vector<std::array<double, 2>> &points)
+{
+    const auto &geo = grid.geo;
+    const maps::ElevationMap *dem = grid.dem;
+    std::ostringstream csv;
+    csv << std::setprecision(12) << "x,y" << (dem ? ",z,grade" : "") << (geo ? ",map_x,map_y" : "") << "\n";
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+        const auto &p = points[i];
+        csv << p[0] << "," << p[1];
+        if (dem)
+        {
+            const double z = dem->at(p[0], p[1]);
+            csv << "," << z << ",";
+            if (i > 0)
+            {
+                const auto &q = points[i - 1];
+                const double run = dem->cell().length(p[0] - q[0], p[1] - q[1]);  // horizontal [m]
+                csv << (run > 0.0 ? (z - dem->at(q[0], q[1])) / run : 0.0);
+            }
+        }
+        if (geo)
+        {
+            const auto mc = geo->toMap(p[0], p[1]);
+            csv << "," << mc[0] << "," << mc[1];
+        }
+        csv << "\n";
+    }
+    return csv.str();
+}
+
+void terraplan::apps::writePathFile(OutputSet &outputs, const std::string &path, const PathGrid &grid,
+                                    const PathRecord &record)
+{
+    switch (pathFormat(path))
+    {
+        case PathFormat::CSV:
+            outputs.write(path, pathCsv(grid, record.points));
+            return;
+        case PathFormat::GEOJSON:
+            writeSingleFile("GeoJSON", outputs.add(path), path, grid, record, "path", nullptr);
+            return;
+        case PathFormat::GPKG:
+            writeSingleFile("GPKG", outputs.add(path), path, grid, record, "path", nullptr);
+            return;
+        case PathFormat::SHAPEFILE:
+            writeShapefile(outputs, path, grid, record);
+            return;
+    }
+}
+
+void terraplan::apps::addPathLayer(const std::string &gpkg, const std::string &layer, const PathGrid &grid,
+                                   const std::vector<PathRecord> &records)
+{
+    registerGdal();
+    CPLErrorReset();
+    std::error_code ec;
+    DatasetPtr ds;
+    if (fs::exists(gpkg, ec))
+    {
+        ds.reset(GDALDataset::FromHandle(
+            GDALOpenEx(gpkg.c_str(), GDAL_OF_VECTOR | GDAL_OF_UPDATE, nullptr, nullptr, nullptr)));
+        if (!ds)
+            cannotWrite(gpkg, "the layer " + layer + " (cannot open the file)");
+    }
+    else
+        ds = createDataset("GPKG", gpkg, gpkg);
+    writeLayer(*ds, layer, grid, records, nullptr, gpkg);
+    closeChecked(ds, gpkg);
+}
