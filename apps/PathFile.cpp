@@ -5,16 +5,17 @@
 #include <cpl_conv.h>
 #include <cpl_error.h>
 #include <cpl_string.h>
+#include <cpl_vsi.h>
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
 #include <ogrsf_frmts.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <memory>
 #include <mutex>
@@ -172,68 +173,105 @@ namespace
             addFeature(*layer, grid, r, shownAs);
     }
 
-    /** A new vector dataset at \e path (removed first if there: a temporary name of ours). */
+    /** The bytes of the file \e path (throws naming it if it cannot be read). */
+    std::string readFileBytes(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in.is_open())
+            throw std::runtime_error(path + ": cannot read it back");
+        std::ostringstream bytes;
+        bytes << in.rdbuf();
+        return bytes.str();
+    }
+
+    /** A folder of GDAL's in-memory file system (/vsimem/), unique in the process, removed
+        with what it holds. Path files are made there, then written to disk as bytes with our
+        own checked writes: GDAL's GeoJSON writer, for one, does not report a full disk. */
+    class MemoryFolder
+    {
+    public:
+        MemoryFolder()
+        {
+            static std::atomic<unsigned> counter{0};
+            path_ = "/vsimem/terraplan-path-" + std::to_string(counter++);
+            VSIMkdir(path_.c_str(), 0755);
+        }
+        MemoryFolder(const MemoryFolder &) = delete;
+        MemoryFolder &operator=(const MemoryFolder &) = delete;
+        ~MemoryFolder() { VSIRmdirRecursive(path_.c_str()); }
+        const std::string &path() const { return path_; }
+
+        /** (name, bytes) of every file in the folder, by name. */
+        std::vector<std::pair<std::string, std::string>> files() const
+        {
+            std::vector<std::pair<std::string, std::string>> out;
+            char **names = VSIReadDir(path_.c_str());
+            for (int i = 0; names && names[i]; ++i)
+            {
+                vsi_l_offset size = 0;
+                const GByte *data = VSIGetMemFileBuffer((path_ + "/" + names[i]).c_str(), &size, FALSE);
+                if (data)
+                    out.emplace_back(names[i], std::string(reinterpret_cast<const char *>(data), size));
+            }
+            CSLDestroy(names);
+            std::sort(out.begin(), out.end());
+            return out;
+        }
+
+    private:
+        std::string path_;
+    };
+
+    /** A new vector dataset of \e driverName at \e path (in /vsimem/). */
     DatasetPtr createDataset(const char *driverName, const std::string &path, const std::string &shownAs)
     {
         registerGdal();
         GDALDriver *driver = GetGDALDriverManager()->GetDriverByName(driverName);
         if (!driver)
             throw std::runtime_error(shownAs + ": GDAL has no " + driverName + " driver");
-        std::remove(path.c_str());
         DatasetPtr ds(driver->Create(path.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
         if (!ds)
             cannotWrite(shownAs, "a " + std::string(driverName) + " file");
         return ds;
     }
 
-    /** One file of one layer at \e temporary, shown as \e shownAs in messages. */
-    void writeSingleFile(const char *driverName, const std::string &temporary, const std::string &shownAs,
-                         const terraplan::apps::PathGrid &grid, const terraplan::apps::PathRecord &record,
-                         const std::string &layer, char **options)
+    /** The files (name in \e folder, bytes) of one layer written by \e driverName as \e fileName. */
+    std::vector<std::pair<std::string, std::string>> vectorFiles(const char *driverName, const std::string &fileName,
+                                                                 const std::string &shownAs,
+                                                                 const terraplan::apps::PathGrid &grid,
+                                                                 const terraplan::apps::PathRecord &record,
+                                                                 const std::string &layer, char **options)
     {
+        const MemoryFolder folder;
         CPLErrorReset();
-        DatasetPtr ds = createDataset(driverName, temporary, shownAs);
+        DatasetPtr ds = createDataset(driverName, folder.path() + "/" + fileName, shownAs);
         writeLayer(*ds, layer, grid, {record}, options, shownAs);
         closeChecked(ds, shownAs);
+        return folder.files();
     }
 
-    /** A folder of ours (mkdtemp) removed with what it holds unless released. */
-    class TemporaryFolder
+    /** One file: its bytes to \e path through \e outputs. */
+    void writeSingleFile(terraplan::apps::OutputSet &outputs, const char *driverName, const std::string &path,
+                         const terraplan::apps::PathGrid &grid, const terraplan::apps::PathRecord &record)
     {
-    public:
-        explicit TemporaryFolder(const std::string &pattern, const std::string &shownAs)
-        {
-            std::vector<char> name(pattern.begin(), pattern.end());
-            name.push_back('\0');
-            if (!::mkdtemp(name.data()))
-                throw std::runtime_error(shownAs + ": cannot make a temporary folder next to it");
-            path_ = name.data();
-        }
-        TemporaryFolder(const TemporaryFolder &) = delete;
-        TemporaryFolder &operator=(const TemporaryFolder &) = delete;
-        ~TemporaryFolder()
-        {
-            std::error_code ec;
-            fs::remove_all(path_, ec);
-        }
-        const std::string &path() const { return path_; }
+        const std::string name = "path." + lowerExtension(path);
+        for (const auto &[file, bytes] : vectorFiles(driverName, name, path, grid, record, "path", nullptr))
+            if (file == name)  // (a driver's side files, e.g. a journal, are not the path)
+                outputs.write(path, bytes);
+    }
 
-    private:
-        std::string path_;
-    };
-
-    /** A shapefile: written into a temporary folder next to \e path, then each of its files
-        moved to a temporary name of \e outputs, so that commit() renames them together. */
+    /** A shapefile's files (.shp .shx .dbf .cpg, .prj with a CRS) through \e outputs, so that
+        commit() renames them together. */
     void writeShapefile(terraplan::apps::OutputSet &outputs, const std::string &path,
                         const terraplan::apps::PathGrid &grid, const terraplan::apps::PathRecord &record)
     {
         const std::string stem = withoutExtension(path);
         const std::string base = fs::path(stem).filename().string();
-        const TemporaryFolder folder(stem + ".tmpshp-XXXXXX", path);
-        char **options = CSLSetNameValue(nullptr, "ENCODING", "UTF-8");
+        char **options = CSLSetNameValue(nullptr, "ENCODING", "UTF-8");  // and a .cpg that says so
+        std::vector<std::pair<std::string, std::string>> files;
         try
         {
-            writeSingleFile("ESRI Shapefile", folder.path() + "/" + base + ".shp", path, grid, record, base, options);
+            files = vectorFiles("ESRI Shapefile", base + ".shp", path, grid, record, base, options);
         }
         catch (...)
         {
@@ -241,14 +279,10 @@ namespace
             throw;
         }
         CSLDestroy(options);
-        for (const auto &entry : fs::directory_iterator(folder.path()))
+        for (const auto &[file, bytes] : files)
         {
-            const std::string name = entry.path().filename().string();
-            const std::string ext = name.substr(base.size());
-            const std::string final = ext == ".shp" ? path : stem + ext;
-            const std::string temporary = outputs.add(final);
-            if (std::rename(entry.path().c_str(), temporary.c_str()) != 0)
-                throw std::runtime_error(final + ": cannot write (cannot move it out of " + folder.path() + ")");
+            const std::string ext = file.substr(base.size());
+            outputs.write(ext == ".shp" ? path : stem + ext, bytes);
         }
     }
 
@@ -277,7 +311,7 @@ terraplan::apps::PathFormat terraplan::apps::pathFormat(const std::string &path)
 std::vector<std::string> terraplan::apps::pathOutputFiles(const std::string &path)
 {
     std::vector<std::string> files{path};
-    if (pathFormat(path) == PathFormat::SHAPEFILE)
+    if (lowerExtension(path) == "shp")  // (an unknown extension is pathFormat()'s to refuse)
         for (const auto &ext : shapefileSiblings())
             files.push_back(withoutExtension(path) + ext);
     return files;
@@ -285,7 +319,7 @@ std::vector<std::string> terraplan::apps::pathOutputFiles(const std::string &pat
 
 void terraplan::apps::checkPathSiblings(const std::string &option, const std::string &path, bool withCrs)
 {
-    if (path.empty() || pathFormat(path) != PathFormat::SHAPEFILE)
+    if (lowerExtension(path) != "shp")
         return;
     const std::string stem = withoutExtension(path);
     std::error_code ec;
@@ -392,10 +426,10 @@ void terraplan::apps::writePathFile(OutputSet &outputs, const std::string &path,
             outputs.write(path, pathCsv(grid, record.points));
             return;
         case PathFormat::GEOJSON:
-            writeSingleFile("GeoJSON", outputs.add(path), path, grid, record, "path", nullptr);
+            writeSingleFile(outputs, "GeoJSON", path, grid, record);
             return;
         case PathFormat::GPKG:
-            writeSingleFile("GPKG", outputs.add(path), path, grid, record, "path", nullptr);
+            writeSingleFile(outputs, "GPKG", path, grid, record);
             return;
         case PathFormat::SHAPEFILE:
             writeShapefile(outputs, path, grid, record);
@@ -407,18 +441,30 @@ void terraplan::apps::addPathLayer(const std::string &gpkg, const std::string &l
                                    const std::vector<PathRecord> &records)
 {
     registerGdal();
+    const MemoryFolder folder;
+    const std::string memory = folder.path() + "/paths.gpkg";
     CPLErrorReset();
-    std::error_code ec;
     DatasetPtr ds;
+    std::error_code ec;
     if (fs::exists(gpkg, ec))
     {
-        ds.reset(GDALDataset::FromHandle(
-            GDALOpenEx(gpkg.c_str(), GDAL_OF_VECTOR | GDAL_OF_UPDATE, nullptr, nullptr, nullptr)));
+        // The layers of the queries before: into memory, and the whole file written again.
+        const std::string bytes = readFileBytes(gpkg);
+        VSILFILE *f = VSIFOpenL(memory.c_str(), "wb");
+        const bool copied = f && VSIFWriteL(bytes.data(), 1, bytes.size(), f) == bytes.size();
+        if (f)
+            VSIFCloseL(f);
+        ds.reset(copied ? GDALDataset::FromHandle(
+                              GDALOpenEx(memory.c_str(), GDAL_OF_VECTOR | GDAL_OF_UPDATE, nullptr, nullptr, nullptr))
+                        : nullptr);
         if (!ds)
             cannotWrite(gpkg, "the layer " + layer + " (cannot open the file)");
     }
     else
-        ds = createDataset("GPKG", gpkg, gpkg);
+        ds = createDataset("GPKG", memory, gpkg);
     writeLayer(*ds, layer, grid, records, nullptr, gpkg);
     closeChecked(ds, gpkg);
+    for (const auto &[file, bytes] : folder.files())
+        if (file == "paths.gpkg")
+            writeFileBytes(gpkg, bytes);
 }

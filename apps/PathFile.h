@@ -30,7 +30,7 @@ namespace terraplan
 
         /** \brief Every file an output of \e path consists of: \e path itself, and for a
             shapefile its .shx .dbf .prj .cpg siblings (all that terraplan may write), so that
-            checkOutputs() can check each. */
+            checkOutputs() can check each (any extension: this does not check the format). */
         std::vector<std::string> pathOutputFiles(const std::string &path);
 
         /** \brief Throws std::invalid_argument (naming \e option and the file) if writing \e path
@@ -91,8 +91,9 @@ namespace terraplan
         std::string pathCsv(const PathGrid &grid, const std::vector<std::array<double, 2>> &points);
 
         /** \brief Write \e record to \e path in the format of its extension through \e outputs
-            (renamed into place by OutputSet::commit(), all or nothing; a shapefile's files are
-            made in a temporary folder first and join \e outputs each). Vector formats: one
+            (renamed into place by OutputSet::commit(), all or nothing, a shapefile's files
+            together). The vector files are made by OGR in GDAL's memory file system (/vsimem/)
+            and written with OutputSet::write, so a full disk is reported naming the final file. Vector formats: one
             feature, a LineString (LineStringZ on terrain, z from the DEM) in map coordinates
             with the map's CRS, or in pixel coordinates without a CRS when the grid is not
             georeferenced; attributes planner, status, cost, paper_cost, length_m. Throws std::runtime_error naming \e
@@ -101,7 +102,8 @@ namespace terraplan
 
         /** \brief Add the layer \e layer (one feature per record, as writePathFile) to the
             GeoPackage \e gpkg, created if it does not exist (bench's paths.gpkg, inside its
-            working folder). Throws std::runtime_error naming \e gpkg if GDAL cannot write. */
+            working folder; made in memory and the whole file written again). Throws std::runtime_error naming \e gpkg
+           if GDAL cannot write. */
         void addPathLayer(const std::string &gpkg, const std::string &layer, const PathGrid &grid,
                           const std::vector<PathRecord> &records);
     }  // namespace apps

@@ -149,17 +149,6 @@ namespace
             return std::nullopt;
         }
         po::notify(vm);
-        if (!o.pathOut.empty())
-        {
-            try
-            {
-                pathFormat(o.pathOut);  // an unknown extension is refused before anything is read
-            }
-            catch (const std::invalid_argument &e)
-            {
-                throw std::invalid_argument(std::string("--path ") + e.what());
-            }
-        }
         if (o.pathCells && o.pathOut.empty())
             throw std::invalid_argument("--path-cells needs --path FILE");
         if (vm.count("mask") && vm.count("roads"))
@@ -203,6 +192,17 @@ namespace
                                {"--mask", m.mask},
                                {"--weights", m.weights},
                                {"--dem", o.problem.dem}});
+        if (!o.pathOut.empty())
+        {
+            try
+            {
+                pathFormat(o.pathOut);  // an unknown extension: before any input is read
+            }
+            catch (const std::invalid_argument &e)
+            {
+                throw std::invalid_argument(std::string("--path ") + e.what());
+            }
+        }
         checkImageFormat(o.imageOut);
         if (o.seed)
             ompl::RNG::setSeed(*o.seed);  // before any planner makes its RNG

@@ -685,6 +685,43 @@ TEST(PathFileCli, OutputsThatWouldLoseSomethingAreRefused)
     EXPECT_EQ(readOneLayer(dir + "/r.gpkg").attributes.at(0).at("planner"), std::optional<std::string>("GridDijkstra"));
 }
 
+TEST(PathFileCli, AFullDiskIsReportedWithTheFinalNameAndLeavesNothing)
+{
+    // A 64 KiB tmpfs in a private mount namespace, filled to 60 kB: none of the vector files
+    // fits (GDAL's GeoJSON writer would not even notice: the files are made in memory first).
+    const std::string dir = outDir();
+    const std::string mnt = dir + "/small";
+    fs::create_directory(mnt);
+    using terraplan::test::shellQuoted;
+    const std::string probe =
+        "unshare -rm sh -c " + shellQuoted("mount -t tmpfs -o size=64k tmpfs " + shellQuoted(mnt) + " && echo ok");
+    if (terraplan::test::runCli("sh", {"-c", probe}).out != "ok\n")
+        GTEST_SKIP() << "cannot mount a small tmpfs here (unshare -rm): the full-disk case is not run";
+    // The paper-sized map gives a path of some hundred vertices.
+    const int w = 300, h = 200;
+    std::vector<float> v(std::size_t(w) * h, 1.f);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> weight(1.f, 20.f);
+    for (auto &x : v)
+        x = weight(rng);
+    const std::string map = terraplan::test::writeFloatTiff("pf_big.tif", w, h, v, std::nullopt, UTM, 32734);
+    for (const char *ext : {".geojson", ".gpkg", ".shp"})
+    {
+        const std::string out = mnt + "/p" + ext;
+        const std::string inside = "mount -t tmpfs -o size=64k tmpfs " + shellQuoted(mnt) +
+                                   " && head -c 60000 /dev/zero > " + shellQuoted(mnt + "/fill") + " && " +
+                                   shellQuoted(TERRAPLAN_BINARY) + " plan --map " + shellQuoted(map) +
+                                   " --start 1,1 --goal 298,198 --path " + shellQuoted(out) +
+                                   " >/dev/null; echo rc=$?; ls -A " + shellQuoted(mnt);
+        const auto r = terraplan::test::runCli("sh", {"-c", "unshare -rm sh -c " + shellQuoted(inside)});
+        EXPECT_NE(r.out.find("rc=2\nfill\n"), std::string::npos) << ext << ": " << r.out << r.err;
+        EXPECT_EQ(r.out.find("fill\n") + 5, r.out.size()) << ext << ": only the filler is left: " << r.out;
+        EXPECT_NE(r.err.find(": cannot write (no space left on device)"), std::string::npos) << ext << ": " << r.err;
+        EXPECT_NE(r.err.find("terraplan: error: " + mnt + "/p."), std::string::npos) << ext << ": " << r.err;
+        EXPECT_EQ(r.err.find(".tmp"), std::string::npos) << ext << ": " << r.err;
+    }
+}
+
 TEST(PathFileCli, PathCellsGivesEveryCrossedCell)
 {
     const std::string dir = outDir();
