@@ -211,6 +211,10 @@ namespace
             std::cerr << "terraplan: note: " << in.problem.note << std::endl;
         const auto geo = gridGeoReference(*in.problem.roads, in.problem.dem.get());
         checkPathSiblings("--path", o.pathOut, geo && !geo->crsWkt.empty());
+        if (!o.pathOut.empty() && pathFormat(o.pathOut) == PathFormat::GEOJSON && !(geo && !geo->crsWkt.empty()))
+            std::cerr << "terraplan: note: the map has no CRS, so " << o.pathOut << " holds " << (geo ? "map" : "pixel")
+                      << " coordinates without one, which GeoJSON readers take for WGS 84 "
+                      << "longitude and latitude (.gpkg or .shp say \"no CRS\")" << std::endl;
         in.start = parsePoint(o.start, "start");
         in.goal = parsePoint(o.goal, "goal");
         checkPoint(in.problem, in.start, "start");

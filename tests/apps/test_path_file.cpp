@@ -586,9 +586,17 @@ TEST(PathFileCli, NotGeoreferencedGivesPixelCoordinatesAndNoCrs)
         const auto layer = readOneLayer(path);
         // GeoJSON cannot say "no CRS" (RFC 7946: always WGS 84, which readers assume): no crs member.
         if (std::string(ext) == ".geojson")
+        {
             EXPECT_EQ(terraplan::test::readFile(path).find("\"crs\""), std::string::npos) << path;
+            EXPECT_NE(r.err.find("terraplan: note: the map has no CRS, so " + path + " holds pixel coordinates"),
+                      std::string::npos)
+                << r.err;
+        }
         else
+        {
             EXPECT_FALSE(layer.hasCrs) << path;
+            EXPECT_TRUE(r.err.empty()) << r.err;
+        }
         ASSERT_GE(layer.vertices.size(), 3u) << path;
         EXPECT_EQ(layer.vertices.front()[0], 2.5) << path;
         EXPECT_EQ(layer.vertices.front()[1], 3.5) << path;
