@@ -324,7 +324,7 @@ const char *terraplan::apps::benchConfigFormat()
     return R"(
 config (INI; '#' or ';' starts a comment; paths relative to the config file):
   [problem]      map, legend (a file or paper), mask (or roads), weights, weight, nodata,
-                 cell_size [m], dem, z_scale, z_offset, k_up, k_down, max_grade,
+                 cell_size = DX[,DY] [m], dem, z_scale, z_offset, k_up, k_down, max_grade,
                  max_cells, cost = exact | paper | slope
   [query.NAME]   start = X,Y   goal = X,Y   (pixels: x = column, y = row; whole numbers
                  are the cell's centre, e.g. 8,30 is (8.5, 30.5))
