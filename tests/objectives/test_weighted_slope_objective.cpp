@@ -131,6 +131,21 @@ TEST(WeightedSlopeObjective, RoadWeightsScaleTheLineIntegral)
     EXPECT_NEAR(cost(t, 4.5, 0.5, 0.5, 0.5), road * factor(-a, p), 1e-12 * road);
 }
 
+TEST(WeightedSlopeObjective, TiltedPlanesOnAGeographicDemsPixel)
+{
+    // 0.6 m x 0.55 m cells (a 1/180000 degree pixel near 21.5 deg S): the closed forms in metres
+    // along x, along y and along a diagonal, to float precision (the DEM holds float32).
+    const mp::CellSize cell(0.6, 0.55);
+    const double a = 0.3, b = -0.2;
+    const auto p = slopeParams(2.0, 1.0);
+    const Terrain t(openRoads(16, 12, cell), demOf(16, 12, cell, [&](double x, double y) { return a * x + b * y; }), p);
+    const double runX = 12 * cell.dx, runY = 9 * cell.dy;
+    EXPECT_NEAR(cost(t, 1.5, 0.5, 13.5, 0.5), runX * factor(a, p), 1e-6 * runX);
+    EXPECT_NEAR(cost(t, 2.5, 10.5, 2.5, 1.5), runY * factor(-b, p), 1e-6 * runY);
+    const double run = std::hypot(9 * cell.dx, 9 * cell.dy), g = (a * 9 * cell.dx + b * 9 * cell.dy) / run;
+    EXPECT_NEAR(cost(t, 0.5, 0.5, 9.5, 9.5), run * factor(g, p), 1e-6 * run);
+}
+
 TEST(WeightedSlopeObjective, APieceSteeperThanMaxGradeCostsInfinity)
 {
     // A plane of grade exactly 0.5 (z = X / 2 on 1 m cells, exact in float32).
