@@ -43,6 +43,10 @@ terraplan::objectives::WeightedSlopeObjective::WeightedSlopeObjective(const ompl
     params_.check();
     if (!roads_ || !dem_ || roads_->width() != dem_->width() || roads_->height() != dem_->height())
         throw std::invalid_argument("WeightedSlopeObjective: road map and DEM must exist and have the same size");
+    // Pieces measure grades on the DEM's cells and the line integral on the road map's: one size
+    // for both, or lattice and continuous costs would disagree (maps::roadsWithElevation gives it).
+    if (roads_->cell() != dem_->cell())
+        throw std::invalid_argument("WeightedSlopeObjective: road map and DEM must have the same cell size");
     description_ = "Weighted slope (road line integral x slope factor)";
     setCostToGoHeuristic(
         [this](const ompl::base::State *s, const ompl::base::Goal *goal)

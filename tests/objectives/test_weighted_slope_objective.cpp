@@ -271,6 +271,9 @@ TEST(WeightedSlopeObjective, RefusesBadParametersAndSizes)
     EXPECT_THROW(make(slopeParams(1, 0, NAN), t.dem), std::invalid_argument);
     EXPECT_THROW(make(slopeParams(1, 0), demOf(4, 3, 1.0, [](double, double) { return 0.0; })), std::invalid_argument);
     EXPECT_THROW(make(slopeParams(1, 0), nullptr), std::invalid_argument);
+    // Another cell size: grades and line integrals would be measured on different cells.
+    EXPECT_THROW(make(slopeParams(1, 0), demOf(3, 3, mp::CellSize(1.0, 2.0), [](double, double) { return 0.0; })),
+                 std::invalid_argument);
 }
 
 TEST(WeightedSlopeObjective, TiltedPlanesAlongXAndAlongYOnRectangularCells)
