@@ -4,6 +4,7 @@
 #include <terraplan/maps/Types.h>
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace terraplan
@@ -25,7 +26,15 @@ namespace terraplan
             void rewind() { k_ = 0; }
             /** \brief min over p of scale (t - p)^2 + f[p] (+inf without a site); t must not
                 decrease between calls until rewind(). */
-            double at(double t);
+            double at(double t)
+            {
+                if (count_ == 0)
+                    return std::numeric_limits<double>::infinity();
+                while (k_ + 1 < count_ && z_[k_ + 1] < t)
+                    ++k_;
+                const double d = t - v_[k_];
+                return scale_ * d * d + f_[v_[k_]];
+            }
 
         private:
             const double *f_{nullptr};

@@ -9,10 +9,11 @@ namespace
 {
     constexpr double INF = std::numeric_limits<double>::infinity();
 
-    /** Where the parabolas of sites p < q meet: t with scale (t - p)^2 + f[p] = scale (t - q)^2 + f[q]. */
-    double intersection(const double *f, double scale, int p, int q)
+    /** Where the parabolas of sites p < q meet: t with scale (t - p)^2 + f[p] = scale (t - q)^2 +
+        f[q], given 1 / scale. */
+    double intersection(const double *f, double inverseScale, int p, int q)
     {
-        return ((f[q] - f[p]) / scale + (double(q) * q - double(p) * p)) / (2.0 * (double(q) - p));
+        return ((f[q] - f[p]) * inverseScale + (double(q) * q - double(p) * p)) / (2.0 * (double(q) - p));
     }
 }  // namespace
 
@@ -20,6 +21,7 @@ void terraplan::maps::LowerEnvelope::build(const double *f, int n, double scale)
 {
     f_ = f;
     scale_ = scale;
+    const double inverseScale = 1.0 / scale;
     v_.resize(static_cast<std::size_t>(std::max(n, 1)));
     z_.resize(static_cast<std::size_t>(std::max(n, 1)) + 1);
     count_ = 0;
@@ -39,11 +41,11 @@ void terraplan::maps::LowerEnvelope::build(const double *f, int n, double scale)
         // Where parabola q meets the rightmost one left in the envelope; pop those it hides
         // (z_[0] = -inf stops the loop).
         int k = count_ - 1;
-        double s = intersection(f, scale, v_[k], q);
+        double s = intersection(f, inverseScale, v_[k], q);
         while (s <= z_[k])
         {
             --k;
-            s = intersection(f, scale, v_[k], q);
+            s = intersection(f, inverseScale, v_[k], q);
         }
         ++k;
         v_[k] = q;
@@ -51,16 +53,6 @@ void terraplan::maps::LowerEnvelope::build(const double *f, int n, double scale)
         z_[k + 1] = INF;
         count_ = k + 1;
     }
-}
-
-double terraplan::maps::LowerEnvelope::at(double t)
-{
-    if (count_ == 0)
-        return INF;
-    while (k_ + 1 < count_ && z_[k_ + 1] < t)
-        ++k_;
-    const double d = t - v_[k_];
-    return scale_ * d * d + f_[v_[k_]];
 }
 
 std::vector<float> terraplan::maps::distanceToBlocked(int width, int height, const std::vector<std::uint8_t> &blocked,
@@ -88,7 +80,7 @@ std::vector<float> terraplan::maps::distanceToBlocked(int width, int height, con
     //    x' = -1 .. width (index x' + 1): the outside columns are blocked (gy = 0).
     std::vector<float> out(blocked.size());
     std::vector<double> f(w + 2, 0.0);  // gy(x')^2 [m^2]
-    std::vector<double> left(w);        // the envelope half a cell to the left [m^2]
+    std::vector<double> e(w + 1);       // the envelope at t = x + 1/2, x = 0 .. width [m^2]
     LowerEnvelope envelope;
     const double dx2 = cell.dx * cell.dx;
     for (std::size_t y = static_cast<std::size_t>(height); y-- > 0;)
@@ -107,15 +99,12 @@ std::vector<float> terraplan::maps::distanceToBlocked(int width, int height, con
         // Site x' (index x' + 1) seen from column x (index x + 1): along x the nearest point is
         // x - x' - 1/2 cells away for x' < x, x' - x - 1/2 for x' > x. Evaluating the envelope at
         // t = x + 1 -/+ 1/2 gives the first exactly for sites left (resp. right) of x and more than
-        // the truth for the others; the column's own site (0 along x) is f itself.
+        // the truth for the others; the column's own site (0 along x) is f itself. Column x's
+        // right point x + 3/2 is column x + 1's left one: one pass of width + 1 evaluations.
+        for (std::size_t x = 0; x <= w; ++x)
+            e[x] = envelope.at(double(x) + 0.5);
         for (std::size_t x = 0; x < w; ++x)
-            left[x] = envelope.at(double(x) + 0.5);
-        envelope.rewind();
-        for (std::size_t x = 0; x < w; ++x)
-        {
-            const double d2 = std::min({left[x], envelope.at(double(x) + 1.5), f[x + 1]});
-            out[y * w + x] = static_cast<float>(std::sqrt(d2));
-        }
+            out[y * w + x] = static_cast<float>(std::sqrt(std::min({e[x], e[x + 1], f[x + 1]})));
     }
     return out;
 }
