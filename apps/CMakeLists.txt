@@ -22,6 +22,7 @@ add_executable(terraplan_app
   PlanProblemOptions.cpp
   PlotSummary.cpp
   PointText.cpp
+  ProgressLine.cpp
   Problem.cpp
   ProblemKeys.cpp
   ResultsFolder.cpp

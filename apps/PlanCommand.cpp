@@ -53,6 +53,7 @@ namespace
         bool simplify{false};
         std::string pathOut, imageOut;
         bool json{false};
+        bool timings{false};
     };
 
     std::string usage(const po::options_description &desc)
@@ -140,7 +141,8 @@ namespace
             "planner", po::value(&o.planner), "planner name (default GridAStar; see --list-planners)")(
             "set", po::value(&o.settings)->composing(), "planner setting name.param=value (repeatable)")(
             "time", po::value<std::string>(),
-            "time limit [s] (default 1, or none with --iterations; inf or more than 1e9: no limit)")(
+            "time limit [s] (default 1; none with --iterations and for the complete grid planners GridDijkstra and "
+            "GridAStar, which end by themselves; inf or more than 1e9: no limit)")(
             "iterations", po::value<std::string>(),
             "end the search after N planner iterations (termination-condition checks: one per RRT* iteration, "
             "one per 4096 grid expansions), or-ed with --time: the same --seed gives the same path on any machine")(
@@ -150,6 +152,9 @@ namespace
             "path", po::value(&o.pathOut), "write the path as CSV")(
             "image", po::value(&o.imageOut), "write a PNG of the path over the map (over a hillshade with --dem)")(
             "json", po::bool_switch(&o.json), "print one JSON object instead of text")(
+            "timings", po::bool_switch(&o.timings),
+            "print the phases' wall times [s] on stderr: load (maps), prepare (planner setup, lattice), search "
+            "(solve, time_s), write (path, outputs, report), total")(
             "list-planners", "print the planner names and exit")("help", "print this help");
         po::variables_map vm;
         po::store(po::command_line_parser(args).options(desc).run(), vm);
@@ -171,6 +176,8 @@ namespace
             o.seed = static_cast<std::uint32_t>(wholeArgument("--seed", vm["seed"].as<std::string>(), 0, UINT32_MAX));
         if (vm.count("time"))
             o.time = timeLimitArgument("--time", vm["time"].as<std::string>());
+        else if (o.planner == "GridDijkstra" || o.planner == "GridAStar")
+            o.time = std::numeric_limits<double>::infinity();  // a complete search ends by itself
         if (vm.count("iterations"))
         {
             o.iterations = iterationsArgument("--iterations", vm["iterations"].as<std::string>());
@@ -351,8 +358,41 @@ namespace
     }
 }  // namespace
 
+namespace
+{
+    /** Wall-clock phase times of one plan run [s], printed by --timings. */
+    class PhaseClock
+    {
+    public:
+        /** \brief Ends the current phase: its time goes to \e slot. */
+        void lap(double &slot)
+        {
+            const auto now = std::chrono::steady_clock::now();
+            slot = std::chrono::duration<double>(now - last_).count();
+            last_ = now;
+        }
+        /** \brief Seconds since the clock started. */
+        double total() const
+        {
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        }
+
+    private:
+        std::chrono::steady_clock::time_point start_{std::chrono::steady_clock::now()}, last_{start_};
+    };
+
+    /** One line on stderr: every phase's time [s]. */
+    void printTimings(double load, double prepare, double search, double write, double total)
+    {
+        std::cerr << std::setprecision(6) << "terraplan: timings: load_s " << load << " prepare_s " << prepare
+                  << " search_s " << search << " write_s " << write << " total_s " << total << std::endl;
+    }
+}  // namespace
+
 int terraplan::apps::planCommand(const std::vector<std::string> &args)
 {
+    PhaseClock clock;
+    double loadS = 0.0, prepareS = 0.0, searchS = 0.0, writeS = 0.0;
     // 1. Options and inputs, all checked before any work; Ctrl-C (or SIGTERM) ends the search,
     //    and nothing is written then.
     catchInterrupts("");
@@ -362,6 +402,7 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     const PlanOptions &o = *options;
     const PlanInput input = checkedInput(o);
     const Problem &problem = input.problem;
+    clock.lap(loadS);
     const Phase planning("planning with " + o.planner + " on " + problem.roads->source());
 
     // 2. The planner on the problem; the lattice is built before timing: it belongs to the
@@ -374,9 +415,11 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     planner->setup();
     if (const auto *lattice = dynamic_cast<const objectives::LatticeObjective *>(problem.objective.get()))
         lattice->latticeView();
+    clock.lap(prepareS);
 
     // 3. Solve, timed.
     const SolveRun run = timedSolve(o, *planner);
+    clock.lap(searchS);
     if (const int signal = interruptSignal())
     {
         std::cerr << "terraplan: interrupted by " << signalName(signal) << "; nothing written" << std::endl;
@@ -393,5 +436,8 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
         printJson(o, report);
     else
         printText(o, problem, report);
+    clock.lap(writeS);
+    if (o.timings)
+        printTimings(loadS, prepareS, searchS, writeS, clock.total());
     return solved ? 0 : 1;
 }

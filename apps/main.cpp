@@ -3,6 +3,7 @@
 #include "apps/MergeCommand.h"
 #include "apps/Phase.h"
 #include "apps/PlanCommand.h"
+#include "apps/ProgressLine.h"
 #include "apps/SynthCommand.h"
 #include "apps/Version.h"
 
@@ -47,6 +48,7 @@ int main(int argc, char **argv)
     // One line per problem on stderr, ours: GDAL's messages join our error or note lines
     // (buildProblem); OpenCV's own log is dropped (its image writers report by return value).
     terraplan::maps::routeGdalMessages();
+    terraplan::apps::installLoadProgressLine();  // rasters above 50 M cells
     cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
     try
     {

@@ -6,6 +6,7 @@ terraplan_library(maps
     src/ElevationMapIO.cpp
     src/GdalMessages.cpp
     src/GdalRaster.cpp
+    src/LoadProgress.cpp
     src/Legend.cpp
     src/RasterLimits.cpp
     src/RoadMap.cpp
@@ -18,6 +19,7 @@ terraplan_library(maps
     GdalMessages.h
     GridTraversal.h
     Legend.h
+    LoadProgress.h
     MapError.h
     RasterLimits.h
     RoadMap.h

@@ -35,13 +35,32 @@ namespace terraplan
             return ax > ay ? orth * (ax - ay) + diag * ay : orth * (ay - ax) + diag * ax;
         }
 
+        /** \brief Per-cell weights of a road map that keeps a float per cell. */
+        struct FloatWeights
+        {
+            const float *w;  ///< per cell weight (BLOCKED on blocked cells)
+            /** \brief The weight of cell \e c. */
+            float operator[](CellIndex c) const { return w[c]; }
+        };
+
+        /** \brief Per-cell weights of a road map that keeps 1-byte classes and a table. */
+        struct ClassWeights
+        {
+            const std::uint8_t *classes;  ///< per cell class
+            const float *table;           ///< 256 class weights (BLOCKED on blocked classes)
+            /** \brief The weight of cell \e c. */
+            float operator[](CellIndex c) const { return table[classes[c]]; }
+        };
+
         /** \brief Edge costs of the exact road cost on the lattice: an edge between the centres
             of cells a and b is a segment that spends half its length in each, so its line
-            integral is step (w(a) + w(b)) / 2 x cell size, step 1 or sqrt(2). */
-        struct LineIntegralKernel
+            integral is step (w(a) + w(b)) / 2 x cell size, step 1 or sqrt(2). \e Weights is
+            FloatWeights or ClassWeights, as the map keeps them. */
+        template <class Weights>
+        struct LineIntegralKernelT
         {
             const std::uint8_t *neighbours;  ///< per cell, bit d set: edge to direction d exists
-            const float *weight;             ///< per cell weight (BLOCKED on blocked cells)
+            Weights weight;                  ///< per cell weight (BLOCKED on blocked cells)
             double halfStep[2];              ///< [orthogonal, diagonal] step length / 2 [m]
             double hOrth, hDiag;             ///< heuristic per orthogonal / diagonal step
 
@@ -59,10 +78,11 @@ namespace terraplan
 
         /** \brief Edge costs of the paper's step model: a step into b costs w(b) orthogonally,
             1.4 w(b) diagonally; the start cell is not charged. Unitless (cells). */
-        struct PaperStepKernel
+        template <class Weights>
+        struct PaperStepKernelT
         {
             const std::uint8_t *neighbours;
-            const float *weight;
+            Weights weight;
             double hOrth, hDiag;
 
             std::uint8_t edges(CellIndex c) const { return neighbours[c]; }
@@ -77,10 +97,11 @@ namespace terraplan
             piece (maps::forEachTerrainPiece), so its cost is the road line integral times
             slopeFactor(g) with g = (z(b) - z(a)) / (step x cell size), z the DEM at the centres.
             Edges steeper than max_grade are absent from the masks. */
-        struct WeightedSlopeKernel
+        template <class Weights>
+        struct WeightedSlopeKernelT
         {
             const std::uint8_t *neighbours;
-            const float *weight;
+            Weights weight;
             const float *z;        ///< per cell elevation [m]
             double halfStep[2];    ///< [orthogonal, diagonal] step length / 2 [m]
             double inverseRun[2];  ///< 1 / step length [1/m]
@@ -102,6 +123,28 @@ namespace terraplan
             double minEdgeCost() const { return std::min(hOrth, hDiag); }
         };
 
+        /** \brief The kernels over float weights. */
+        using LineIntegralKernel = LineIntegralKernelT<FloatWeights>;
+        using PaperStepKernel = PaperStepKernelT<FloatWeights>;
+        using WeightedSlopeKernel = WeightedSlopeKernelT<FloatWeights>;
+
+        /** \brief One flag per cell, packed 64 to a word. */
+        class CellBits
+        {
+        public:
+            /** \brief \e n flags, all false. */
+            explicit CellBits(std::size_t n = 0) : words_((n + 63) / 64, 0) {}
+            /** \brief Set flag \e i. */
+            void set(std::size_t i) { words_[i >> 6] |= std::uint64_t(1) << (i & 63); }
+            /** \brief Flag \e i. */
+            bool operator[](std::size_t i) const { return (words_[i >> 6] >> (i & 63)) & 1u; }
+            /** \brief Bytes held. */
+            std::size_t bytes() const { return words_.capacity() * sizeof(std::uint64_t); }
+
+        private:
+            std::vector<std::uint64_t> words_;
+        };
+
         /** \brief The cell graph an objective offers grid planners: width x height cells, linear
             index y * width + x, cell (x, y) at the state (x + 0.5, y + 0.5); 8-connected edges
             between free cells whose segment is a valid motion, with the objective's exact cost.
@@ -116,11 +159,13 @@ namespace terraplan
         {
         public:
             /** \brief Every kernel an objective can offer; planners handle them all generically. */
-            using Kernel = std::variant<LineIntegralKernel, PaperStepKernel, WeightedSlopeKernel>;
+            using Kernel = std::variant<LineIntegralKernel, PaperStepKernel, WeightedSlopeKernel,
+                                        LineIntegralKernelT<ClassWeights>, PaperStepKernelT<ClassWeights>,
+                                        WeightedSlopeKernelT<ClassWeights>>;
 
             /** \brief A view over \e neighbours (bit d of cell c: edge c -> direction d exists)
                 and \e free flags; \e kernel points into data kept alive by \e owner. */
-            LatticeView(int width, int height, std::vector<std::uint8_t> neighbours, std::vector<std::uint8_t> free,
+            LatticeView(int width, int height, std::vector<std::uint8_t> neighbours, CellBits free,
                         std::shared_ptr<const void> owner)
                 : width_(width),
                   height_(height),
@@ -133,21 +178,22 @@ namespace terraplan
             int width() const { return width_; }
             int height() const { return height_; }
             /** \brief Whether a cell may be occupied. */
-            bool isFree(CellIndex c) const { return free_[c] != 0; }
+            bool isFree(CellIndex c) const { return free_[c]; }
             /** \brief Per-cell edge masks (see constructor). */
             const std::uint8_t *neighbours() const { return neighbours_.data(); }
             /** \brief The edge cost model. */
             const Kernel &kernel() const { return kernel_; }
             /** \brief Set the edge cost model (done once by the objective that builds the view). */
             void setKernel(Kernel k) { kernel_ = k; }
-            /** \brief Bytes this view holds (masks), for honest memory figures. */
-            std::size_t memoryBytes() const { return neighbours_.capacity() + free_.capacity(); }
+            /** \brief Bytes this view holds (masks: 1 byte per cell, free flags: 1 bit), for
+                honest memory figures. */
+            std::size_t memoryBytes() const { return neighbours_.capacity() + free_.bytes(); }
 
         private:
             int width_;
             int height_;
             std::vector<std::uint8_t> neighbours_;
-            std::vector<std::uint8_t> free_;
+            CellBits free_;
             std::shared_ptr<const void> owner_;
             Kernel kernel_{};
         };
@@ -167,6 +213,45 @@ namespace terraplan
             exists when both ends are free; a diagonal passes exactly through the corner, so the
             two side cells do not matter (the exact motion check agrees). */
         std::vector<std::uint8_t> latticeEdges(int width, int height, const std::vector<std::uint8_t> &free);
+
+        /** \brief The edge masks of latticeEdges and the free flags in one pass over the rows:
+            \e freeRow(y, row) fills row[x] (x < width) with 1 where cell (x, y) is free, else 0.
+            Sets \e free and returns the masks; only three rows of flags are held besides them. */
+        template <class FreeRow>
+        std::vector<std::uint8_t> latticeEdgesByRows(int width, int height, FreeRow freeRow, CellBits &free)
+        {
+            const std::size_t w = static_cast<std::size_t>(width);
+            std::vector<std::uint8_t> edges(w * static_cast<std::size_t>(height), 0);
+            free = CellBits(edges.size());
+            // Rows y-1, y, y+1 with a blocked cell at each end, so neighbours need no bounds tests.
+            std::vector<std::uint8_t> rows(3 * (w + 2), 0);
+            std::uint8_t *up = rows.data() + 1, *mid = up + (w + 2), *down = mid + (w + 2);
+            freeRow(0, mid);
+            for (int y = 0; y < height; ++y)
+            {
+                if (y + 1 < height)
+                    freeRow(y + 1, down);
+                else
+                    std::fill(down, down + w, std::uint8_t(0));
+                std::uint8_t *e = edges.data() + static_cast<std::size_t>(y) * w;
+                const std::size_t base = static_cast<std::size_t>(y) * w;
+                for (std::size_t x = 0; x < w; ++x)
+                {
+                    if (!mid[x])
+                        continue;
+                    free.set(base + x);
+                    // Bit d for direction d in LATTICE_DX/DY order: E, W, S, N, SE, SW, NE, NW.
+                    e[x] = static_cast<std::uint8_t>(mid[x + 1] | (mid[x - 1] << 1) | (down[x] << 2) | (up[x] << 3) |
+                                                     (down[x + 1] << 4) | (down[x - 1] << 5) | (up[x + 1] << 6) |
+                                                     (up[x - 1] << 7));
+                }
+                std::uint8_t *t = up;  // rotate: up <- mid <- down <- old up
+                up = mid;
+                mid = down;
+                down = t;
+            }
+            return edges;
+        }
     }  // namespace objectives
 }  // namespace terraplan
 

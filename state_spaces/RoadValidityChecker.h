@@ -5,6 +5,7 @@
 
 #include <ompl/base/StateValidityChecker.h>
 
+#include <mutex>
 #include <vector>
 
 namespace terraplan
@@ -13,8 +14,9 @@ namespace terraplan
     {
         /** \brief A state is valid iff it lies inside the map on a free cell. Clearance is the
             distance [m] from the state's cell centre to the nearest blocked cell or the map's
-            edge (a distance transform computed once), so benchmark clearance figures mean
-            distance to the road's edge. */
+            edge (a distance transform computed once, at the first clearance query: planners that
+            never ask, such as the grid planners, never pay for it), so benchmark clearance
+            figures mean distance to the road's edge. */
         class RoadValidityChecker : public ompl::base::StateValidityChecker
         {
         public:
@@ -35,8 +37,12 @@ namespace terraplan
             /** \brief Linear index of the free cell holding the state, or -1. */
             long freeCellOf(const ompl::base::State *state) const;
 
+            /** \brief The clearance map [m], computed once on first use (thread-safe). */
+            const std::vector<float> &clearanceMap() const;
+
             maps::RoadMapPtr map_;
-            std::vector<float> clearance_;
+            mutable std::once_flag clearanceOnce_;
+            mutable std::vector<float> clearance_;
         };
     }  // namespace state_spaces
 }  // namespace terraplan

@@ -1,12 +1,14 @@
 #include <terraplan/maps/src/GdalRaster.h>
 
 #include <terraplan/maps/GdalMessages.h>
+#include <terraplan/maps/LoadProgress.h>
 #include <terraplan/maps/MapError.h>
 
 #include <cpl_error.h>
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -116,24 +118,89 @@ std::optional<double> terraplan::maps::detail::GdalRaster::noData(int b) const
     return v;
 }
 
+namespace
+{
+    /** Rows per strip: whole blocks, about 4 M cells or more. */
+    int stripRows(GDALRasterBand *band, int width, int height)
+    {
+        int bx = 0, by = 0;
+        band->GetBlockSize(&bx, &by);
+        by = std::max(1, by);
+        const int wanted = std::max(1, static_cast<int>((std::size_t(4) << 20) / std::max(1, width)));
+        const int rows = ((wanted + by - 1) / by) * by;
+        return std::min(rows, height);
+    }
+}  // namespace
+
+/** Reads strips of the listed bands as \e type into per-band planes, calling fn(y0, rows, planes). */
+template <class T, class Fn>
+static void readStripsOf(GDALDataset *ds, const std::string &path, const std::vector<int> &bands, GDALDataType type,
+                         int width, int height, Fn fn)
+{
+    const int rows = stripRows(ds->GetRasterBand(bands.front()), width, height);
+    std::vector<std::vector<T>> planes(bands.size(), std::vector<T>(static_cast<std::size_t>(width) * rows));
+    std::vector<const T *> ptr(bands.size());
+    const std::size_t cells = static_cast<std::size_t>(width) * height;
+    for (int y0 = 0; y0 < height; y0 += rows)
+    {
+        const int n = std::min(rows, height - y0);
+        CPLPushErrorHandler(CPLQuietErrorHandler);
+        CPLErrorReset();
+        for (std::size_t k = 0; k < bands.size(); ++k)
+        {
+            const CPLErr err =
+                ds->GetRasterBand(bands[k])->RasterIO(GF_Read, 0, y0, width, n, planes[k].data(), width, n, type, 0, 0);
+            if (err != CE_None)
+            {
+                const std::string why = lastGdalError(path);
+                CPLPopErrorHandler();
+                throw terraplan::maps::MapError(path, "cannot read band " + std::to_string(bands[k]) + why);
+            }
+            ptr[k] = planes[k].data();
+        }
+        CPLPopErrorHandler();
+        // Nothing read stays in GDAL's block cache (by default 5% of the RAM: a whole tile).
+        for (int b : bands)
+            ds->GetRasterBand(b)->FlushCache();
+        fn(y0, n, ptr);
+        terraplan::maps::reportLoadProgress(path, cells, double(y0 + n) / height);
+    }
+}
+
 std::vector<double> terraplan::maps::detail::GdalRaster::readBand(int b) const
 {
     std::vector<double> out(static_cast<std::size_t>(width_) * height_);
-    CPLPushErrorHandler(CPLQuietErrorHandler);
-    CPLErrorReset();
-    const CPLErr err =
-        ds_->GetRasterBand(b)->RasterIO(GF_Read, 0, 0, width_, height_, out.data(), width_, height_, GDT_Float64, 0, 0);
-    const std::string why = lastGdalError(path_);
-    CPLPopErrorHandler();
-    if (err != CE_None)
-        throw MapError(path_, "cannot read band " + std::to_string(b) + why);
+    readBandStrips(
+        b, [&](int y0, int rows, const double *v)
+        { std::copy(v, v + static_cast<std::size_t>(rows) * width_, out.begin() + std::size_t(y0) * width_); });
     return out;
 }
 
-void terraplan::maps::detail::GdalRaster::readRgb(std::vector<std::uint8_t> &r, std::vector<std::uint8_t> &g,
-                                                  std::vector<std::uint8_t> &b) const
+void terraplan::maps::detail::GdalRaster::readBandStrips(int b, const DoubleStrip &fn) const
 {
-    const std::size_t n = static_cast<std::size_t>(width_) * height_;
+    readStripsOf<double>(ds_, path_, {b}, GDT_Float64, width_, height_,
+                         [&](int y0, int rows, const std::vector<const double *> &p) { fn(y0, rows, p[0]); });
+}
+
+void terraplan::maps::detail::GdalRaster::readBandsStrips(
+    const std::vector<int> &bands,
+    const std::function<void(int y0, int rows, const std::vector<const double *> &planes)> &fn) const
+{
+    readStripsOf<double>(ds_, path_, bands, GDT_Float64, width_, height_, fn);
+}
+
+void terraplan::maps::detail::GdalRaster::readByteStrips(
+    int b, const std::function<void(int y0, int rows, const std::uint8_t *v)> &fn) const
+{
+    readStripsOf<std::uint8_t>(ds_, path_, {b}, GDT_Byte, width_, height_,
+                               [&](int y0, int rows, const std::vector<const std::uint8_t *> &p)
+                               { fn(y0, rows, p[0]); });
+}
+
+void terraplan::maps::detail::GdalRaster::readRgbStrips(
+    const std::function<void(int y0, int rows, const std::uint8_t *r, const std::uint8_t *g, const std::uint8_t *b)>
+        &fn) const
+{
     // Colour bands: all but alpha, at most three.
     std::vector<int> colour;
     for (int i = 1; i <= bands_ && colour.size() < 3; ++i)
@@ -146,48 +213,56 @@ void terraplan::maps::detail::GdalRaster::readRgb(std::vector<std::uint8_t> &r, 
             throw MapError(path_, "colour-coded maps need 8-bit bands; band " + std::to_string(i) + " is " +
                                       GDALGetDataTypeName(ds_->GetRasterBand(i)->GetRasterDataType()) +
                                       " (load it as a weight raster instead)");
-    auto readByte = [&](int band, std::vector<std::uint8_t> &out)
-    {
-        out.resize(n);
-        CPLPushErrorHandler(CPLQuietErrorHandler);
-        CPLErrorReset();
-        const CPLErr err = ds_->GetRasterBand(band)->RasterIO(GF_Read, 0, 0, width_, height_, out.data(), width_,
-                                                              height_, GDT_Byte, 0, 0);
-        const std::string why = lastGdalError(path_);
-        CPLPopErrorHandler();
-        if (err != CE_None)
-            throw MapError(path_, "cannot read band " + std::to_string(band) + why);
-    };
     if (colour.size() == 1 && hasPalette(colour[0]))
     {
-        std::vector<std::uint8_t> index;
-        readByte(colour[0], index);
         const GDALColorTable *table = ds_->GetRasterBand(colour[0])->GetColorTable();
-        r.resize(n);
-        g.resize(n);
-        b.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            const GDALColorEntry *e = table->GetColorEntry(index[i]);
-            if (!e)
-                throw MapError(path_, "palette index " + std::to_string(index[i]) + " has no colour");
-            r[i] = static_cast<std::uint8_t>(e->c1);
-            g[i] = static_cast<std::uint8_t>(e->c2);
-            b[i] = static_cast<std::uint8_t>(e->c3);
-        }
+        std::vector<std::uint8_t> r, g, b;
+        readStripsOf<std::uint8_t>(
+            ds_, path_, {colour[0]}, GDT_Byte, width_, height_,
+            [&](int y0, int rows, const std::vector<const std::uint8_t *> &p)
+            {
+                const std::size_t n = static_cast<std::size_t>(rows) * width_;
+                r.resize(n);
+                g.resize(n);
+                b.resize(n);
+                for (std::size_t i = 0; i < n; ++i)
+                {
+                    const GDALColorEntry *e = table->GetColorEntry(p[0][i]);
+                    if (!e)
+                        throw MapError(path_, "palette index " + std::to_string(p[0][i]) + " has no colour");
+                    r[i] = static_cast<std::uint8_t>(e->c1);
+                    g[i] = static_cast<std::uint8_t>(e->c2);
+                    b[i] = static_cast<std::uint8_t>(e->c3);
+                }
+                fn(y0, rows, r.data(), g.data(), b.data());
+            });
         return;
     }
-    readByte(colour[0], r);
     if (colour.size() == 3)
-    {
-        readByte(colour[1], g);
-        readByte(colour[2], b);
-    }
-    else
-    {
-        g = r;  // grey (or grey + something): the same value in all three channels
-        b = r;
-    }
+        readStripsOf<std::uint8_t>(ds_, path_, colour, GDT_Byte, width_, height_,
+                                   [&](int y0, int rows, const std::vector<const std::uint8_t *> &p)
+                                   { fn(y0, rows, p[0], p[1], p[2]); });
+    else  // grey (or grey + something): the same value in all three channels
+        readStripsOf<std::uint8_t>(ds_, path_, {colour[0]}, GDT_Byte, width_, height_,
+                                   [&](int y0, int rows, const std::vector<const std::uint8_t *> &p)
+                                   { fn(y0, rows, p[0], p[0], p[0]); });
+}
+
+void terraplan::maps::detail::GdalRaster::readRgb(std::vector<std::uint8_t> &r, std::vector<std::uint8_t> &g,
+                                                  std::vector<std::uint8_t> &b) const
+{
+    const std::size_t n = static_cast<std::size_t>(width_) * height_;
+    r.resize(n);
+    g.resize(n);
+    b.resize(n);
+    readRgbStrips(
+        [&](int y0, int rows, const std::uint8_t *pr, const std::uint8_t *pg, const std::uint8_t *pb)
+        {
+            const std::size_t at = static_cast<std::size_t>(y0) * width_, k = static_cast<std::size_t>(rows) * width_;
+            std::copy(pr, pr + k, r.begin() + at);
+            std::copy(pg, pg + k, g.begin() + at);
+            std::copy(pb, pb + k, b.begin() + at);
+        });
 }
 
 std::optional<terraplan::maps::GeoReference> terraplan::maps::detail::GdalRaster::geoReference() const

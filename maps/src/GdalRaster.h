@@ -4,6 +4,7 @@
 #include <terraplan/maps/Types.h>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -49,6 +50,24 @@ namespace terraplan
                              std::vector<std::uint8_t> &b) const;
                 /** \brief Band \e b as doubles, row by row. */
                 std::vector<double> readBand(int b) const;
+
+                /** \brief Strip-wise reading: \e fn(y0, rows, values) for consecutive strips of
+                    whole rows (a few MB each, whole blocks), values row by row. GDAL's block
+                    cache is emptied after each strip, so no whole-raster buffer is ever held;
+                    rasters above PROGRESS_MIN_CELLS report progress (LoadProgress.h). */
+                using DoubleStrip = std::function<void(int y0, int rows, const double *values)>;
+                /** \brief Band \e b strip by strip as doubles (see DoubleStrip). */
+                void readBandStrips(int b, const DoubleStrip &fn) const;
+                /** \brief Bands \e bands strip by strip as doubles, one plane per band. */
+                void readBandsStrips(
+                    const std::vector<int> &bands,
+                    const std::function<void(int y0, int rows, const std::vector<const double *> &planes)> &fn) const;
+                /** \brief Band \e b strip by strip as bytes (GDAL clamps wider types). */
+                void readByteStrips(int b,
+                                    const std::function<void(int y0, int rows, const std::uint8_t *v)> &fn) const;
+                /** \brief The image strip by strip as 8-bit r, g, b planes, as readRgb gives them. */
+                void readRgbStrips(const std::function<void(int y0, int rows, const std::uint8_t *r,
+                                                            const std::uint8_t *g, const std::uint8_t *b)> &fn) const;
 
                 /** \brief Georeference, if the file has a geotransform. */
                 std::optional<GeoReference> geoReference() const;

@@ -4,6 +4,8 @@
 #include <terraplan/maps/src/GdalRaster.h>
 
 #include <algorithm>
+#include <array>
+#include <cstring>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -35,71 +37,194 @@ namespace
         return std::isfinite(w) ? w : std::numeric_limits<float>::quiet_NaN();
     }
 
-    terraplan::maps::RoadMap finish(const GdalRaster &raster, int w, int h, std::vector<float> weights,
-                                    std::optional<terraplan::maps::CellSize> cellSize)
+    /** Builds a road map's weights cell by cell in 1-byte classes while there are at most
+        RoadMap::MAX_WEIGHT_CLASSES distinct free weights, in floats from the first one more. */
+    class WeightBuilder
     {
-        terraplan::maps::RoadMap map(w, h, std::move(weights), raster.cellSize(cellSize), raster.path());
-        map.setGeoReference(raster.geoReference());
-        return map;
-    }
+    public:
+        explicit WeightBuilder(std::size_t cells) : classes_(cells, 0), table_{BLOCKED}, bits_{bitsOf(BLOCKED)} {}
+
+        /** The class of weight \e w (BLOCKED or valid), adding it if new; -1 once in floats. */
+        int classOf(float w)
+        {
+            if (!floats_.empty())
+                return -1;
+            const std::uint32_t b = bitsOf(w);
+            for (std::size_t c = 0; c < bits_.size(); ++c)
+                if (bits_[c] == b)
+                    return static_cast<int>(c);
+            if (table_.size() == terraplan::maps::RoadMap::MAX_WEIGHT_CLASSES + 1)
+            {
+                toFloats();
+                return -1;
+            }
+            bits_.push_back(b);
+            table_.push_back(w);
+            return static_cast<int>(table_.size() - 1);
+        }
+        /** Cell \e i gets weight \e w, of class \e c (from classOf(w), any time before). */
+        void set(std::size_t i, float w, int c)
+        {
+            if (floats_.empty())
+                classes_[i] = static_cast<std::uint8_t>(c);
+            else
+                floats_[i] = w;
+        }
+        /** The map, with the size, path, cell size and georeference of \e raster. */
+        terraplan::maps::RoadMap finish(const GdalRaster &raster, std::optional<terraplan::maps::CellSize> cellSize)
+        {
+            const int w = raster.width(), h = raster.height();
+            auto map = floats_.empty() ? terraplan::maps::RoadMap(w, h, std::move(classes_), std::move(table_),
+                                                                  raster.cellSize(cellSize), raster.path())
+                                       : terraplan::maps::RoadMap(w, h, std::move(floats_), raster.cellSize(cellSize),
+                                                                  raster.path());
+            map.setGeoReference(raster.geoReference());
+            return map;
+        }
+
+    private:
+        static std::uint32_t bitsOf(float w)
+        {
+            std::uint32_t b;
+            std::memcpy(&b, &w, sizeof b);
+            return b;
+        }
+        void toFloats()
+        {
+            floats_.resize(classes_.size());
+            for (std::size_t i = 0; i < classes_.size(); ++i)
+                floats_[i] = table_[classes_[i]];
+            std::vector<std::uint8_t>().swap(classes_);
+        }
+
+        std::vector<std::uint8_t> classes_;
+        std::vector<float> table_;
+        std::vector<std::uint32_t> bits_;
+        std::vector<float> floats_;
+    };
 
     std::optional<double> effectiveNoData(const GdalRaster &raster, std::optional<double> given)
     {
         return given ? given : raster.noData(1);
     }
 
-    /** Weights of a one-band raster; with \e road, cells off the road are blocked and only road
-        cells are checked. */
-    std::vector<float> readWeights(const GdalRaster &raster, std::optional<double> noData,
-                                   const std::vector<bool> *road = nullptr)
+    /** The error for a bad weight \e v at linear index \e i. */
+    [[noreturn]] void badWeight(const GdalRaster &raster, std::size_t i, double v, bool road)
+    {
+        std::ostringstream msg;
+        msg << "weight at " << (road ? "road " : "") << "pixel (" << i % raster.width() << ", " << i / raster.width()
+            << ") is " << v << "; weights must be finite and > 0 (or give the nodata value that means blocked)";
+        throw MapError(raster.path(), msg.str());
+    }
+
+    /** The road map of a one-band weight raster, read strip by strip; with \e road, cells off
+        the road are blocked and only road cells are checked. */
+    WeightBuilder readWeights(const GdalRaster &raster, std::optional<double> noData,
+                              const std::vector<bool> *road = nullptr)
     {
         if (raster.bandCount() != 1)
             throw MapError(raster.path(),
                            "a weight raster needs exactly one band, found " + std::to_string(raster.bandCount()));
-        const auto values = raster.readBand(1);
-        std::vector<float> weights(values.size(), BLOCKED);
-        for (std::size_t i = 0; i < values.size(); ++i)
+        const std::size_t width = static_cast<std::size_t>(raster.width());
+        WeightBuilder out(width * static_cast<std::size_t>(raster.height()));
+        if (raster.isByte(1))
         {
-            if (road && !(*road)[i])
-                continue;
-            weights[i] = weightOf(values[i], noData);
-            if (weights[i] != BLOCKED && !(weights[i] > 0.f && std::isfinite(weights[i])))
-            {
-                std::ostringstream msg;
-                msg << "weight at " << (road ? "road " : "") << "pixel (" << i % raster.width() << ", "
-                    << i / raster.width() << ") is " << values[i]
-                    << "; weights must be finite and > 0 (or give the nodata value that means blocked)";
-                throw MapError(raster.path(), msg.str());
-            }
+            // 256 values: each one's weight and class once, then a table look-up per cell.
+            std::array<float, 256> weightOfByte{};
+            std::array<int, 256> classOfByte;
+            classOfByte.fill(-2);  // not seen yet
+            raster.readByteStrips(1,
+                                  [&](int y0, int rows, const std::uint8_t *v)
+                                  {
+                                      const std::size_t base = static_cast<std::size_t>(y0) * width;
+                                      const std::size_t n = static_cast<std::size_t>(rows) * width;
+                                      for (std::size_t k = 0; k < n; ++k)
+                                      {
+                                          const std::size_t i = base + k;
+                                          if (road && !(*road)[i])
+                                              continue;  // blocked: class 0
+                                          const std::uint8_t b = v[k];
+                                          if (classOfByte[b] == -2)
+                                          {
+                                              const float w = weightOf(b, noData);
+                                              if (w != BLOCKED && !(w > 0.f && std::isfinite(w)))
+                                                  badWeight(raster, i, b, road);
+                                              weightOfByte[b] = w;
+                                              classOfByte[b] = out.classOf(w);
+                                          }
+                                          out.set(i, weightOfByte[b], classOfByte[b]);
+                                      }
+                                  });
+            return out;
         }
-        return weights;
+        double lastValue = std::numeric_limits<double>::quiet_NaN();
+        float lastWeight = BLOCKED;
+        int lastClass = 0;
+        bool haveLast = false;
+        raster.readBandStrips(1,
+                              [&](int y0, int rows, const double *v)
+                              {
+                                  const std::size_t base = static_cast<std::size_t>(y0) * width;
+                                  const std::size_t n = static_cast<std::size_t>(rows) * width;
+                                  for (std::size_t k = 0; k < n; ++k)
+                                  {
+                                      const std::size_t i = base + k;
+                                      if (road && !(*road)[i])
+                                          continue;
+                                      if (!haveLast || !(v[k] == lastValue))
+                                      {
+                                          const float w = weightOf(v[k], noData);
+                                          if (w != BLOCKED && !(w > 0.f && std::isfinite(w)))
+                                              badWeight(raster, i, v[k], road);
+                                          lastValue = v[k];
+                                          lastWeight = w;
+                                          lastClass = out.classOf(w);
+                                          haveLast = true;
+                                      }
+                                      out.set(i, lastWeight, lastClass);
+                                  }
+                              });
+        return out;
     }
-    /** Road cells of a mask raster (see loadMaskMap). */
+
+    /** Road cells of a mask raster (see loadMaskMap), in two strip-wise passes: the largest
+        value, then the threshold at half of it. */
     std::vector<bool> maskOf(const GdalRaster &raster)
     {
         // Brightest colour channel of each pixel (alpha ignored), in the raster's own units.
-        std::vector<double> brightest;
-        for (int band = 1, used = 0; band <= raster.bandCount() && used < 3; ++band)
-        {
-            if (raster.isAlpha(band))
-                continue;
-            ++used;
-            auto v = raster.readBand(band);
-            if (brightest.empty())
-                brightest = std::move(v);
-            else
-                for (std::size_t i = 0; i < v.size(); ++i)
-                    brightest[i] = std::max(brightest[i], v[i]);
-        }
-        if (brightest.empty())
+        std::vector<int> bands;
+        for (int band = 1; band <= raster.bandCount() && bands.size() < 3; ++band)
+            if (!raster.isAlpha(band))
+                bands.push_back(band);
+        if (bands.empty())
             throw MapError(raster.path(), "mask has only an alpha band");
+        const std::size_t width = static_cast<std::size_t>(raster.width());
         double top = 0.0;
-        for (double v : brightest)
-            if (std::isfinite(v))
-                top = std::max(top, v);
-        std::vector<bool> road(brightest.size());
-        for (std::size_t i = 0; i < brightest.size(); ++i)
-            road[i] = top > 0.0 && brightest[i] > 0.5 * top;
+        raster.readBandsStrips(bands,
+                               [&](int, int rows, const std::vector<const double *> &p)
+                               {
+                                   const std::size_t n = static_cast<std::size_t>(rows) * width;
+                                   for (const double *plane : p)
+                                       for (std::size_t k = 0; k < n; ++k)
+                                           if (std::isfinite(plane[k]))
+                                               top = std::max(top, plane[k]);
+                               });
+        std::vector<bool> road(width * static_cast<std::size_t>(raster.height()));
+        if (!(top > 0.0))
+            return road;
+        raster.readBandsStrips(bands,
+                               [&](int y0, int rows, const std::vector<const double *> &p)
+                               {
+                                   const std::size_t base = static_cast<std::size_t>(y0) * width;
+                                   const std::size_t n = static_cast<std::size_t>(rows) * width;
+                                   for (std::size_t k = 0; k < n; ++k)
+                                   {
+                                       double brightest = p[0][k];
+                                       for (std::size_t b = 1; b < p.size(); ++b)
+                                           brightest = std::max(brightest, p[b][k]);
+                                       road[base + k] = brightest > 0.5 * top;
+                                   }
+                               });
         return road;
     }
 }  // namespace
@@ -120,44 +245,54 @@ terraplan::maps::RoadMap terraplan::maps::loadColourMap(const std::string &path,
 {
     GdalRaster raster(path);
     checkSize(raster, limits);
-    std::vector<std::uint8_t> r, g, b;
-    raster.readRgb(r, g, b);
-    const std::size_t n = r.size();
-    std::vector<float> weights(n);
+    const std::size_t width = static_cast<std::size_t>(raster.width());
+    WeightBuilder out(width * static_cast<std::size_t>(raster.height()));
     // Colours repeat a lot: classify each distinct colour once.
-    std::vector<std::uint32_t> seen;
-    std::vector<float> seenWeight;
     std::size_t unknownCount = 0;
     std::size_t firstUnknown = 0;
+    std::array<std::uint8_t, 3> firstColour{};
     std::uint32_t last = 0xffffffffu;
     float lastWeight = 0.f;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        const std::uint32_t key = (std::uint32_t(r[i]) << 16) | (std::uint32_t(g[i]) << 8) | b[i];
-        if (key != last)
+    int lastClass = 0;
+    raster.readRgbStrips(
+        [&](int y0, int rows, const std::uint8_t *r, const std::uint8_t *g, const std::uint8_t *b)
         {
-            const auto c = legend.classify(r[i], g[i], b[i]);
-            last = key;
-            lastWeight = c ? *c : std::numeric_limits<float>::quiet_NaN();
-        }
-        if (std::isnan(lastWeight))
-        {
-            if (unknownCount++ == 0)
-                firstUnknown = i;
-            last = 0xffffffffu;  // count every pixel of the unknown colour
-        }
-        weights[i] = lastWeight;
-    }
+            const std::size_t base = static_cast<std::size_t>(y0) * width;
+            const std::size_t n = static_cast<std::size_t>(rows) * width;
+            for (std::size_t k = 0; k < n; ++k)
+            {
+                const std::uint32_t key = (std::uint32_t(r[k]) << 16) | (std::uint32_t(g[k]) << 8) | b[k];
+                if (key != last)
+                {
+                    const auto c = legend.classify(r[k], g[k], b[k]);
+                    last = key;
+                    lastWeight = c ? *c : std::numeric_limits<float>::quiet_NaN();
+                    lastClass = c ? out.classOf(*c) : 0;
+                }
+                if (std::isnan(lastWeight))
+                {
+                    if (unknownCount++ == 0)
+                    {
+                        firstUnknown = base + k;
+                        firstColour = {r[k], g[k], b[k]};
+                    }
+                    last = 0xffffffffu;  // count every pixel of the unknown colour
+                    continue;
+                }
+                out.set(base + k, lastWeight, lastClass);
+            }
+        });
     if (unknownCount > 0)
     {
         const std::size_t i = firstUnknown;
         std::ostringstream msg;
-        msg << "colour (" << int(r[i]) << ", " << int(g[i]) << ", " << int(b[i]) << ") at pixel (" << i % raster.width()
-            << ", " << i / raster.width() << ") matches no rule of legend '" << legend.name() << "' (" << unknownCount
-            << " pixel" << (unknownCount == 1 ? "" : "s") << " match no rule)";
+        msg << "colour (" << int(firstColour[0]) << ", " << int(firstColour[1]) << ", " << int(firstColour[2])
+            << ") at pixel (" << i % raster.width() << ", " << i / raster.width() << ") matches no rule of legend '"
+            << legend.name() << "' (" << unknownCount << " pixel" << (unknownCount == 1 ? "" : "s")
+            << " match no rule)";
         throw MapError(path, msg.str());
     }
-    return finish(raster, raster.width(), raster.height(), std::move(weights), cellSize);
+    return out.finish(raster, cellSize);
 }
 
 terraplan::maps::RoadMap terraplan::maps::loadWeightRaster(const std::string &path, std::optional<double> noData,
@@ -166,8 +301,7 @@ terraplan::maps::RoadMap terraplan::maps::loadWeightRaster(const std::string &pa
 {
     GdalRaster raster(path);
     checkSize(raster, limits);
-    auto weights = readWeights(raster, effectiveNoData(raster, noData));
-    return finish(raster, raster.width(), raster.height(), std::move(weights), cellSize);
+    return readWeights(raster, effectiveNoData(raster, noData)).finish(raster, cellSize);
 }
 
 terraplan::maps::RoadMap terraplan::maps::loadMaskMap(const std::string &maskPath, float weight,
@@ -179,10 +313,13 @@ terraplan::maps::RoadMap terraplan::maps::loadMaskMap(const std::string &maskPat
     GdalRaster raster(maskPath);
     checkSize(raster, limits);
     const auto road = maskOf(raster);
-    std::vector<float> weights(road.size());
+    std::vector<std::uint8_t> classes(road.size());
     for (std::size_t i = 0; i < road.size(); ++i)
-        weights[i] = road[i] ? weight : BLOCKED;
-    return finish(raster, raster.width(), raster.height(), std::move(weights), cellSize);
+        classes[i] = road[i] ? 1 : 0;
+    RoadMap map(raster.width(), raster.height(), std::move(classes), {BLOCKED, weight}, raster.cellSize(cellSize),
+                raster.path());
+    map.setGeoReference(raster.geoReference());
+    return map;
 }
 
 terraplan::maps::RoadMap terraplan::maps::loadMaskMap(const std::string &maskPath, const std::string &weightPath,
@@ -199,8 +336,8 @@ terraplan::maps::RoadMap terraplan::maps::loadMaskMap(const std::string &maskPat
         throw MapError(weightPath, "weight raster is " + sizeText(weightRaster.width(), weightRaster.height()) +
                                        " cells but mask " + maskPath + " is " +
                                        sizeText(maskRaster.width(), maskRaster.height()));
-    auto weights = readWeights(weightRaster, effectiveNoData(weightRaster, noData), &road);
-    return finish(maskRaster, maskRaster.width(), maskRaster.height(), std::move(weights), cellSize);
+    // The mask's path, cell size and georeference.
+    return readWeights(weightRaster, effectiveNoData(weightRaster, noData), &road).finish(maskRaster, cellSize);
 }
 
 terraplan::maps::RoadMap terraplan::maps::applyMask(const RoadMap &weights, const std::string &maskPath,
@@ -212,12 +349,8 @@ terraplan::maps::RoadMap terraplan::maps::applyMask(const RoadMap &weights, cons
         throw MapError(maskPath, "mask is " + sizeText(maskRaster.width(), maskRaster.height()) + " cells but map " +
                                      weights.source() + " is " + sizeText(weights.width(), weights.height()));
     const auto road = maskOf(maskRaster);
-    std::vector<float> w = weights.weights();
-    for (std::size_t i = 0; i < w.size(); ++i)
-        if (!road[i])
-            w[i] = BLOCKED;
-    RoadMap out(weights.width(), weights.height(), std::move(w), weights.cellSize(),
-                weights.source() + " masked by " + maskPath);
+    RoadMap out = weights.withBlocked([&](std::size_t i) { return !road[i]; }, weights.cell(),
+                                      weights.source() + " masked by " + maskPath);
     out.setGeoReference(weights.geoReference() ? weights.geoReference() : maskRaster.geoReference());
     return out;
 }

@@ -70,30 +70,45 @@ ompl::base::Cost terraplan::objectives::RoadCostObjective::goalHeuristic(const o
 
 terraplan::objectives::LatticeViewPtr terraplan::objectives::RoadCostObjective::latticeView() const
 {
-    std::call_once(
-        latticeOnce_,
-        [this]
-        {
-            const int w = map_->width();
-            const int h = map_->height();
-            std::vector<std::uint8_t> free(map_->size());
-            for (std::size_t i = 0; i < free.size(); ++i)
-                free[i] = map_->weights()[i] != maps::BLOCKED;
-            auto edges = latticeEdges(w, h, free);
-            auto view = std::make_shared<LatticeView>(w, h, std::move(edges), std::move(free), map_);
-            const double wMin = map_->minWeight();
-            if (model_ == CostModel::EXACT)
-            {
-                const double cell = map_->cellSize();
-                view->setKernel(LineIntegralKernel{view->neighbours(),
-                                                   map_->weights().data(),
-                                                   {0.5 * cell, 0.5 * std::sqrt(2.0) * cell},
-                                                   wMin * cell,
-                                                   wMin * std::sqrt(2.0) * cell});
-            }
-            else
-                view->setKernel(PaperStepKernel{view->neighbours(), map_->weights().data(), wMin, 1.4 * wMin});
-            lattice_ = std::move(view);
-        });
+    std::call_once(latticeOnce_,
+                   [this]
+                   {
+                       const int w = map_->width();
+                       const int h = map_->height();
+                       const maps::RoadMap &map = *map_;
+                       CellBits free;
+                       auto edges = latticeEdgesByRows(
+                           w, h,
+                           [&map, w](int y, std::uint8_t *row)
+                           {
+                               const CellIndex base = map.index(0, y);
+                               for (int x = 0; x < w; ++x)
+                                   row[x] = map.isFreeAt(base + static_cast<CellIndex>(x)) ? 1 : 0;
+                           },
+                           free);
+                       auto view = std::make_shared<LatticeView>(w, h, std::move(edges), std::move(free), map_);
+                       const double wMin = map_->minWeight();
+                       // The kernels read the weights as the map keeps them: classes + table, or floats.
+                       auto setKernels = [&](auto weights)
+                       {
+                           using W = decltype(weights);
+                           if (model_ == CostModel::EXACT)
+                           {
+                               const double cell = map_->cellSize();
+                               view->setKernel(LineIntegralKernelT<W>{view->neighbours(),
+                                                                      weights,
+                                                                      {0.5 * cell, 0.5 * std::sqrt(2.0) * cell},
+                                                                      wMin * cell,
+                                                                      wMin * std::sqrt(2.0) * cell});
+                           }
+                           else
+                               view->setKernel(PaperStepKernelT<W>{view->neighbours(), weights, wMin, 1.4 * wMin});
+                       };
+                       if (map.weightClasses())
+                           setKernels(ClassWeights{map.weightClasses(), map.weightTable()});
+                       else
+                           setKernels(FloatWeights{map.floatWeights()});
+                       lattice_ = std::move(view);
+                   });
     return lattice_;
 }

@@ -85,10 +85,20 @@ terraplan::objectives::LatticeViewPtr terraplan::objectives::WeightedSlopeObject
                        const double cell = roads_->cellSize();
                        const double run[2] = {cell, std::sqrt(2.0) * cell};
                        const auto &z = dem_->values();
-                       std::vector<std::uint8_t> free(roads_->size());
-                       for (std::size_t i = 0; i < free.size(); ++i)
-                           free[i] = roads_->weights()[i] != maps::BLOCKED && !std::isnan(z[i]);
-                       auto edges = latticeEdges(w, h, free);
+                       const maps::RoadMap &roads = *roads_;
+                       CellBits free;
+                       auto edges = latticeEdgesByRows(
+                           w, h,
+                           [&roads, &z, w](int y, std::uint8_t *row)
+                           {
+                               const CellIndex base = roads.index(0, y);
+                               for (int x = 0; x < w; ++x)
+                               {
+                                   const CellIndex i = base + static_cast<CellIndex>(x);
+                                   row[x] = roads.isFreeAt(i) && !std::isnan(z[i]) ? 1 : 0;
+                               }
+                           },
+                           free);
                        // Drop edges steeper than max_grade: the motion validator rejects them too.
                        for (int y = 0; y < h; ++y)
                            for (int x = 0; x < w; ++x)
@@ -109,15 +119,23 @@ terraplan::objectives::LatticeViewPtr terraplan::objectives::WeightedSlopeObject
                            w, h, std::move(edges), std::move(free),
                            std::make_shared<std::pair<maps::RoadMapPtr, maps::ElevationMapPtr>>(roads_, dem_));
                        const double wMin = roads_->minWeight();
-                       view->setKernel(WeightedSlopeKernel{view->neighbours(),
-                                                           roads_->weights().data(),
-                                                           z.data(),
-                                                           {0.5 * run[0], 0.5 * run[1]},
-                                                           {1.0 / run[0], 1.0 / run[1]},
-                                                           params_.kUp,
-                                                           params_.kDown,
-                                                           wMin * run[0],
-                                                           wMin * run[1]});
+                       // The kernel reads the weights as the map keeps them: classes + table, or floats.
+                       auto setKernel = [&](auto weights)
+                       {
+                           view->setKernel(WeightedSlopeKernelT<decltype(weights)>{view->neighbours(),
+                                                                                   weights,
+                                                                                   z.data(),
+                                                                                   {0.5 * run[0], 0.5 * run[1]},
+                                                                                   {1.0 / run[0], 1.0 / run[1]},
+                                                                                   params_.kUp,
+                                                                                   params_.kDown,
+                                                                                   wMin * run[0],
+                                                                                   wMin * run[1]});
+                       };
+                       if (roads.weightClasses())
+                           setKernel(ClassWeights{roads.weightClasses(), roads.weightTable()});
+                       else
+                           setKernel(FloatWeights{roads.floatWeights()});
                        lattice_ = std::move(view);
                    });
     return lattice_;

@@ -23,12 +23,11 @@ double terraplan::state_spaces::RasterMotionValidator::firstBlocked(const ompl::
     const auto *a = s1->as<ompl::base::RealVectorStateSpace::StateType>();
     const auto *b = s2->as<ompl::base::RealVectorStateSpace::StateType>();
     const maps::RoadMap &map = *map_;
-    const float *w = map.weights().data();
     double blockedAt = 1.0;
     const bool whole = maps::traverseSegment(a->values[0], a->values[1], b->values[0], b->values[1],
                                              [&](int cx, int cy, double tIn, double, maps::Step)
                                              {
-                                                 if (!map.contains(cx, cy) || w[map.index(cx, cy)] == maps::BLOCKED)
+                                                 if (!map.contains(cx, cy) || !map.isFreeAt(map.index(cx, cy)))
                                                  {
                                                      blockedAt = tIn;
                                                      return false;

@@ -11,8 +11,13 @@ terraplan::state_spaces::RoadValidityChecker::RoadValidityChecker(const ompl::ba
 {
     if (!map_)
         throw ompl::Exception("RoadValidityChecker", "no road map");
-    clearance_ = maps::clearanceMap(*map_);
     specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
+}
+
+const std::vector<float> &terraplan::state_spaces::RoadValidityChecker::clearanceMap() const
+{
+    std::call_once(clearanceOnce_, [this] { clearance_ = maps::clearanceMap(*map_); });
+    return clearance_;
 }
 
 long terraplan::state_spaces::RoadValidityChecker::freeCellOf(const ompl::base::State *state) const
@@ -23,7 +28,7 @@ long terraplan::state_spaces::RoadValidityChecker::freeCellOf(const ompl::base::
     if (!(x >= 0.0 && y >= 0.0 && x < map_->width() && y < map_->height()))
         return -1;
     const auto i = map_->index(static_cast<int>(x), static_cast<int>(y));
-    return map_->weights()[i] != maps::BLOCKED ? static_cast<long>(i) : -1;
+    return map_->isFreeAt(i) ? static_cast<long>(i) : -1;
 }
 
 bool terraplan::state_spaces::RoadValidityChecker::isValid(const ompl::base::State *state) const
@@ -34,12 +39,12 @@ bool terraplan::state_spaces::RoadValidityChecker::isValid(const ompl::base::Sta
 bool terraplan::state_spaces::RoadValidityChecker::isValid(const ompl::base::State *state, double &dist) const
 {
     const long i = freeCellOf(state);
-    dist = i >= 0 ? clearance_[i] : 0.0;
+    dist = i >= 0 ? clearanceMap()[i] : 0.0;
     return i >= 0;
 }
 
 double terraplan::state_spaces::RoadValidityChecker::clearance(const ompl::base::State *state) const
 {
     const long i = freeCellOf(state);
-    return i >= 0 ? clearance_[i] : 0.0;
+    return i >= 0 ? clearanceMap()[i] : 0.0;
 }

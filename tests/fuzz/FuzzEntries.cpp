@@ -109,9 +109,9 @@ namespace
     void checkRoadMap(const terraplan::maps::RoadMap &map, const std::string &who)
     {
         require(map.width() > 0 && map.height() > 0, who + ": empty map accepted");
-        require(map.weights().size() == static_cast<std::size_t>(map.width()) * map.height(),
+        require(map.weightVector().size() == static_cast<std::size_t>(map.width()) * map.height(),
                 who + ": weight count is not width x height");
-        for (float w : map.weights())
+        for (float w : map.weightVector())
             require(weightOk(w), who + ": weight " + std::to_string(w) + " accepted");
     }
 

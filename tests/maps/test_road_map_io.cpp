@@ -190,3 +190,86 @@ TEST(RoadMapIO, GeographicCrsNeedsACellSize)
     EXPECT_TRUE(has(mapErrorOf([&] { mp::loadWeightRaster(path); }), "geographic CRS"));
     EXPECT_EQ(mp::loadWeightRaster(path, std::nullopt, 30.0).cellSize(), 30.0);
 }
+
+namespace
+{
+    // 2001 x 2100 cells: more than one read strip (about 4 M cells of whole 16-row blocks), and
+    // neither side a multiple of the 16-cell blocks.
+    constexpr int ODD_W = 2001, ODD_H = 2100;
+
+    double patternValue(int x, int y)
+    {
+        return static_cast<double>((x * 7 + y * 13 + (x * y) % 5) % 10);  // 0 (nodata) to 9
+    }
+}  // namespace
+
+TEST(RoadMapIO, BlockWiseByteRasterOnOddSizes)
+{
+    std::vector<double> v(std::size_t(ODD_W) * ODD_H);
+    for (int y = 0; y < ODD_H; ++y)
+        for (int x = 0; x < ODD_W; ++x)
+            v[std::size_t(y) * ODD_W + x] = patternValue(x, y);
+    const auto path = tt::writeTiledTiff("odd_byte.tif", ODD_W, ODD_H, 1, "Byte", v, 16, 0.0);
+    const auto map = mp::loadWeightRaster(path);
+    ASSERT_NE(map.weightClasses(), nullptr);  // 9 weights: classes
+    std::size_t free = 0;
+    for (int y = 0; y < ODD_H; ++y)
+        for (int x = 0; x < ODD_W; ++x)
+        {
+            const double e = patternValue(x, y);
+            free += e != 0.0;
+            ASSERT_EQ(map.weight(x, y), e == 0.0 ? mp::BLOCKED : float(e)) << x << "," << y;
+        }
+    EXPECT_EQ(map.freeCount(), free);
+    // The same file as UInt16 (read as doubles) and as a mask with weights give the same map.
+    const auto wide = mp::loadWeightRaster(tt::writeTiledTiff("odd_u16.tif", ODD_W, ODD_H, 1, "UInt16", v, 16, 0.0));
+    EXPECT_EQ(wide.weightVector(), map.weightVector());
+    const auto masked = mp::loadMaskMap(path, path);
+    // Road where the value is above half the largest (9), with the value as weight.
+    for (int y = 0; y < ODD_H; ++y)
+        for (int x = 0; x < ODD_W; ++x)
+            ASSERT_EQ(masked.weight(x, y), patternValue(x, y) > 4.5 ? float(patternValue(x, y)) : mp::BLOCKED)
+                << x << "," << y;
+}
+
+TEST(RoadMapIO, BlockWiseFloatRasterWithManyWeightsKeepsFloats)
+{
+    std::vector<double> v(std::size_t(ODD_W) * ODD_H);
+    for (int y = 0; y < ODD_H; ++y)
+        for (int x = 0; x < ODD_W; ++x)
+            v[std::size_t(y) * ODD_W + x] = (x + y) % 17 == 0 ? -1.0 : 1.0 + 0.25 * ((x * 31 + y) % 400);
+    const auto map = mp::loadWeightRaster(tt::writeTiledTiff("odd_float.tif", ODD_W, ODD_H, 1, "Float32", v, 16, -1.0));
+    ASSERT_NE(map.floatWeights(), nullptr);  // 400 distinct weights
+    for (int y = 0; y < ODD_H; ++y)
+        for (int x = 0; x < ODD_W; ++x)
+        {
+            const double e = v[std::size_t(y) * ODD_W + x];
+            ASSERT_EQ(map.weight(x, y), e < 0 ? mp::BLOCKED : float(e)) << x << "," << y;
+        }
+}
+
+TEST(RoadMapIO, BlockWiseColourMapOnOddSizes)
+{
+    // Paper colours (green 1, white 100, black blocked) over three pixel-interleaved bands.
+    const std::size_t n = std::size_t(ODD_W) * ODD_H;
+    std::vector<double> v(3 * n);
+    auto kind = [](int x, int y) { return (x / 3 + y / 5 + x * y) % 3; };
+    for (int y = 0; y < ODD_H; ++y)
+        for (int x = 0; x < ODD_W; ++x)
+        {
+            const std::size_t i = std::size_t(y) * ODD_W + x;
+            const int k = kind(x, y);
+            v[i] = k == 1 ? 255 : 0;
+            v[n + i] = k == 0 ? 0 : 255;
+            v[2 * n + i] = k == 1 ? 255 : 0;
+        }
+    const auto map =
+        mp::loadColourMap(tt::writeTiledTiff("odd_rgb.tif", ODD_W, ODD_H, 3, "Byte", v, 16), mp::Legend::paper());
+    ASSERT_NE(map.weightClasses(), nullptr);
+    for (int y = 0; y < ODD_H; ++y)
+        for (int x = 0; x < ODD_W; ++x)
+        {
+            const int k = kind(x, y);
+            ASSERT_EQ(map.weight(x, y), k == 0 ? mp::BLOCKED : k == 1 ? 100.f : 1.f) << x << "," << y;
+        }
+}

@@ -18,7 +18,7 @@ TEST(TerrainRoads, CellsWithoutDataAreBlocked)
     ASSERT_EQ(out.height(), 2);
     const float expected[6] = {1, mp::BLOCKED, mp::BLOCKED, 4, 5, mp::BLOCKED};
     for (int i = 0; i < 6; ++i)
-        EXPECT_EQ(out.weights()[i], expected[i]) << i;
+        EXPECT_EQ(out.weightVector()[i], expected[i]) << i;
     EXPECT_EQ(out.cellSize(), 2.5);  // grades and lengths use the DEM's cell size
     EXPECT_EQ(out.source(), "roads.png");
 }

@@ -78,3 +78,28 @@ TEST(LatticeView, EdgesAreTheExactMotionsBetweenCentres)
                 }
     }
 }
+
+TEST(LatticeView, OnePassEdgesEqualTheFreeArrayEdges)
+{
+    // Odd sizes, a row and a column alone included: the rolling three rows agree with the
+    // edges built from a whole free array, and the free flags with it.
+    std::mt19937 rng(21);
+    for (const auto &size : std::vector<std::pair<int, int>>{{1, 1}, {1, 9}, {9, 1}, {37, 23}, {64, 65}})
+    {
+        const int w = size.first, h = size.second;
+        std::vector<std::uint8_t> free(static_cast<std::size_t>(w) * h);
+        std::bernoulli_distribution open(0.7);
+        for (auto &f : free)
+            f = open(rng) ? 1 : 0;
+        const auto expected = to::latticeEdges(w, h, free);
+        to::CellBits bits;
+        const auto edges = to::latticeEdgesByRows(
+            w, h,
+            [&](int y, std::uint8_t *row)
+            { std::copy(free.begin() + std::size_t(y) * w, free.begin() + std::size_t(y + 1) * w, row); },
+            bits);
+        EXPECT_EQ(edges, expected) << w << " x " << h;
+        for (std::size_t i = 0; i < free.size(); ++i)
+            EXPECT_EQ(bits[i], free[i] != 0) << i;
+    }
+}

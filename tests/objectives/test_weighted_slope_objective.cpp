@@ -174,7 +174,9 @@ TEST(WeightedSlopeObjective, LatticeEdgesAreMotionCostsBetweenCentres)
     const Terrain t(std::make_shared<mp::RoadMap>(w, h, weight, 1.25, "weights"),
                     std::make_shared<mp::ElevationMap>(w, h, z, 1.25, "random"), slopeParams(3.0, 1.0, 0.9));
     const auto view = t.opt->latticeView();
-    const auto &kernel = std::get<to::WeightedSlopeKernel>(view->kernel());
+    // 48 distinct weights: the map keeps classes, and the kernel reads them.
+    ASSERT_TRUE(std::holds_alternative<to::WeightedSlopeKernelT<to::ClassWeights>>(view->kernel()));
+    const auto &kernel = std::get<to::WeightedSlopeKernelT<to::ClassWeights>>(view->kernel());
     int edges = 0, missing = 0;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)

@@ -123,6 +123,36 @@ std::string terraplan::test::writeFloatTiff(const std::string &name, int width, 
     return path;
 }
 
+std::string terraplan::test::writeTiledTiff(const std::string &name, int width, int height, int bands,
+                                            const std::string &type, const std::vector<double> &values, int block,
+                                            std::optional<double> noData)
+{
+    const std::string path = tempDir() + "/" + name;
+    GDALAllRegister();
+    GDALDriver *tiff = GetGDALDriverManager()->GetDriverByName("GTiff");
+    const std::string side = std::to_string(block);
+    char **options = CSLSetNameValue(nullptr, "TILED", "YES");
+    options = CSLSetNameValue(options, "BLOCKXSIZE", side.c_str());
+    options = CSLSetNameValue(options, "BLOCKYSIZE", side.c_str());
+    options = CSLSetNameValue(options, "INTERLEAVE", "PIXEL");
+    GDALDataset *ds = tiff->Create(path.c_str(), width, height, bands, GDALGetDataTypeByName(type.c_str()), options);
+    CSLDestroy(options);
+    if (!ds)
+        throw std::runtime_error("cannot create " + path);
+    for (int b = 1; b <= bands; ++b)
+    {
+        if (noData)
+            ds->GetRasterBand(b)->SetNoDataValue(*noData);
+        std::vector<double> plane(values.begin() + std::size_t(b - 1) * width * height,
+                                  values.begin() + std::size_t(b) * width * height);
+        if (ds->GetRasterBand(b)->RasterIO(GF_Write, 0, 0, width, height, plane.data(), width, height, GDT_Float64, 0,
+                                           0) != CE_None)
+            throw std::runtime_error("write failed");
+    }
+    GDALClose(ds);
+    return path;
+}
+
 std::string terraplan::test::writeTextFile(const std::string &name, const std::string &text)
 {
     const std::string path = tempDir() + "/" + name;

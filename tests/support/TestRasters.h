@@ -37,6 +37,13 @@ namespace terraplan
                                    std::optional<double> noData = std::nullopt,
                                    std::optional<std::array<double, 6>> geoTransform = std::nullopt, int epsg = 0);
 
+        /** \brief Write a tiled GeoTIFF (\e block x \e block tiles, pixel-interleaved) of \e bands
+            bands of GDAL type \e type ("Byte", "UInt16", "Float32"), \e values band after band,
+            row by row; optionally with a nodata value. */
+        std::string writeTiledTiff(const std::string &name, int width, int height, int bands, const std::string &type,
+                                   const std::vector<double> &values, int block,
+                                   std::optional<double> noData = std::nullopt);
+
         /** \brief Write a text file. */
         std::string writeTextFile(const std::string &name, const std::string &text);
 
