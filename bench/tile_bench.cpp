@@ -5,8 +5,8 @@
 //   terraplan plan --map M.tif --cost paper --planner GridDijkstra --time inf --json --timings
 // on the paper's 2D query 1 scaled to the map. Prints per phase (load, prepare, search, write,
 // total as the process reports them with --timings), the process's wall time and max RSS
-// (getrusage of the child, ru_maxrss) and bytes per cell, medians over RUNS runs, and the
-// cost as plan prints it. Prints figures; asserts nothing (docs/benchmarks.md).
+// and CPU time (getrusage of the child: ru_maxrss, ru_utime + ru_stime) and bytes per cell, medians over RUNS runs, and
+// the cost as plan prints it. Prints figures; asserts nothing (docs/benchmarks.md).
 //
 // usage: tile_bench [--terraplan BIN] [--maps DIR] [PAPER_DIR] [RUNS] [SIZE ...]
 //   BIN defaults to the terraplan built with this benchmark; DIR keeps the generated maps between
@@ -152,7 +152,7 @@ namespace
     /** One run of the plan process. */
     struct Run
     {
-        double load{0}, prepare{0}, search{0}, write{0}, total{0}, wall{0}, rssBytes{0};
+        double load{0}, prepare{0}, search{0}, write{0}, total{0}, wall{0}, cpu{0}, rssBytes{0};
         std::string cost, status;
         int exitCode{0};
     };
@@ -186,6 +186,7 @@ namespace
         Run r;
         r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         r.rssBytes = 1024.0 * static_cast<double>(ru.ru_maxrss);
+        r.cpu = ru.ru_utime.tv_sec + 1e-6 * ru.ru_utime.tv_usec + ru.ru_stime.tv_sec + 1e-6 * ru.ru_stime.tv_usec;
         r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
         const std::string o = readFile(out), e = readFile(err);
         r.cost = field(o, "\"cost\": ");
@@ -241,7 +242,8 @@ int main(int argc, char **argv)
               << " runs, medians; " << bin << "\n\n";
     std::printf(
         "| map | cells | load [s] | prepare [s] | search time_s [s] | write [s] | total [s] | process wall [s] "
-        "| max RSS [MB] | bytes per cell | cost | status |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        "| process CPU [s] | max RSS [MB] | bytes per cell | cost | status "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const int n : sizes)
     {
         const std::string map = dir + "/paper_" + std::to_string(n) + ".tif";
@@ -264,7 +266,7 @@ int main(int argc, char **argv)
                                                "inf",
                                                "--json",
                                                "--timings"};
-        std::vector<double> load, prep, search, write, total, wall, rss;
+        std::vector<double> load, prep, search, write, total, wall, cpu, rss;
         std::string cost, status;
         for (int r = 0; r < runs; ++r)
         {
@@ -275,6 +277,7 @@ int main(int argc, char **argv)
             write.push_back(run.write);
             total.push_back(run.total);
             wall.push_back(run.wall);
+            cpu.push_back(run.cpu);
             rss.push_back(run.rssBytes);
             if (r > 0 && run.cost != cost)
                 std::cerr << "tile_bench: cost differs between runs: " << cost << " vs " << run.cost << std::endl;
@@ -282,9 +285,9 @@ int main(int argc, char **argv)
             status = run.status;
         }
         const double cells = static_cast<double>(n) * n;
-        std::printf("| %d^2 | %.0f M | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f | %.2f | %s | %s |\n", n,
+        std::printf("| %d^2 | %.0f M | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f | %.2f | %s | %s |\n", n,
                     cells / 1e6, median(load), median(prep), median(search), median(write), median(total), median(wall),
-                    median(rss) / 1e6, median(rss) / cells, cost.c_str(), status.c_str());
+                    median(cpu), median(rss) / 1e6, median(rss) / cells, cost.c_str(), status.c_str());
         std::fflush(stdout);
     }
     if (!keep)

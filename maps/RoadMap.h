@@ -3,6 +3,7 @@
 
 #include <terraplan/maps/Types.h>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -135,8 +136,9 @@ namespace terraplan
         private:
             /** \brief Checks the size and cell size. */
             void checkShape(std::size_t cells) const;
-            /** \brief Checks the weights and sets minWeight_, maxWeight_ and freeCount_. */
-            void summarise();
+            /** \brief Checks the weights and sets minWeight_, maxWeight_ and freeCount_ (from
+                \e counts, the cells per class, when given). */
+            void summarise(const std::array<std::size_t, 256> *counts = nullptr);
 
             int width_;
             int height_;

@@ -136,6 +136,8 @@ namespace terraplan
             explicit CellBits(std::size_t n = 0) : words_((n + 63) / 64, 0) {}
             /** \brief Set flag \e i. */
             void set(std::size_t i) { words_[i >> 6] |= std::uint64_t(1) << (i & 63); }
+            /** \brief Set flag \e i if \e on (no branch). */
+            void orBit(std::size_t i, bool on) { words_[i >> 6] |= std::uint64_t(on) << (i & 63); }
             /** \brief Flag \e i. */
             bool operator[](std::size_t i) const { return (words_[i >> 6] >> (i & 63)) & 1u; }
             /** \brief Bytes held. */
@@ -235,16 +237,17 @@ namespace terraplan
                     std::fill(down, down + w, std::uint8_t(0));
                 std::uint8_t *e = edges.data() + static_cast<std::size_t>(y) * w;
                 const std::size_t base = static_cast<std::size_t>(y) * w;
+                // Branch-free, so that the compiler vectorises it: a blocked cell gets no edges.
                 for (std::size_t x = 0; x < w; ++x)
                 {
-                    if (!mid[x])
-                        continue;
-                    free.set(base + x);
                     // Bit d for direction d in LATTICE_DX/DY order: E, W, S, N, SE, SW, NE, NW.
-                    e[x] = static_cast<std::uint8_t>(mid[x + 1] | (mid[x - 1] << 1) | (down[x] << 2) | (up[x] << 3) |
-                                                     (down[x + 1] << 4) | (down[x - 1] << 5) | (up[x + 1] << 6) |
-                                                     (up[x - 1] << 7));
+                    const auto m = static_cast<std::uint8_t>(mid[x + 1] | (mid[x - 1] << 1) | (down[x] << 2) |
+                                                             (up[x] << 3) | (down[x + 1] << 4) | (down[x - 1] << 5) |
+                                                             (up[x + 1] << 6) | (up[x - 1] << 7));
+                    e[x] = mid[x] ? m : std::uint8_t(0);
                 }
+                for (std::size_t x = 0; x < w; ++x)
+                    free.orBit(base + x, mid[x] != 0);
                 std::uint8_t *t = up;  // rotate: up <- mid <- down <- old up
                 up = mid;
                 mid = down;

@@ -21,6 +21,7 @@ endfunction()
 terraplan_test(test_maps
   maps/test_grid_traversal.cpp
   maps/test_legend.cpp
+  maps/test_load_progress.cpp
   maps/test_road_map.cpp
   maps/test_road_map_io.cpp
   maps/test_clearance.cpp

@@ -10,6 +10,37 @@
 
 namespace
 {
+    /** How many cells each class has (four partial histograms: no store-to-load stalls on runs
+        of one class). */
+    std::array<std::size_t, 256> classCounts(const std::vector<std::uint8_t> &classes)
+    {
+        std::array<std::array<std::uint32_t, 256>, 4> part{};
+        std::array<std::size_t, 256> count{};
+        const std::size_t n = classes.size();
+        const std::uint8_t *c = classes.data();
+        std::size_t i = 0;
+        // Partial counts stay below 2^32: flush them every 2^30 cells.
+        while (i < n)
+        {
+            const std::size_t end = std::min(n, i + (std::size_t(1) << 30));
+            for (; i + 4 <= end; i += 4)
+            {
+                ++part[0][c[i]];
+                ++part[1][c[i + 1]];
+                ++part[2][c[i + 2]];
+                ++part[3][c[i + 3]];
+            }
+            for (; i < end; ++i)
+                ++part[0][c[i]];
+            for (std::size_t k = 0; k < 256; ++k)
+            {
+                count[k] += std::size_t(part[0][k]) + part[1][k] + part[2][k] + part[3][k];
+                part[0][k] = part[1][k] = part[2][k] = part[3][k] = 0;
+            }
+        }
+        return count;
+    }
+
     /** The message for a bad weight \e w at linear index \e i of a map \e width cells wide. */
     std::string badWeight(std::size_t i, int width, float w)
     {
@@ -118,11 +149,9 @@ terraplan::maps::RoadMap::RoadMap(int width, int height, std::vector<std::uint8_
         throw MapError(source_, "a class table of 256 free weights leaves no class for blocked cells");
     const std::size_t given = table_.size();
     table_.resize(256, BLOCKED);
-    std::array<bool, 256> used{};
-    for (std::uint8_t c : classes_)
-        used[c] = true;
+    const auto count = classCounts(classes_);
     for (std::size_t c = 0; c < 256; ++c)
-        if (used[c] && (c >= given || !validWeight(table_[c])))
+        if (count[c] != 0 && (c >= given || !validWeight(table_[c])))
         {
             const std::size_t i = static_cast<std::size_t>(
                 std::find(classes_.begin(), classes_.end(), static_cast<std::uint8_t>(c)) - classes_.begin());
@@ -132,19 +161,17 @@ terraplan::maps::RoadMap::RoadMap(int width, int height, std::vector<std::uint8_
                                             std::to_string(given));
             throw MapError(source_, badWeight(i, width_, table_[c]));
         }
-    summarise();
+    summarise(&count);
 }
 
-void terraplan::maps::RoadMap::summarise()
+void terraplan::maps::RoadMap::summarise(const std::array<std::size_t, 256> *counts)
 {
     minWeight_ = BLOCKED;
     maxWeight_ = 0.f;
     freeCount_ = 0;
     if (!classes_.empty())
     {
-        std::array<std::size_t, 256> count{};
-        for (std::uint8_t c : classes_)
-            ++count[c];
+        const auto count = counts ? *counts : classCounts(classes_);
         for (std::size_t c = 0; c < 256; ++c)
         {
             const float w = table_[c];

@@ -37,6 +37,9 @@ namespace
         return std::isfinite(w) ? w : std::numeric_limits<float>::quiet_NaN();
     }
 
+    /** classOfByte: a byte value not met yet. */
+    constexpr std::uint16_t NOT_SEEN = 0x100;
+
     /** Builds a road map's weights cell by cell in 1-byte classes while there are at most
         RoadMap::MAX_WEIGHT_CLASSES distinct free weights, in floats from the first one more. */
     class WeightBuilder
@@ -62,6 +65,8 @@ namespace
             table_.push_back(w);
             return static_cast<int>(table_.size() - 1);
         }
+        /** The class array to write into directly, while in classes. */
+        std::uint8_t *classData() { return classes_.data(); }
         /** Cell \e i gets weight \e w, of class \e c (from classOf(w), any time before). */
         void set(std::size_t i, float w, int c)
         {
@@ -129,30 +134,32 @@ namespace
         WeightBuilder out(width * static_cast<std::size_t>(raster.height()));
         if (raster.isByte(1))
         {
-            // 256 values: each one's weight and class once, then a table look-up per cell.
-            std::array<float, 256> weightOfByte{};
-            std::array<int, 256> classOfByte;
-            classOfByte.fill(-2);  // not seen yet
+            // 256 values: each one's weight and class once, then a table look-up per cell. A byte
+            // raster always fits in classes (at most 255 free values besides nodata).
+            std::array<std::uint16_t, 256> classOfByte;
+            classOfByte.fill(NOT_SEEN);
+            std::uint8_t *classes = out.classData();
             raster.readByteStrips(1,
                                   [&](int y0, int rows, const std::uint8_t *v)
                                   {
                                       const std::size_t base = static_cast<std::size_t>(y0) * width;
                                       const std::size_t n = static_cast<std::size_t>(rows) * width;
+                                      std::uint8_t *dst = classes + base;
                                       for (std::size_t k = 0; k < n; ++k)
                                       {
                                           const std::size_t i = base + k;
                                           if (road && !(*road)[i])
                                               continue;  // blocked: class 0
                                           const std::uint8_t b = v[k];
-                                          if (classOfByte[b] == -2)
+                                          std::uint16_t c = classOfByte[b];
+                                          if (c == NOT_SEEN)
                                           {
                                               const float w = weightOf(b, noData);
                                               if (w != BLOCKED && !(w > 0.f && std::isfinite(w)))
                                                   badWeight(raster, i, b, road);
-                                              weightOfByte[b] = w;
-                                              classOfByte[b] = out.classOf(w);
+                                              c = classOfByte[b] = static_cast<std::uint16_t>(out.classOf(w));
                                           }
-                                          out.set(i, weightOfByte[b], classOfByte[b]);
+                                          dst[k] = static_cast<std::uint8_t>(c);
                                       }
                                   });
             return out;

@@ -4,6 +4,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Exception.h>
 
+#include <array>
 #include <cmath>
 
 namespace
@@ -77,13 +78,25 @@ terraplan::objectives::LatticeViewPtr terraplan::objectives::RoadCostObjective::
                        const int h = map_->height();
                        const maps::RoadMap &map = *map_;
                        CellBits free;
+                       // Free flags per class (or per float weight), read a row at a time.
+                       std::array<std::uint8_t, 256> freeClass{};
+                       if (const float *table = map.weightTable())
+                           for (std::size_t c = 0; c < 256; ++c)
+                               freeClass[c] = table[c] != maps::BLOCKED ? 1 : 0;
                        auto edges = latticeEdgesByRows(
                            w, h,
-                           [&map, w](int y, std::uint8_t *row)
+                           [&map, &freeClass, w](int y, std::uint8_t *row)
                            {
-                               const CellIndex base = map.index(0, y);
-                               for (int x = 0; x < w; ++x)
-                                   row[x] = map.isFreeAt(base + static_cast<CellIndex>(x)) ? 1 : 0;
+                               const std::size_t base = map.index(0, y);
+                               if (const std::uint8_t *cls = map.weightClasses())
+                                   for (int x = 0; x < w; ++x)
+                                       row[x] = freeClass[cls[base + x]];
+                               else
+                               {
+                                   const float *wt = map.floatWeights();
+                                   for (int x = 0; x < w; ++x)
+                                       row[x] = wt[base + x] != maps::BLOCKED ? 1 : 0;
+                               }
                            },
                            free);
                        auto view = std::make_shared<LatticeView>(w, h, std::move(edges), std::move(free), map_);

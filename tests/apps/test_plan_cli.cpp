@@ -842,3 +842,25 @@ TEST(PlanCli, InterruptedPlanWritesNothing)
         EXPECT_TRUE(filesIn(dir).empty()) << ::testing::PrintToString(filesIn(dir));
     }
 }
+
+TEST(PlanCli, TimingsLineNamesEveryPhase)
+{
+    auto args = roadQuery();
+    args.push_back("--timings");
+    const Result r = plan(args);
+    ASSERT_EQ(r.code, 0) << describe(r);
+    const std::string prefix = "terraplan: timings: ";
+    ASSERT_EQ(r.err.rfind(prefix, 0), 0u) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+    std::istringstream words(r.err.substr(prefix.size()));
+    std::map<std::string, double> phase;
+    for (std::string key; words >> key;)
+        words >> phase[key];
+    for (const char *key : {"load_s", "prepare_s", "search_s", "write_s", "total_s"})
+    {
+        ASSERT_EQ(phase.count(key), 1u) << "no " << key << " in " << r.err;
+        EXPECT_GE(phase[key], 0.0) << key;
+    }
+    EXPECT_EQ(phase.size(), 5u) << r.err;
+    EXPECT_GE(phase["total_s"], phase["load_s"] + phase["prepare_s"] + phase["search_s"] - 1e-5);
+}
