@@ -189,14 +189,14 @@ namespace
         r.cpu = ru.ru_utime.tv_sec + 1e-6 * ru.ru_utime.tv_usec + ru.ru_stime.tv_sec + 1e-6 * ru.ru_stime.tv_usec;
         r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
         const std::string o = readFile(out), e = readFile(err);
-        r.cost = field(o, "\"cost\": ");
+        r.cost = field(o, "\"cost\": ") + " / " + field(o, "\"paper_cost\": ");
         r.status = field(o, "\"status\": ");
         r.load = number(e, "load_s ");
         r.prepare = number(e, "prepare_s ");
         r.search = number(e, "search_s ");
         r.write = number(e, "write_s ");
         r.total = number(e, "total_s ");
-        if (r.exitCode != 0 || r.cost.empty())
+        if (r.exitCode != 0 || r.status.empty())
             std::cerr << "tile_bench: plan exited with " << r.exitCode << ": " << e << o << std::endl;
         return r;
     }
@@ -242,7 +242,7 @@ int main(int argc, char **argv)
               << " runs, medians; " << bin << "\n\n";
     std::printf(
         "| map | cells | load [s] | prepare [s] | search time_s [s] | write [s] | total [s] | process wall [s] "
-        "| process CPU [s] | max RSS [MB] | bytes per cell | cost | status "
+        "| process CPU [s] | max RSS [MB] | bytes per cell | cost / paper_cost | status "
         "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const int n : sizes)
     {

@@ -138,6 +138,8 @@ namespace terraplan
             void set(std::size_t i) { words_[i >> 6] |= std::uint64_t(1) << (i & 63); }
             /** \brief Set flag \e i if \e on (no branch). */
             void orBit(std::size_t i, bool on) { words_[i >> 6] |= std::uint64_t(on) << (i & 63); }
+            /** \brief Flags 64 k to 64 k + 63 at once (bit j: flag 64 k + j). */
+            void setWord(std::size_t k, std::uint64_t bits) { words_[k] = bits; }
             /** \brief Flag \e i. */
             bool operator[](std::size_t i) const { return (words_[i >> 6] >> (i & 63)) & 1u; }
             /** \brief Bytes held. */
@@ -246,7 +248,18 @@ namespace terraplan
                                                              (up[x + 1] << 6) | (up[x - 1] << 7));
                     e[x] = mid[x] ? m : std::uint8_t(0);
                 }
-                for (std::size_t x = 0; x < w; ++x)
+                // Free flags a 64-bit word at a time where the row covers whole words.
+                std::size_t x = 0;
+                for (; x < w && ((base + x) & 63) != 0; ++x)
+                    free.orBit(base + x, mid[x] != 0);
+                for (; x + 64 <= w; x += 64)
+                {
+                    std::uint64_t word = 0;
+                    for (unsigned k = 0; k < 64; ++k)
+                        word |= std::uint64_t(mid[x + k]) << k;
+                    free.setWord((base + x) >> 6, word);
+                }
+                for (; x < w; ++x)
                     free.orBit(base + x, mid[x] != 0);
                 std::uint8_t *t = up;  // rotate: up <- mid <- down <- old up
                 up = mid;
