@@ -8,6 +8,7 @@ terraplan_library(maps
     src/ElevationMapIO.cpp
     src/GdalMessages.cpp
     src/GdalRaster.cpp
+    src/LoadProgress.cpp
     src/Legend.cpp
     src/RasterLimits.cpp
     src/RasterWarp.cpp
@@ -23,6 +24,7 @@ terraplan_library(maps
     GdalMessages.h
     GridTraversal.h
     Legend.h
+    LoadProgress.h
     MapError.h
     RasterLimits.h
     RasterWarp.h

@@ -28,8 +28,6 @@ namespace terraplan
             std::size_t size() const { return z_.size(); }
             /** \brief Size of a cell [m] (dx, dy). */
             const CellSize &cell() const { return cellSize_; }
-            /** \brief Legacy square-cell accessor (dx); every user moves to cell(). */
-            double cellSize() const { return cellSize_.dx; }
             const std::string &source() const { return source_; }
 
             /** \brief z at the centre of an inside cell [m] (NaN = no data). */

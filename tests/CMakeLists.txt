@@ -23,6 +23,8 @@ terraplan_test(test_maps
   maps/test_raster_warp.cpp
   maps/test_grid_traversal.cpp
   maps/test_legend.cpp
+  maps/test_load_progress.cpp
+  maps/test_road_map.cpp
   maps/test_road_map_io.cpp
   maps/test_clearance.cpp
   maps/test_distance_transform.cpp

@@ -5,8 +5,7 @@
 std::vector<float> terraplan::maps::clearanceMap(const RoadMap &map)
 {
     std::vector<std::uint8_t> blocked(map.size());
-    const auto &w = map.weights();
     for (std::size_t i = 0; i < blocked.size(); ++i)
-        blocked[i] = w[i] == BLOCKED;
+        blocked[i] = !map.isFreeAt(static_cast<CellIndex>(i));
     return distanceToBlocked(map.width(), map.height(), blocked, map.cell());
 }

@@ -5,6 +5,7 @@
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace
@@ -78,30 +79,59 @@ terraplan::objectives::LatticeViewPtr terraplan::objectives::RoadCostObjective::
         {
             const int w = map_->width();
             const int h = map_->height();
-            std::vector<std::uint8_t> free(map_->size());
-            for (std::size_t i = 0; i < free.size(); ++i)
-                free[i] = map_->weights()[i] != maps::BLOCKED;
-            auto edges = latticeEdges(w, h, free);
+            const maps::RoadMap &map = *map_;
+            CellBits free;
+            // Free flags per class (or per float weight), read a row at a time.
+            std::array<std::uint8_t, 256> freeClass{};
+            if (const float *table = map.weightTable())
+                for (std::size_t c = 0; c < 256; ++c)
+                    freeClass[c] = table[c] != maps::BLOCKED ? 1 : 0;
+            auto edges = latticeEdgesByRows(
+                w, h,
+                [&map, &freeClass, w](int y, std::uint8_t *row)
+                {
+                    const std::size_t base = map.index(0, y);
+                    if (const std::uint8_t *cls = map.weightClasses())
+                        for (int x = 0; x < w; ++x)
+                            row[x] = freeClass[cls[base + x]];
+                    else
+                    {
+                        const float *wt = map.floatWeights();
+                        for (int x = 0; x < w; ++x)
+                            row[x] = wt[base + x] != maps::BLOCKED ? 1 : 0;
+                    }
+                },
+                free);
             auto view = std::make_shared<LatticeView>(w, h, std::move(edges), std::move(free), map_);
             const double wMin = map_->minWeight();
-            if (model_ == CostModel::EXACT)
+            // The kernels read the weights as the map keeps them: classes + table, or floats.
+            auto setKernels = [&](auto weights)
             {
-                // Step lengths [m]: E-W dx, N-S dy, diagonal hypot(dx, dy). On a square cell the
-                // diagonal is sqrt(2) x side, in the order of operations square maps always used.
-                const maps::CellSize &cell = map_->cell();
-                const bool square = cell.isSquare();
-                LineIntegralKernel k{};
-                k.neighbours = view->neighbours();
-                k.weight = map_->weights().data();
-                fillByStepClass(k.halfStep, 0.5 * cell.dx, 0.5 * cell.dy,
-                                square ? 0.5 * std::sqrt(2.0) * cell.dx : 0.5 * std::hypot(cell.dx, cell.dy));
-                k.hx = wMin * cell.dx;
-                k.hy = wMin * cell.dy;
-                k.hDiag = square ? wMin * std::sqrt(2.0) * cell.dx : wMin * std::hypot(cell.dx, cell.dy);
-                view->setKernel(k);
-            }
+                using W = decltype(weights);
+                if (model_ == CostModel::EXACT)
+                {
+                    // Step lengths [m]: E-W dx, N-S dy, diagonal hypot(dx, dy). On a square cell
+                    // the diagonal is sqrt(2) x side, in the order of operations square maps
+                    // always used.
+                    const maps::CellSize &cell = map_->cell();
+                    const bool square = cell.isSquare();
+                    LineIntegralKernelT<W> k{};
+                    k.neighbours = view->neighbours();
+                    k.weight = weights;
+                    fillByStepClass(k.halfStep, 0.5 * cell.dx, 0.5 * cell.dy,
+                                    square ? 0.5 * std::sqrt(2.0) * cell.dx : 0.5 * std::hypot(cell.dx, cell.dy));
+                    k.hx = wMin * cell.dx;
+                    k.hy = wMin * cell.dy;
+                    k.hDiag = square ? wMin * std::sqrt(2.0) * cell.dx : wMin * std::hypot(cell.dx, cell.dy);
+                    view->setKernel(k);
+                }
+                else
+                    view->setKernel(PaperStepKernelT<W>{view->neighbours(), weights, wMin, wMin, 1.4 * wMin});
+            };
+            if (map.weightClasses())
+                setKernels(ClassWeights{map.weightClasses(), map.weightTable()});
             else
-                view->setKernel(PaperStepKernel{view->neighbours(), map_->weights().data(), wMin, wMin, 1.4 * wMin});
+                setKernels(FloatWeights{map.floatWeights()});
             lattice_ = std::move(view);
         });
     return lattice_;

@@ -101,10 +101,20 @@ terraplan::objectives::LatticeViewPtr terraplan::objectives::WeightedSlopeObject
             double run[8];
             fillByStepClass(run, cell.dx, cell.dy, diagonal);
             const auto &z = dem_->values();
-            std::vector<std::uint8_t> free(roads_->size());
-            for (std::size_t i = 0; i < free.size(); ++i)
-                free[i] = roads_->weights()[i] != maps::BLOCKED && !std::isnan(z[i]);
-            auto edges = latticeEdges(w, h, free);
+            const maps::RoadMap &roads = *roads_;
+            CellBits free;
+            auto edges = latticeEdgesByRows(
+                w, h,
+                [&roads, &z, w](int y, std::uint8_t *row)
+                {
+                    const CellIndex base = roads.index(0, y);
+                    for (int x = 0; x < w; ++x)
+                    {
+                        const CellIndex i = base + static_cast<CellIndex>(x);
+                        row[x] = roads.isFreeAt(i) && !std::isnan(z[i]) ? 1 : 0;
+                    }
+                },
+                free);
             // Drop edges steeper than max_grade: the motion validator rejects them too.
             for (int y = 0; y < h; ++y)
                 for (int x = 0; x < w; ++x)
@@ -124,21 +134,29 @@ terraplan::objectives::LatticeViewPtr terraplan::objectives::WeightedSlopeObject
                 w, h, std::move(edges), std::move(free),
                 std::make_shared<std::pair<maps::RoadMapPtr, maps::ElevationMapPtr>>(roads_, dem_));
             const double wMin = roads_->minWeight();
-            WeightedSlopeKernel k{};
-            k.neighbours = view->neighbours();
-            k.weight = roads_->weights().data();
-            k.z = z.data();
-            k.kUp = params_.kUp;
-            k.kDown = params_.kDown;
-            for (int d = 0; d < 8; ++d)
+            // The kernel reads the weights as the map keeps them: classes + table, or floats.
+            auto setKernel = [&](auto weights)
             {
-                k.halfStep[d] = 0.5 * run[d];
-                k.inverseRun[d] = 1.0 / run[d];
-            }
-            k.hx = wMin * cell.dx;
-            k.hy = wMin * cell.dy;
-            k.hDiag = wMin * diagonal;
-            view->setKernel(k);
+                WeightedSlopeKernelT<decltype(weights)> k{};
+                k.neighbours = view->neighbours();
+                k.weight = weights;
+                k.z = z.data();
+                k.kUp = params_.kUp;
+                k.kDown = params_.kDown;
+                for (int d = 0; d < 8; ++d)
+                {
+                    k.halfStep[d] = 0.5 * run[d];
+                    k.inverseRun[d] = 1.0 / run[d];
+                }
+                k.hx = wMin * cell.dx;
+                k.hy = wMin * cell.dy;
+                k.hDiag = wMin * diagonal;
+                view->setKernel(k);
+            };
+            if (roads.weightClasses())
+                setKernel(ClassWeights{roads.weightClasses(), roads.weightTable()});
+            else
+                setKernel(FloatWeights{roads.floatWeights()});
             lattice_ = std::move(view);
         });
     return lattice_;

@@ -194,7 +194,9 @@ TEST(WeightedSlopeObjective, LatticeEdgesAreMotionCostsBetweenCentres)
         const Terrain t(std::make_shared<mp::RoadMap>(w, h, weight, cell, "weights"),
                         std::make_shared<mp::ElevationMap>(w, h, z, cell, "random"), slopeParams(3.0, 1.0, 0.9));
         const auto view = t.opt->latticeView();
-        const auto &kernel = std::get<to::WeightedSlopeKernel>(view->kernel());
+        // 48 distinct weights: the map keeps classes, and the kernel reads them.
+        ASSERT_TRUE(std::holds_alternative<to::WeightedSlopeKernelT<to::ClassWeights>>(view->kernel()));
+        const auto &kernel = std::get<to::WeightedSlopeKernelT<to::ClassWeights>>(view->kernel());
         int edges = 0, missing = 0;
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x)
@@ -300,7 +302,7 @@ TEST(WeightedSlopeObjective, TiltedPlanesAlongXAndAlongYOnRectangularCells)
     for (const Terrain *t : {&alongX, &alongY})
     {
         const auto view = t->opt->latticeView();
-        const auto &k = std::get<to::WeightedSlopeKernel>(view->kernel());
+        const auto &k = std::get<to::WeightedSlopeKernelT<to::ClassWeights>>(view->kernel());
         const int w = 12, c = 3 * w + 4;  // cell (4, 3)
         for (int d = 0; d < 8; ++d)
         {
@@ -335,7 +337,7 @@ TEST(WeightedSlopeObjective, LatticeHeuristicNeverAboveTheCostToGoOnRectangularC
                             demOf(w, h, cell, [&](double x, double y) { return 2 * std::sin(x / 2 + phase) + y / 3; }),
                             slopeParams(2.0, 0.5, 1.5));
             const auto view = t.opt->latticeView();
-            const auto &k = std::get<to::WeightedSlopeKernel>(view->kernel());
+            const auto &k = std::get<to::WeightedSlopeKernelT<to::ClassWeights>>(view->kernel());
             const int gx = trial * 2, gy = trial + 1;
             if (!t.roads->isFree(gx, gy))
                 continue;
