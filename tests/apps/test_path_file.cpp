@@ -514,11 +514,15 @@ TEST(PathFileCli, MapCoordinatesAndCrsAgreeWithGdaltransform)
         const std::string &raster;
         int epsg;
         std::vector<std::string> extra;
+        double dx, dy;  ///< the cell size the costs and length_m use [m]
     };
-    const std::vector<Case> cases{{utmWeights(), 32734, {}}, {wgs84Weights(), 4326, {"--cell-size", "1"}}};
+    // The UTM raster has 10 m cells; --cell-size overrides them, also with rectangular cells.
+    const std::vector<Case> cases{{utmWeights(), 32734, {}, 10.0, 10.0},
+                                  {utmWeights(), 32734, {"--cell-size", "1,2"}, 1.0, 2.0},
+                                  {wgs84Weights(), 4326, {"--cell-size", "1"}, 1.0, 1.0}};
     for (const auto &c : cases)
     {
-        const std::string stem = dir + "/p" + std::to_string(c.epsg);
+        const std::string stem = dir + "/p" + std::to_string(c.epsg) + (c.dx == c.dy ? "" : "rect");
         const auto csvRun =
             run("plan", query(c.raster) + c.extra + std::vector<std::string>{"--path", stem + ".csv", "--json"});
         ASSERT_EQ(csvRun.code, 0) << describe(csvRun);
@@ -558,11 +562,10 @@ TEST(PathFileCli, MapCoordinatesAndCrsAgreeWithGdaltransform)
             EXPECT_NEAR(layer.reals[0].at("paper_cost"), jsonReal(json, "paper_cost"),
                         rel * jsonReal(json, "paper_cost"))
                 << path;
-            // length_m: the polyline measured with the cell size (10 m, or the 1 m given).
+            // length_m: the polyline measured with the cell size (10 m, or the one given).
             double length = 0.0;
             for (std::size_t i = 1; i < rows.size(); ++i)
-                length += std::hypot(rows[i][0] - rows[i - 1][0], rows[i][1] - rows[i - 1][1]);
-            length *= c.epsg == 4326 ? 1.0 : 10.0;
+                length += std::hypot(c.dx * (rows[i][0] - rows[i - 1][0]), c.dy * (rows[i][1] - rows[i - 1][1]));
             EXPECT_NEAR(layer.reals[0].at("length_m"), length, 1e-9 * length) << path;
         }
         // 4326: x is the longitude (east of 18 deg), y the latitude (south of 21.5 deg).

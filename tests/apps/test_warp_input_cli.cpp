@@ -117,6 +117,31 @@ TEST(WarpInputCli, GeographicDemOnGeographicRoadsHasTheClosedFormCostInMetres)
     EXPECT_EQ(r.err, "");  // same grid: used as is, no note
 }
 
+TEST(WarpInputCli, GeographicDemRisingAlongAColumnHasTheClosedFormCostInMetres)
+{
+    // The same pixels, the plane rising GRADE per metre southwards (down the rows): a path along a
+    // column measures its run with dy, the meridional arc of SY degrees at the centre (about 0.55 m,
+    // not the 0.59 m of dx), so a cost in metres proves the cells are not taken as square.
+    constexpr int w = 40, h = 120;
+    const double a = 6378137.0, f = 1.0 / 298.257223563, e2 = f * (2.0 - f);
+    const double phi = (LAT0 - 0.5 * h * SY) * M_PI / 180.0;
+    const double s2 = std::sin(phi) * std::sin(phi);
+    const double dy = SY * M_PI / 180.0 * a * (1.0 - e2) / std::pow(1.0 - e2 * s2, 1.5);
+    std::vector<float> z;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            z.push_back(static_cast<float>(GRADE * dy * (y + 0.5)));
+    const auto dem = tt::writeFloatTiff("geo_dem_ns.tif", w, h, z, std::nullopt, GEO, 4326);
+    const auto roads =
+        tt::writeFloatTiff("geo_roads_ns.tif", w, h, std::vector<float>(w * h, 1.f), std::nullopt, GEO, 4326);
+    const auto r = plan(
+        {"--map", roads, "--dem", dem, "--start", "20,5", "--goal", "20,114", "--planner", "GridDijkstra", "--json"});
+    ASSERT_EQ(r.code, 0) << describe(r);
+    const auto j = tt::parseJsonObject(r.out);
+    EXPECT_NEAR(std::stod(j.at("cost")) / (109.0 * dy * UPHILL), 1.0, 1e-5) << r.out;
+    EXPECT_GT(std::abs(dy / DX - 1.0), 0.05);  // the two sides differ by far more than the tolerance
+}
+
 TEST(WarpInputCli, WarpUtmGivesTheSameCostWithinPointTwoPercent)
 {
     // --warp utm warps roads and DEM to EPSG:32734. Its grid is GDAL's suggestion: find it as
