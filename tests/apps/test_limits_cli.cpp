@@ -35,10 +35,7 @@ namespace
         needs for the small maps here, far below what the claimed sizes would allocate. */
     const std::string ULIMIT_KB = "2000000";
 
-    std::string describe(const CliResult &r)
-    {
-        return "exit code " + std::to_string(r.code) + "\n--- stdout ---\n" + r.out + "--- stderr ---\n" + r.err;
-    }
+    using terraplan::test::describe;
 
     using Args = std::vector<std::string>;
 

@@ -40,15 +40,10 @@ namespace
 
     CliResult run(const std::string &command, const std::vector<std::string> &args)
     {
-        std::vector<std::string> all{command};
-        all.insert(all.end(), args.begin(), args.end());
-        return terraplan::test::runCli(TERRAPLAN_BINARY, all);
+        return terraplan::test::runCommand(TERRAPLAN_BINARY, command, args);
     }
 
-    std::string describe(const CliResult &r)
-    {
-        return "exit code " + std::to_string(r.code) + "\n--- stdout ---\n" + r.out + "--- stderr ---\n" + r.err;
-    }
+    using terraplan::test::describe;
 
     /** A fresh, empty folder for the current test. */
     std::string outDir()

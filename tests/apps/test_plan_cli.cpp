@@ -39,10 +39,7 @@ namespace
         return terraplan::test::runCli(TERRAPLAN_BINARY, all);
     }
 
-    std::string describe(const Result &r)
-    {
-        return "exit code " + std::to_string(r.code) + "\n--- stdout ---\n" + r.out + "--- stderr ---\n" + r.err;
-    }
+    using terraplan::test::describe;
 
     /** A fresh, empty output folder for the current test. */
     std::string outDir()

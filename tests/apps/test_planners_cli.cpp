@@ -57,10 +57,7 @@ namespace
         return runCli(TERRAPLAN_BINARY, args);
     }
 
-    std::string describe(const CliResult &r)
-    {
-        return "exit code " + std::to_string(r.code) + "\n--- stdout ---\n" + r.out + "--- stderr ---\n" + r.err;
-    }
+    using terraplan::test::describe;
 
     /** The rest of the line after "status" in the text report ("" if none). */
     std::string statusOf(const std::string &out)

@@ -71,10 +71,7 @@ namespace
         return runTerraplan(args);
     }
 
-    std::string describe(const CliResult &r)
-    {
-        return "exit " + std::to_string(r.code) + "\nstdout: " + r.out + "\nstderr: " + r.err;
-    }
+    using terraplan::test::describe;
 
     /** A bench config on the demo map: across_river and to_the_bridge, GridAStar and RRT*
         (range 20, as maps/demo.cfg), with \e benchmark keys added to [benchmark]. */

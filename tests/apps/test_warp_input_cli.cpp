@@ -41,10 +41,7 @@ namespace
         return text.find(part) != std::string::npos;
     }
 
-    std::string describe(const tt::CliResult &r)
-    {
-        return "exit " + std::to_string(r.code) + "\nstdout: " + r.out + "\nstderr: " + r.err;
-    }
+    using terraplan::test::describe;
 
     tt::CliResult plan(std::vector<std::string> args)
     {

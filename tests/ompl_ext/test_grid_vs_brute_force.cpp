@@ -98,11 +98,7 @@ TEST(GridVsBruteForce, RandomMapsBothModels)
         const bool continuous = trial % 2 == 0;
         const auto map = terraplan::test::randomMap(rng, w, h, 0.3, continuous);
         // Free start and goal cells.
-        std::vector<std::pair<int, int>> free;
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x)
-                if (map->isFree(x, y))
-                    free.emplace_back(x, y);
+        const auto free = freeCells(*map);
         const auto s = free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng)];
         const auto g = free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng)];
         for (auto model : {to::CostModel::EXACT, to::CostModel::PAPER})

@@ -59,3 +59,16 @@ std::string terraplan::test::runsPerPlanner(const std::string &db)
                   "JOIN experiments ON runs.experimentid = experiments.id "
                   "GROUP BY 1, 2 ORDER BY 1, 2");
 }
+
+terraplan::test::CliResult terraplan::test::runCommand(const std::string &binary, const std::string &command,
+                                                       const std::vector<std::string> &args)
+{
+    std::vector<std::string> all{command};
+    all.insert(all.end(), args.begin(), args.end());
+    return runCli(binary, all);
+}
+
+std::string terraplan::test::describe(const CliResult &r)
+{
+    return "exit code " + std::to_string(r.code) + "\n--- stdout ---\n" + r.out + "--- stderr ---\n" + r.err;
+}

@@ -21,6 +21,13 @@ namespace terraplan
         /** \brief Run `binary <args>` through /bin/sh (arguments single-quoted), stdin empty. */
         CliResult runCli(const std::string &binary, const std::vector<std::string> &args);
 
+        /** \brief Run `binary command <args>` (runCli with the subcommand first). */
+        CliResult runCommand(const std::string &binary, const std::string &command,
+                             const std::vector<std::string> &args);
+
+        /** \brief A run's exit code, stdout and stderr, for a failing test's message. */
+        std::string describe(const CliResult &r);
+
         /** \brief The whole of a file ("" if it cannot be read). */
         std::string readFile(const std::string &path);
 
