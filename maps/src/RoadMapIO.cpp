@@ -1,6 +1,7 @@
 #include <terraplan/maps/RoadMapIO.h>
 
 #include <terraplan/maps/MapError.h>
+#include <terraplan/maps/RasterWarp.h>
 #include <terraplan/maps/src/GdalRaster.h>
 
 #include <algorithm>
@@ -194,6 +195,25 @@ namespace
         return out;
     }
 
+    /** Refuses a mask on another georeferenced grid than its weights (the same pixel count or
+        not): its cells would be other places. `terraplan plan` and `bench` warp such a mask onto
+        the weights' grid first (apps/WarpInput.h). */
+    void checkSameGrid(const std::string &maskPath, const GdalRaster &mask, const std::string &weightsSource,
+                       const terraplan::maps::RasterFrame &weights)
+    {
+        const terraplan::maps::RasterFrame m{mask.width(), mask.height(), mask.geoReference()};
+        using terraplan::maps::extentText;
+        using terraplan::maps::gridExtent;
+        if (m.geo && weights.geo && !terraplan::maps::sameGrid(m, weights))
+            throw MapError(
+                maskPath, "mask and " + weightsSource + " are on different grids: the mask covers " +
+                              extentText(gridExtent(*m.geo, m.width, m.height), m.geo->crsWkt) + " in " +
+                              std::to_string(m.width) + " x " + std::to_string(m.height) + " cells, the weights " +
+                              extentText(gridExtent(*weights.geo, weights.width, weights.height), weights.geo->crsWkt) +
+                              " in " + std::to_string(weights.width) + " x " + std::to_string(weights.height) +
+                              " cells; warp one onto the other (terraplan plan and bench do)");
+    }
+
     /** Road cells of a mask raster (see loadMaskMap), in two strip-wise passes: the largest
         value, then the threshold at half of it. */
     std::vector<bool> maskOf(const GdalRaster &raster)
@@ -339,6 +359,8 @@ terraplan::maps::RoadMap terraplan::maps::loadMaskMap(const std::string &maskPat
     const auto road = maskOf(maskRaster);
     GdalRaster weightRaster(weightPath);
     checkSize(weightRaster, limits);
+    checkSameGrid(maskPath, maskRaster, weightPath,
+                  RasterFrame{weightRaster.width(), weightRaster.height(), weightRaster.geoReference()});
     if (weightRaster.width() != maskRaster.width() || weightRaster.height() != maskRaster.height())
         throw MapError(weightPath, "weight raster is " + sizeText(weightRaster.width(), weightRaster.height()) +
                                        " cells but mask " + maskPath + " is " +
@@ -352,6 +374,8 @@ terraplan::maps::RoadMap terraplan::maps::applyMask(const RoadMap &weights, cons
 {
     GdalRaster maskRaster(maskPath);
     checkSize(maskRaster, limits);
+    checkSameGrid(maskPath, maskRaster, weights.source(),
+                  RasterFrame{weights.width(), weights.height(), weights.geoReference()});
     if (maskRaster.width() != weights.width() || maskRaster.height() != weights.height())
         throw MapError(maskPath, "mask is " + sizeText(maskRaster.width(), maskRaster.height()) + " cells but map " +
                                      weights.source() + " is " + sizeText(weights.width(), weights.height()));

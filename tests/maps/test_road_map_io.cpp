@@ -183,6 +183,26 @@ TEST(RoadMapIO, MaskAndWeightsOfDifferentSizes)
     EXPECT_TRUE(has(msg, weights)) << msg;
 }
 
+TEST(RoadMapIO, MaskOnAnotherGridThanItsWeightsIsRefused)
+{
+    // The same pixel count 200 m apart (EPSG:32734): the cells would be other places.
+    const std::array<double, 6> here{{500000.0, 10.0, 0.0, 7620000.0, 0.0, -10.0}};
+    const std::array<double, 6> east{{500200.0, 10.0, 0.0, 7620000.0, 0.0, -10.0}};
+    const auto weights = tt::writeFloatTiff("grid_w.tif", 4, 3, std::vector<float>(12, 2.f), std::nullopt, here, 32734);
+    const auto same = tt::writeFloatTiff("grid_m.tif", 4, 3, std::vector<float>(12, 1.f), std::nullopt, here, 32734);
+    const auto moved = tt::writeFloatTiff("grid_e.tif", 4, 3, std::vector<float>(12, 1.f), std::nullopt, east, 32734);
+    EXPECT_EQ(mp::loadMaskMap(same, weights).freeCount(), 12u);
+    for (const auto &text : {mapErrorOf([&] { mp::loadMaskMap(moved, weights); }),
+                             mapErrorOf([&] { mp::applyMask(mp::loadWeightRaster(weights), moved); })})
+    {
+        EXPECT_TRUE(has(text, moved + ": mask and ")) << text;
+        EXPECT_TRUE(has(text,
+                        "are on different grids: the mask covers [500200, 500240] x [7619970, 7620000] "
+                        "(EPSG:32734) in 4 x 3 cells, the weights [500000, 500040]"))
+            << text;
+    }
+}
+
 TEST(RoadMapIO, GeographicCrsGivesMetresOrTheGivenCellSize)
 {
     const std::array<double, 6> gt{{10.0, 0.001, 0.0, 50.0, 0.0, -0.001}};
