@@ -130,25 +130,33 @@ terraplan::maps::ElevationMap terraplan::maps::loadElevationMap(const std::strin
         throw MapError(path, "DEM has no georeference: give its cell size [m] (grades depend on it)");
     const CellSize cellSize = raster.cellSize(options.cellSize);
     const auto noData = options.noData ? options.noData : raster.noData(1);
-    const auto values = raster.readBand(1);
-    std::vector<float> z(values.size());
-    for (std::size_t i = 0; i < values.size(); ++i)
-    {
-        const double v = values[i];
-        const bool missing = std::isnan(v) || (noData && (v == *noData || (std::isnan(*noData) && std::isnan(v))));
-        if (missing)
+    // Strip by strip (GdalRaster::readBandStrips): no whole-raster buffer of doubles.
+    const std::size_t width = static_cast<std::size_t>(raster.width());
+    std::vector<float> z(width * static_cast<std::size_t>(raster.height()));
+    raster.readBandStrips(
+        1,
+        [&](int y0, int rows, const double *values)
         {
-            z[i] = std::numeric_limits<float>::quiet_NaN();
-            continue;
-        }
-        const double scaled = options.zScale * v + options.zOffset;
-        if (!(std::abs(scaled) <= std::numeric_limits<float>::max()))
-            throw MapError(path, "scaled elevation overflows at cell (" + std::to_string(i % raster.width()) + ", " +
-                                     std::to_string(i / raster.width()) + "): z scale " + numberText(options.zScale) +
-                                     " x value " + numberText(v) + " + z offset " + numberText(options.zOffset) +
-                                     " is beyond +-3.4e38 [m] (float)");
-        z[i] = static_cast<float>(scaled);
-    }
+            const std::size_t first = static_cast<std::size_t>(y0) * width;
+            for (std::size_t k = 0; k < static_cast<std::size_t>(rows) * width; ++k)
+            {
+                const std::size_t i = first + k;
+                const double v = values[k];
+                const bool missing = std::isnan(v) || (noData && v == *noData);
+                if (missing)
+                {
+                    z[i] = std::numeric_limits<float>::quiet_NaN();
+                    continue;
+                }
+                const double scaled = options.zScale * v + options.zOffset;
+                if (!(std::abs(scaled) <= std::numeric_limits<float>::max()))
+                    throw MapError(path, "scaled elevation overflows at cell (" + std::to_string(i % width) + ", " +
+                                             std::to_string(i / width) + "): z scale " + numberText(options.zScale) +
+                                             " x value " + numberText(v) + " + z offset " +
+                                             numberText(options.zOffset) + " is beyond +-3.4e38 [m] (float)");
+                z[i] = static_cast<float>(scaled);
+            }
+        });
     ElevationMap dem(raster.width(), raster.height(), std::move(z), cellSize, path);
     dem.setGeoReference(geo);
     return dem;
