@@ -8,6 +8,7 @@ terraplan_library(maps
     src/ElevationMapIO.cpp
     src/GdalMessages.cpp
     src/GdalRaster.cpp
+    src/LargeArray.cpp
     src/LoadProgress.cpp
     src/Legend.cpp
     src/RasterLimits.cpp
@@ -24,6 +25,7 @@ terraplan_library(maps
     GdalMessages.h
     GridTraversal.h
     Legend.h
+    LargeArray.h
     LoadProgress.h
     MapError.h
     RasterLimits.h

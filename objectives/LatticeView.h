@@ -1,11 +1,13 @@
 #ifndef TERRAPLAN_OBJECTIVES_LATTICE_VIEW_H
 #define TERRAPLAN_OBJECTIVES_LATTICE_VIEW_H
 
+#include <terraplan/maps/LargeArray.h>
 #include <terraplan/maps/Types.h>
 #include <terraplan/objectives/SlopeModel.h>
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <variant>
 #include <vector>
@@ -247,54 +249,94 @@ namespace terraplan
             two side cells do not matter (the exact motion check agrees). */
         std::vector<std::uint8_t> latticeEdges(int width, int height, const std::vector<std::uint8_t> &free);
 
+        namespace detail
+        {
+            /** \brief Rows [y0, y1) of latticeEdgesByRows into \e edges (the whole map's masks)
+                and \e free; reads rows y0 - 1 to y1 with \e freeRow. Writes only the free-flag
+                words of its rows, so ranges starting on a 64-cell boundary may run concurrently. */
+            template <class FreeRow>
+            void latticeEdgeRows(int width, int height, int y0, int y1, FreeRow &freeRow, std::uint8_t *edges,
+                                 CellBits &free)
+            {
+                const std::size_t w = static_cast<std::size_t>(width);
+                // Rows y-1, y, y+1 with a blocked cell at each end, so neighbours need no bounds tests.
+                std::vector<std::uint8_t> rows(3 * (w + 2), 0);
+                std::uint8_t *up = rows.data() + 1, *mid = up + (w + 2), *down = mid + (w + 2);
+                if (y0 > 0)
+                    freeRow(y0 - 1, up);
+                freeRow(y0, mid);
+                for (int y = y0; y < y1; ++y)
+                {
+                    if (y + 1 < height)
+                        freeRow(y + 1, down);
+                    else
+                        std::fill(down, down + w, std::uint8_t(0));
+                    std::uint8_t *e = edges + static_cast<std::size_t>(y) * w;
+                    const std::size_t base = static_cast<std::size_t>(y) * w;
+                    // Branch-free, so that the compiler vectorises it: a blocked cell gets no edges.
+                    for (std::size_t x = 0; x < w; ++x)
+                    {
+                        // Bit d for direction d in LATTICE_DX/DY order: E, W, S, N, SE, SW, NE, NW.
+                        const auto m = static_cast<std::uint8_t>(
+                            mid[x + 1] | (mid[x - 1] << 1) | (down[x] << 2) | (up[x] << 3) | (down[x + 1] << 4) |
+                            (down[x - 1] << 5) | (up[x + 1] << 6) | (up[x - 1] << 7));
+                        e[x] = mid[x] ? m : std::uint8_t(0);
+                    }
+                    // Free flags a 64-bit word at a time where the row covers whole words.
+                    std::size_t x = 0;
+                    for (; x < w && ((base + x) & 63) != 0; ++x)
+                        free.orBit(base + x, mid[x] != 0);
+                    for (; x + 64 <= w; x += 64)
+                    {
+                        std::uint64_t word = 0;
+                        for (unsigned k = 0; k < 64; ++k)
+                            word |= std::uint64_t(mid[x + k]) << k;
+                        free.setWord((base + x) >> 6, word);
+                    }
+                    for (; x < w; ++x)
+                        free.orBit(base + x, mid[x] != 0);
+                    std::uint8_t *t = up;  // rotate: up <- mid <- down <- old up
+                    up = mid;
+                    mid = down;
+                    down = t;
+                }
+            }
+
+            /** \brief The first rows of up to \e parts row ranges of about equal size, each
+                starting on a cell index divisible by 64 (so that no two ranges share a word of
+                free flags), then \e height; a single range {0, height} when no such split exists. */
+            std::vector<int> latticeRowSplits(int width, int height, int parts);
+
+            /** \brief Runs \e job(k) for k in [0, n), k > 0 on threads of their own, k = 0 on
+                the caller's; rethrows the first exception after all have ended. */
+            void runParts(int n, const std::function<void(int)> &job);
+        }  // namespace detail
+
+        /** \brief Maps from this many cells on are split over threads by latticeEdgesByRows. */
+        constexpr std::size_t LATTICE_THREAD_MIN_CELLS = std::size_t(1) << 21;
+
+        /** \brief The threads latticeEdgesByRows uses by default for \e cells cells: 1 below
+            LATTICE_THREAD_MIN_CELLS, else min(2, the hardware's threads). */
+        int latticeEdgeThreads(std::size_t cells);
+
         /** \brief The edge masks of latticeEdges and the free flags in one pass over the rows:
             \e freeRow(y, row) fills row[x] (x < width) with 1 where cell (x, y) is free, else 0.
-            Sets \e free and returns the masks; only three rows of flags are held besides them. */
+            Sets \e free and returns the masks; only three rows of flags per thread are held
+            besides them. The rows are split over \e threads threads (0: latticeEdgeThreads),
+            so \e freeRow must be safe to call concurrently; the result is the same, bit for bit,
+            whatever the number of threads. */
         template <class FreeRow>
-        std::vector<std::uint8_t> latticeEdgesByRows(int width, int height, FreeRow freeRow, CellBits &free)
+        std::vector<std::uint8_t> latticeEdgesByRows(int width, int height, FreeRow freeRow, CellBits &free,
+                                                     int threads = 0)
         {
-            const std::size_t w = static_cast<std::size_t>(width);
-            std::vector<std::uint8_t> edges(w * static_cast<std::size_t>(height), 0);
-            free = CellBits(edges.size());
-            // Rows y-1, y, y+1 with a blocked cell at each end, so neighbours need no bounds tests.
-            std::vector<std::uint8_t> rows(3 * (w + 2), 0);
-            std::uint8_t *up = rows.data() + 1, *mid = up + (w + 2), *down = mid + (w + 2);
-            freeRow(0, mid);
-            for (int y = 0; y < height; ++y)
-            {
-                if (y + 1 < height)
-                    freeRow(y + 1, down);
-                else
-                    std::fill(down, down + w, std::uint8_t(0));
-                std::uint8_t *e = edges.data() + static_cast<std::size_t>(y) * w;
-                const std::size_t base = static_cast<std::size_t>(y) * w;
-                // Branch-free, so that the compiler vectorises it: a blocked cell gets no edges.
-                for (std::size_t x = 0; x < w; ++x)
-                {
-                    // Bit d for direction d in LATTICE_DX/DY order: E, W, S, N, SE, SW, NE, NW.
-                    const auto m = static_cast<std::uint8_t>(mid[x + 1] | (mid[x - 1] << 1) | (down[x] << 2) |
-                                                             (up[x] << 3) | (down[x + 1] << 4) | (down[x - 1] << 5) |
-                                                             (up[x + 1] << 6) | (up[x - 1] << 7));
-                    e[x] = mid[x] ? m : std::uint8_t(0);
-                }
-                // Free flags a 64-bit word at a time where the row covers whole words.
-                std::size_t x = 0;
-                for (; x < w && ((base + x) & 63) != 0; ++x)
-                    free.orBit(base + x, mid[x] != 0);
-                for (; x + 64 <= w; x += 64)
-                {
-                    std::uint64_t word = 0;
-                    for (unsigned k = 0; k < 64; ++k)
-                        word |= std::uint64_t(mid[x + k]) << k;
-                    free.setWord((base + x) >> 6, word);
-                }
-                for (; x < w; ++x)
-                    free.orBit(base + x, mid[x] != 0);
-                std::uint8_t *t = up;  // rotate: up <- mid <- down <- old up
-                up = mid;
-                mid = down;
-                down = t;
-            }
+            const std::size_t cells = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+            auto edges = maps::largeArray<std::uint8_t>(cells);
+            free = CellBits(cells);
+            const std::vector<int> splits =
+                detail::latticeRowSplits(width, height, threads > 0 ? threads : latticeEdgeThreads(cells));
+            detail::runParts(
+                static_cast<int>(splits.size()) - 1, [&](int k)
+                { detail::latticeEdgeRows(width, height, splits[k], splits[k + 1], freeRow, edges.data(), free); });
             return edges;
         }
     }  // namespace objectives

@@ -1,5 +1,6 @@
 #include <terraplan/maps/RoadMapIO.h>
 
+#include <terraplan/maps/LargeArray.h>
 #include <terraplan/maps/MapError.h>
 #include <terraplan/maps/src/GdalRaster.h>
 
@@ -45,7 +46,10 @@ namespace
     class WeightBuilder
     {
     public:
-        explicit WeightBuilder(std::size_t cells) : classes_(cells, 0), table_{BLOCKED}, bits_{bitsOf(BLOCKED)} {}
+        explicit WeightBuilder(std::size_t cells)
+            : classes_(terraplan::maps::largeArray<std::uint8_t>(cells)), table_{BLOCKED}, bits_{bitsOf(BLOCKED)}
+        {
+        }
 
         /** The class of weight \e w (BLOCKED or valid), adding it if new; -1 once in floats. */
         int classOf(float w)

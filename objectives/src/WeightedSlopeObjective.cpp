@@ -115,21 +115,30 @@ terraplan::objectives::LatticeViewPtr terraplan::objectives::WeightedSlopeObject
                     }
                 },
                 free);
-            // Drop edges steeper than max_grade: the motion validator rejects them too.
-            for (int y = 0; y < h; ++y)
-                for (int x = 0; x < w; ++x)
-                {
-                    const std::size_t c = static_cast<std::size_t>(y) * w + x;
-                    for (int d = 0; d < 8; ++d)
-                    {
-                        if (!(edges[c] & (1u << d)))
-                            continue;
-                        const std::size_t n = static_cast<std::size_t>(y + LATTICE_DY[d]) * w + (x + LATTICE_DX[d]);
-                        const double g = (double(z[n]) - double(z[c])) / run[d];
-                        if (!(std::abs(g) <= params_.maxGrade))
-                            edges[c] &= static_cast<std::uint8_t>(~(1u << d));
-                    }
-                }
+            // Drop edges steeper than max_grade: the motion validator rejects them too. Each
+            // cell's mask depends on nothing but its own, so the rows are split over threads as
+            // the masks were built.
+            const std::vector<int> splits =
+                detail::latticeRowSplits(w, h, latticeEdgeThreads(static_cast<std::size_t>(w) * h));
+            detail::runParts(static_cast<int>(splits.size()) - 1,
+                             [&](int k)
+                             {
+                                 for (int y = splits[k]; y < splits[k + 1]; ++y)
+                                     for (int x = 0; x < w; ++x)
+                                     {
+                                         const std::size_t c = static_cast<std::size_t>(y) * w + x;
+                                         for (int d = 0; d < 8; ++d)
+                                         {
+                                             if (!(edges[c] & (1u << d)))
+                                                 continue;
+                                             const std::size_t n =
+                                                 static_cast<std::size_t>(y + LATTICE_DY[d]) * w + (x + LATTICE_DX[d]);
+                                             const double g = (double(z[n]) - double(z[c])) / run[d];
+                                             if (!(std::abs(g) <= params_.maxGrade))
+                                                 edges[c] &= static_cast<std::uint8_t>(~(1u << d));
+                                         }
+                                     }
+                             });
             auto view = std::make_shared<LatticeView>(
                 w, h, std::move(edges), std::move(free),
                 std::make_shared<std::pair<maps::RoadMapPtr, maps::ElevationMapPtr>>(roads_, dem_));

@@ -103,3 +103,54 @@ TEST(LatticeView, OnePassEdgesEqualTheFreeArrayEdges)
             EXPECT_EQ(bits[i], free[i] != 0) << i;
     }
 }
+
+TEST(LatticeView, ThreadedEdgesEqualTheSingleThreadedOnes)
+{
+    // Odd widths (row starts off the 64-cell words of free flags), splits into 2, 3 and 7
+    // ranges, more ranges than rows: masks and free flags identical to one thread's, bit for bit.
+    std::mt19937 rng(22);
+    for (const auto &size :
+         std::vector<std::pair<int, int>>{{1, 1}, {3, 2}, {37, 23}, {129, 131}, {65, 200}, {64, 129}})
+        for (const int threads : {2, 3, 7})
+        {
+            const int w = size.first, h = size.second;
+            std::vector<std::uint8_t> free(static_cast<std::size_t>(w) * h);
+            std::bernoulli_distribution open(0.7);
+            for (auto &f : free)
+                f = open(rng) ? 1 : 0;
+            const auto freeRow = [&](int y, std::uint8_t *row)
+            { std::copy(free.begin() + std::size_t(y) * w, free.begin() + std::size_t(y + 1) * w, row); };
+            to::CellBits one, many;
+            const auto expected = to::latticeEdgesByRows(w, h, freeRow, one, 1);
+            const auto edges = to::latticeEdgesByRows(w, h, freeRow, many, threads);
+            EXPECT_EQ(edges, expected) << w << " x " << h << ", " << threads << " threads";
+            EXPECT_EQ(expected, to::latticeEdges(w, h, free)) << w << " x " << h;
+            for (std::size_t i = 0; i < free.size(); ++i)
+                ASSERT_EQ(many[i], one[i]) << w << " x " << h << ", " << threads << " threads, cell " << i;
+        }
+}
+
+TEST(LatticeView, RowSplitsStartOnWholeWordsOfFreeFlags)
+{
+    namespace td = terraplan::objectives::detail;
+    // 129 columns: only rows divisible by 64 start on a multiple of 64 cells.
+    EXPECT_EQ(td::latticeRowSplits(129, 131, 2), (std::vector<int>{0, 64, 131}));
+    EXPECT_EQ(td::latticeRowSplits(129, 131, 3), (std::vector<int>{0, 64, 131}));
+    // 96 columns: every second row; 64 columns: every row.
+    EXPECT_EQ(td::latticeRowSplits(96, 10, 2), (std::vector<int>{0, 4, 10}));
+    EXPECT_EQ(td::latticeRowSplits(64, 9, 3), (std::vector<int>{0, 3, 6, 9}));
+    // Too few rows to split: one range.
+    EXPECT_EQ(td::latticeRowSplits(129, 63, 2), (std::vector<int>{0, 63}));
+    EXPECT_EQ(td::latticeRowSplits(5, 5, 1), (std::vector<int>{0, 5}));
+    for (const int w : {1001, 8192, 19456})
+    {
+        const auto s = td::latticeRowSplits(w, 999, 7);
+        EXPECT_EQ(s.front(), 0);
+        EXPECT_EQ(s.back(), 999);
+        for (std::size_t k = 0; k + 1 < s.size(); ++k)
+        {
+            EXPECT_LT(s[k], s[k + 1]) << w;
+            EXPECT_EQ(static_cast<long long>(s[k]) * w % 64, 0) << w;
+        }
+    }
+}
