@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <memory>
 #include <variant>
@@ -271,30 +272,42 @@ namespace terraplan
                         freeRow(y + 1, down);
                     else
                         std::fill(down, down + w, std::uint8_t(0));
-                    std::uint8_t *e = edges + static_cast<std::size_t>(y) * w;
+                    std::uint8_t *__restrict e = edges + static_cast<std::size_t>(y) * w;
+                    const std::uint8_t *__restrict u = up, *__restrict m = mid, *__restrict dn = down;
                     const std::size_t base = static_cast<std::size_t>(y) * w;
                     // Branch-free, so that the compiler vectorises it: a blocked cell gets no edges.
                     for (std::size_t x = 0; x < w; ++x)
                     {
                         // Bit d for direction d in LATTICE_DX/DY order: E, W, S, N, SE, SW, NE, NW.
-                        const auto m = static_cast<std::uint8_t>(
-                            mid[x + 1] | (mid[x - 1] << 1) | (down[x] << 2) | (up[x] << 3) | (down[x + 1] << 4) |
-                            (down[x - 1] << 5) | (up[x + 1] << 6) | (up[x - 1] << 7));
-                        e[x] = mid[x] ? m : std::uint8_t(0);
+                        const auto bits = static_cast<std::uint8_t>(m[x + 1] | (m[x - 1] << 1) | (dn[x] << 2) |
+                                                                    (u[x] << 3) | (dn[x + 1] << 4) | (dn[x - 1] << 5) |
+                                                                    (u[x + 1] << 6) | (u[x - 1] << 7));
+                        e[x] = m[x] ? bits : std::uint8_t(0);
                     }
                     // Free flags a 64-bit word at a time where the row covers whole words.
                     std::size_t x = 0;
                     for (; x < w && ((base + x) & 63) != 0; ++x)
-                        free.orBit(base + x, mid[x] != 0);
+                        free.orBit(base + x, m[x] != 0);
                     for (; x + 64 <= w; x += 64)
                     {
+                        // Eight 0/1 bytes to eight bits with one multiplication: byte k of v
+                        // lands on bit 56 + k of the product (bytes read little-endian).
                         std::uint64_t word = 0;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+                        for (unsigned k = 0; k < 8; ++k)
+                        {
+                            std::uint64_t v;
+                            std::memcpy(&v, m + x + 8 * k, sizeof v);
+                            word |= ((v * 0x0102040810204080ull) >> 56) << (8 * k);
+                        }
+#else
                         for (unsigned k = 0; k < 64; ++k)
-                            word |= std::uint64_t(mid[x + k]) << k;
+                            word |= std::uint64_t(m[x + k]) << k;
+#endif
                         free.setWord((base + x) >> 6, word);
                     }
                     for (; x < w; ++x)
-                        free.orBit(base + x, mid[x] != 0);
+                        free.orBit(base + x, m[x] != 0);
                     std::uint8_t *t = up;  // rotate: up <- mid <- down <- old up
                     up = mid;
                     mid = down;

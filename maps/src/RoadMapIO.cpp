@@ -149,6 +149,28 @@ namespace
                                       const std::size_t base = static_cast<std::size_t>(y0) * width;
                                       const std::size_t n = static_cast<std::size_t>(rows) * width;
                                       std::uint8_t *dst = classes + base;
+                                      if (!road)
+                                      {
+                                          // Fast pass, branch-free: a look-up per cell, noting any
+                                          // value not met yet. Only when there is one does the
+                                          // strip go through the checking loop below, which then
+                                          // meets values in the same order as always.
+                                          // (restrict: the stores to the classes alias neither
+                                          // the strip nor the table, so nothing is reloaded).
+                                          const std::uint16_t *__restrict table = classOfByte.data();
+                                          const std::uint8_t *__restrict src = v;
+                                          std::uint8_t *__restrict cls = dst;
+                                          unsigned seen = 0;
+                                          for (std::size_t k = 0; k < n; ++k)
+                                          {
+                                              const std::uint16_t c = table[src[k]];
+                                              cls[k] = static_cast<std::uint8_t>(c);
+                                              seen |= c;
+                                          }
+                                          const bool unseen = (seen & NOT_SEEN) != 0;
+                                          if (!unseen)
+                                              return;
+                                      }
                                       for (std::size_t k = 0; k < n; ++k)
                                       {
                                           const std::size_t i = base + k;

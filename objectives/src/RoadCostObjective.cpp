@@ -83,17 +83,39 @@ terraplan::objectives::LatticeViewPtr terraplan::objectives::RoadCostObjective::
             CellBits free;
             // Free flags per class (or per float weight), read a row at a time.
             std::array<std::uint8_t, 256> freeClass{};
+            // When the free classes are exactly 1 to k - 1 (as every loader builds them: class 0
+            // blocked, the unused rest of the table blocked), a cell is free iff
+            // uint8(class - 1) < k - 1: a comparison, which vectorises, rather than a look-up.
+            int freeEnd = -1;  // k, or -1 when the table is not of that shape
             if (const float *table = map.weightTable())
+            {
                 for (std::size_t c = 0; c < 256; ++c)
                     freeClass[c] = table[c] != maps::BLOCKED ? 1 : 0;
+                int k = 1;
+                while (k < 256 && freeClass[static_cast<std::size_t>(k)])
+                    ++k;
+                bool shaped = !freeClass[0];
+                for (int c = k; c < 256; ++c)
+                    shaped = shaped && !freeClass[static_cast<std::size_t>(c)];
+                freeEnd = shaped ? k : -1;
+            }
             auto edges = latticeEdgesByRows(
                 w, h,
-                [&map, &freeClass, w](int y, std::uint8_t *row)
+                [&map, &freeClass, freeEnd, w](int y, std::uint8_t *row)
                 {
                     const std::size_t base = map.index(0, y);
                     if (const std::uint8_t *cls = map.weightClasses())
-                        for (int x = 0; x < w; ++x)
-                            row[x] = freeClass[cls[base + x]];
+                    {
+                        if (freeEnd > 0)
+                        {
+                            const auto last = static_cast<std::uint8_t>(freeEnd - 1);
+                            for (int x = 0; x < w; ++x)
+                                row[x] = static_cast<std::uint8_t>(cls[base + x] - 1) < last ? 1 : 0;
+                        }
+                        else
+                            for (int x = 0; x < w; ++x)
+                                row[x] = freeClass[cls[base + x]];
+                    }
                     else
                     {
                         const float *wt = map.floatWeights();

@@ -74,6 +74,42 @@ TEST(RoadCostObjective, LatticeEdgesEqualMotionCostBetweenCentres)
         }
 }
 
+TEST(RoadCostObjective, LatticeFreeFlagsFollowTheClassTableWhateverItsShape)
+{
+    // The loaders' shape (class 0 blocked, then the free classes, the rest blocked) takes a
+    // comparison; a blocked class among the free ones, or a free class 0, takes the table.
+    // Either way the masks and free flags are the ones the map's own isFree gives.
+    const float B = terraplan::maps::BLOCKED;
+    const std::vector<std::vector<float>> tables{
+        {B, 1.f, 100.f}, {B, 1.f, B, 2.f}, {3.f, B, 1.f}, {B}, std::vector<float>(255, 5.f)};
+    std::mt19937 rng(31);
+    for (std::size_t t = 0; t < tables.size(); ++t)
+    {
+        const int w = 67, h = 9;  // odd width: free flags off the 64-cell words
+        std::vector<std::uint8_t> classes(static_cast<std::size_t>(w) * h);
+        std::uniform_int_distribution<int> pick(0, static_cast<int>(tables[t].size()) - 1);
+        for (auto &c : classes)
+            c = static_cast<std::uint8_t>(pick(rng));
+        classes[0] = static_cast<std::uint8_t>(tables[t].size() - 1);  // ensure one free cell where the table has one
+        if (tables[t].size() == 1)
+            continue;  // no free cell: the map refuses it
+        auto map = std::make_shared<terraplan::maps::RoadMap>(w, h, classes, tables[t]);
+        ASSERT_NE(map->weightClasses(), nullptr);
+        auto si = terraplan::state_spaces::makeRoadSpaceInformation(map);
+        to::RoadCostObjective opt(si, map, to::CostModel::EXACT);
+        const auto view = opt.latticeView();
+        std::vector<std::uint8_t> free(classes.size());
+        for (std::size_t i = 0; i < free.size(); ++i)
+            free[i] = map->isFreeAt(i) ? 1 : 0;
+        const auto expected = to::latticeEdges(w, h, free);
+        for (std::size_t i = 0; i < free.size(); ++i)
+        {
+            ASSERT_EQ(view->isFree(i), free[i] != 0) << "table " << t << ", cell " << i;
+            ASSERT_EQ(view->neighbours()[i], expected[i]) << "table " << t << ", cell " << i;
+        }
+    }
+}
+
 TEST(RoadCostObjective, HeuristicsAreAdmissible)
 {
     std::mt19937 rng(7);
