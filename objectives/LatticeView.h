@@ -278,11 +278,18 @@ namespace terraplan
                     // Branch-free, so that the compiler vectorises it: a blocked cell gets no edges.
                     for (std::size_t x = 0; x < w; ++x)
                     {
-                        // Bit d for direction d in LATTICE_DX/DY order: E, W, S, N, SE, SW, NE, NW.
-                        const auto bits = static_cast<std::uint8_t>(m[x + 1] | (m[x - 1] << 1) | (dn[x] << 2) |
-                                                                    (u[x] << 3) | (dn[x + 1] << 4) | (dn[x - 1] << 5) |
-                                                                    (u[x + 1] << 6) | (u[x - 1] << 7));
-                        e[x] = m[x] ? bits : std::uint8_t(0);
+                        // Bit d for direction d in LATTICE_DX/DY order: E, W, S, N, SE, SW, NE, NW,
+                        // gathered from bit 7 (NW) down to bit 0 (E) by Horner's scheme: one
+                        // shift per direction instead of d shifts for bit d.
+                        unsigned bits = u[x - 1];
+                        bits = (bits << 1) | u[x + 1];
+                        bits = (bits << 1) | dn[x - 1];
+                        bits = (bits << 1) | dn[x + 1];
+                        bits = (bits << 1) | u[x];
+                        bits = (bits << 1) | dn[x];
+                        bits = (bits << 1) | m[x - 1];
+                        bits = (bits << 1) | m[x + 1];
+                        e[x] = m[x] ? static_cast<std::uint8_t>(bits) : std::uint8_t(0);
                     }
                     // Free flags a 64-bit word at a time where the row covers whole words.
                     std::size_t x = 0;
