@@ -20,6 +20,7 @@ endfunction()
 
 terraplan_test(test_maps
   maps/test_cell_geometry.cpp
+  maps/test_large_array.cpp
   maps/test_raster_warp.cpp
   maps/test_grid_traversal.cpp
   maps/test_legend.cpp
