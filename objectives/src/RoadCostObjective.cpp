@@ -108,9 +108,15 @@ terraplan::objectives::LatticeViewPtr terraplan::objectives::RoadCostObjective::
                     {
                         if (freeEnd > 0)
                         {
+                            // Locals and restrict: the row overlaps neither the map nor this
+                            // closure (whose w a byte store could otherwise change), so the loop
+                            // count is known and the loop vectorises.
                             const auto last = static_cast<std::uint8_t>(freeEnd - 1);
-                            for (int x = 0; x < w; ++x)
-                                row[x] = static_cast<std::uint8_t>(cls[base + x] - 1) < last ? 1 : 0;
+                            const int width = w;
+                            const std::uint8_t *__restrict in = cls + base;
+                            std::uint8_t *__restrict out = row;
+                            for (int x = 0; x < width; ++x)
+                                out[x] = static_cast<std::uint8_t>(in[x] - 1) < last ? 1 : 0;
                         }
                         else
                             for (int x = 0; x < w; ++x)
