@@ -242,14 +242,7 @@ namespace
         return runCli("sh", {"-c", cmd});
     }
 
-    std::vector<std::string> entries(const std::string &dir)
-    {
-        std::vector<std::string> out;
-        for (const auto &e : fs::directory_iterator(dir))
-            out.push_back(e.path().filename().string());
-        std::sort(out.begin(), out.end());
-        return out;
-    }
+    using terraplan::test::filesIn;
 
     /** Shell lines that wait (up to 10 s) until process $p catches SIGINT: a signal sent before
         would meet the shell's SIG_IGN for background jobs. */
@@ -273,7 +266,7 @@ TEST(BenchCli, TheCurrentFolderItsParentsAndFilesAreNeverReplaced)
         EXPECT_EQ(r.err.rfind("terraplan: error: results folder ", 0), 0u) << r.err;
     }
     EXPECT_EQ(readFile(dir + "/mine.txt"), "MINE");
-    EXPECT_EQ(entries(dir), (std::vector<std::string>{"mine.txt", "sub"}));
+    EXPECT_EQ(filesIn(dir), (std::vector<std::string>{"mine.txt", "sub"}));
     // `output = .` in the config.
     std::string text = readFile(cfg);
     text.replace(text.find("[benchmark]\n"), 12, "[benchmark]\noutput = .\n");
@@ -281,7 +274,7 @@ TEST(BenchCli, TheCurrentFolderItsParentsAndFilesAreNeverReplaced)
     const auto r = benchIn(dir, {cfgDot});
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_NE(r.err.find("is the current folder"), std::string::npos) << r.err;
-    EXPECT_EQ(entries(dir), (std::vector<std::string>{"mine.txt", "sub"}));
+    EXPECT_EQ(filesIn(dir), (std::vector<std::string>{"mine.txt", "sub"}));
 }
 
 TEST(BenchCli, AnExistingResultsFolderIsReplacedOnlyWithOverwriteAndOnlyIfAllOurs)
@@ -314,8 +307,8 @@ TEST(BenchCli, AnExistingResultsFolderIsReplacedOnlyWithOverwriteAndOnlyIfAllOur
     r = bench({cfg, "--output", user, "--overwrite"});
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_NE(r.err.find("no .terraplan-bench marker"), std::string::npos) << r.err;
-    EXPECT_EQ(entries(user), (std::vector<std::string>{"mine.txt", "sub"}));
-    for (const auto &e : entries(tempDir()))
+    EXPECT_EQ(filesIn(user), (std::vector<std::string>{"mine.txt", "sub"}));
+    for (const auto &e : filesIn(tempDir()))
         EXPECT_EQ(e.find("bench_again.running-"), std::string::npos) << e << " left behind";
 }
 

@@ -55,14 +55,7 @@ namespace
         return dir;
     }
 
-    std::vector<std::string> filesIn(const std::string &dir)
-    {
-        std::vector<std::string> names;
-        for (const auto &e : fs::directory_iterator(dir))
-            names.push_back(e.path().filename().string());
-        std::sort(names.begin(), names.end());
-        return names;
-    }
+    using terraplan::test::filesIn;
 
     /** What OGR reads back of one layer. */
     struct LayerRead

@@ -53,15 +53,7 @@ namespace
         return dir;
     }
 
-    /** File names in a folder, sorted. */
-    std::vector<std::string> filesIn(const std::string &dir)
-    {
-        std::vector<std::string> names;
-        for (const auto &e : fs::directory_iterator(dir))
-            names.push_back(e.path().filename().string());
-        std::sort(names.begin(), names.end());
-        return names;
-    }
+    using terraplan::test::filesIn;
 
     std::vector<std::string> lines(const std::string &text)
     {

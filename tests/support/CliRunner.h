@@ -28,6 +28,9 @@ namespace terraplan
         /** \brief A run's exit code, stdout and stderr, for a failing test's message. */
         std::string describe(const CliResult &r);
 
+        /** \brief The names of the entries of a folder, sorted. */
+        std::vector<std::string> filesIn(const std::string &dir);
+
         /** \brief The whole of a file ("" if it cannot be read). */
         std::string readFile(const std::string &path);
 
