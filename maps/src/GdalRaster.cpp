@@ -168,15 +168,6 @@ static void readStripsOf(GDALDataset *ds, const std::string &path, const std::ve
     }
 }
 
-std::vector<double> terraplan::maps::detail::GdalRaster::readBand(int b) const
-{
-    std::vector<double> out(static_cast<std::size_t>(width_) * height_);
-    readBandStrips(
-        b, [&](int y0, int rows, const double *v)
-        { std::copy(v, v + static_cast<std::size_t>(rows) * width_, out.begin() + std::size_t(y0) * width_); });
-    return out;
-}
-
 void terraplan::maps::detail::GdalRaster::readBandStrips(int b, const DoubleStrip &fn) const
 {
     readStripsOf<double>(ds_, path_, {b}, GDT_Float64, width_, height_,
@@ -247,23 +238,6 @@ void terraplan::maps::detail::GdalRaster::readRgbStrips(
         readStripsOf<std::uint8_t>(ds_, path_, {colour[0]}, GDT_Byte, width_, height_,
                                    [&](int y0, int rows, const std::vector<const std::uint8_t *> &p)
                                    { fn(y0, rows, p[0], p[0], p[0]); });
-}
-
-void terraplan::maps::detail::GdalRaster::readRgb(std::vector<std::uint8_t> &r, std::vector<std::uint8_t> &g,
-                                                  std::vector<std::uint8_t> &b) const
-{
-    const std::size_t n = static_cast<std::size_t>(width_) * height_;
-    r.resize(n);
-    g.resize(n);
-    b.resize(n);
-    readRgbStrips(
-        [&](int y0, int rows, const std::uint8_t *pr, const std::uint8_t *pg, const std::uint8_t *pb)
-        {
-            const std::size_t at = static_cast<std::size_t>(y0) * width_, k = static_cast<std::size_t>(rows) * width_;
-            std::copy(pr, pr + k, r.begin() + at);
-            std::copy(pg, pg + k, g.begin() + at);
-            std::copy(pb, pb + k, b.begin() + at);
-        });
 }
 
 std::optional<terraplan::maps::GeoReference> terraplan::maps::detail::GdalRaster::geoReference() const

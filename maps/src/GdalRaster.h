@@ -44,13 +44,6 @@ namespace terraplan
                 /** \brief The band's nodata value, if it has one. */
                 std::optional<double> noData(int b) const;
 
-                /** \brief The image as 8-bit r, g, b planes (palette expanded, grey copied to all
-                    three, alpha ignored); throws if the bands are not 8-bit. */
-                void readRgb(std::vector<std::uint8_t> &r, std::vector<std::uint8_t> &g,
-                             std::vector<std::uint8_t> &b) const;
-                /** \brief Band \e b as doubles, row by row. */
-                std::vector<double> readBand(int b) const;
-
                 /** \brief Strip-wise reading: \e fn(y0, rows, values) for consecutive strips of
                     whole rows (a few MB each, whole blocks), values row by row. GDAL's block
                     cache is emptied after each strip, so no whole-raster buffer is ever held;
@@ -65,7 +58,8 @@ namespace terraplan
                 /** \brief Band \e b strip by strip as bytes (GDAL clamps wider types). */
                 void readByteStrips(int b,
                                     const std::function<void(int y0, int rows, const std::uint8_t *v)> &fn) const;
-                /** \brief The image strip by strip as 8-bit r, g, b planes, as readRgb gives them. */
+                /** \brief The image strip by strip as 8-bit r, g, b planes (palette expanded, grey copied to
+                    all three, alpha ignored); throws if the bands are not 8-bit. */
                 void readRgbStrips(const std::function<void(int y0, int rows, const std::uint8_t *r,
                                                             const std::uint8_t *g, const std::uint8_t *b)> &fn) const;
 
