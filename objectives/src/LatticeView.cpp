@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <exception>
 #include <numeric>
+#include <system_error>
 #include <thread>
 
 std::vector<std::uint8_t> terraplan::objectives::latticeEdges(int width, int height,
@@ -63,7 +64,16 @@ void terraplan::objectives::detail::runParts(int n, const std::function<void(int
     };
     std::vector<std::thread> workers;
     for (int k = 1; k < n; ++k)
-        workers.emplace_back(guarded, k);
+    {
+        try
+        {
+            workers.emplace_back(guarded, k);
+        }
+        catch (const std::system_error &)
+        {
+            guarded(k);  // no thread to be had: this part runs here (parts write disjoint data)
+        }
+    }
     if (n > 0)
         guarded(0);
     for (auto &t : workers)
