@@ -13,3 +13,6 @@ find_package(GDAL REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(Threads REQUIRED)
+# FCL 0.7 (libfcl-dev): the vehicles' footprint collision, distance and swept motions; used inside
+# state_spaces' sources only (no public header includes it).
+find_package(fcl REQUIRED)

@@ -10,6 +10,8 @@ terraplan_library(state_spaces
     src/TerrainMotionValidator.cpp
     src/TerrainSpaceInformation.cpp
     src/TerrainStateSpace.cpp
+    src/VehicleModel.cpp
+    src/VehicleStateSpace.cpp
   HEADERS
     RasterMotionValidator.h
     RasterProblem.h
@@ -20,4 +22,8 @@ terraplan_library(state_spaces
     TerrainMotionValidator.h
     TerrainSpaceInformation.h
     TerrainStateSpace.h
-  PUBLIC_DEPS terraplan_maps terraplan_ompl)
+    VehicleCurve.h
+    VehicleModel.h
+    VehicleStateSpace.h
+  PUBLIC_DEPS terraplan_maps terraplan_ompl
+  PRIVATE_DEPS fcl)

@@ -9,9 +9,9 @@ namespace terraplan
     {
         class RasterStateSpace;
 
-        /** \brief The default projection of a RasterStateSpace: a state's (x, y) pixel coordinates
-            [cells], bounded by the raster. Projection cells are 1/20 of the raster along each axis
-            (OMPL's own split of a real vector space), never smaller than one pixel.
+        /** \brief The default projection of a RasterStateSpace (and of the vehicle spaces): a state's (x, y) pixel
+           coordinates [cells], bounded by the raster. Projection cells are 1/20 of the raster along each axis (OMPL's
+           own split of a real vector space), never smaller than one pixel.
 
             Why not OMPL's RealVectorIdentityProjectionEvaluator: in OMPL 1.5.2 its project()
             maps getDimension() * sizeof(double) values onto a 2-vector, which Debian's build
@@ -22,6 +22,9 @@ namespace terraplan
         public:
             /** \brief The projection of \e space (which must outlive it). */
             explicit RasterProjection(const RasterStateSpace *space);
+            /** \brief The projection of any space over a width x height raster whose first two
+                state values are x and y [pixels] (the SE(2) vehicle spaces). */
+            RasterProjection(const ompl::base::StateSpace *space, int width, int height);
 
             /** \brief Two: x and y. */
             unsigned int getDimension() const override { return 2; }

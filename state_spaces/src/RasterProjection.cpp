@@ -11,7 +11,12 @@ namespace
 }  // namespace
 
 terraplan::state_spaces::RasterProjection::RasterProjection(const RasterStateSpace *space)
-    : ompl::base::ProjectionEvaluator(space), width_(space->width()), height_(space->height())
+    : RasterProjection(space, space->width(), space->height())
+{
+}
+
+terraplan::state_spaces::RasterProjection::RasterProjection(const ompl::base::StateSpace *space, int width, int height)
+    : ompl::base::ProjectionEvaluator(space), width_(width), height_(height)
 {
     ompl::base::RealVectorBounds bounds(2);
     bounds.setLow(0.0);
@@ -23,9 +28,8 @@ terraplan::state_spaces::RasterProjection::RasterProjection(const RasterStateSpa
 void terraplan::state_spaces::RasterProjection::project(const ompl::base::State *state,
                                                         Eigen::Ref<Eigen::VectorXd> projection) const
 {
-    const double *v = state->as<RasterStateSpace::StateType>()->values;
-    projection(0) = v[0];
-    projection(1) = v[1];
+    projection(0) = *space_->getValueAddressAtIndex(state, 0);
+    projection(1) = *space_->getValueAddressAtIndex(state, 1);
 }
 
 void terraplan::state_spaces::RasterProjection::defaultCellSizes()
