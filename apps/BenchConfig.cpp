@@ -7,6 +7,8 @@
 #include "apps/OmplAppConfig.h"
 #include "apps/PointText.h"
 #include "apps/ProblemKeys.h"
+#include "apps/VehicleFile.h"
+#include "apps/VehicleProblem.h"
 #include <terraplan/maps/TextEscape.h>
 #include <terraplan/maps/TextFile.h>
 #include <terraplan/maps/TextNumber.h>
@@ -14,6 +16,7 @@
 
 #include <filesystem>
 #include <set>
+#include <tuple>
 #include <stdexcept>
 
 namespace
@@ -102,7 +105,7 @@ namespace
             w.fail(k, std::string("unknown key (") + BENCHMARK_KEYS + ")");
     }
 
-    /** [query.NAME]: start = X,Y and goal = X,Y. */
+    /** [query.NAME]: start = X,Y and goal = X,Y (a vehicle's: X,Y,HEADING). */
     terraplan::apps::BenchQuery readQuery(const IniPlace &ws, const IniSection &section)
     {
         using terraplan::apps::parsePoint;
@@ -119,7 +122,9 @@ namespace
             const bool start = kv.name == "start";
             try
             {
-                (start ? q.start : q.goal) = parsePoint(kv.value, kv.name);
+                const auto pose = terraplan::apps::parsePose(kv.value, kv.name);
+                (start ? q.start : q.goal) = pose.point;
+                (start ? q.startHeading : q.goalHeading) = pose.headingDegrees;
             }
             catch (const std::invalid_argument &e)
             {
@@ -183,9 +188,15 @@ namespace
                     addPlanner(ws.at(p.line), p);
             else if (name.rfind("planner.", 0) == 0)
                 addPlanner(ws, readPlanner(ws, section));
+            else if (name == "vehicle")
+            {
+                c_.problem.vehicle = terraplan::apps::vehicleFromSection(section, c_.file, "vehicle");
+                sawVehicle_ = true;
+            }
             else
-                throw std::invalid_argument(c_.file + ": unknown section [" + escapeText(name) +
-                                            "] (problem, benchmark, query.NAME, planner.NAME, or OMPL.app's planner)");
+                throw std::invalid_argument(
+                    c_.file + ": unknown section [" + escapeText(name) +
+                    "] (problem, benchmark, query.NAME, planner.NAME, vehicle, or OMPL.app's planner)");
         }
 
         terraplan::apps::BenchConfig finish() const
@@ -199,10 +210,45 @@ namespace
                                             "goal.x, goal.y in [problem])");
             if (c_.planners.empty())
                 throw std::invalid_argument(path + ": no planner ([planner.NAME] sections, or OMPL.app's [planner])");
+            checkVehicle();
             return c_;
         }
 
     private:
+        /** The vehicle against the queries and the planners: headings exactly for a vehicle, no
+            grid planner for one, and one way of naming it. */
+        void checkVehicle() const
+        {
+            using namespace terraplan::apps;
+            const auto &vehicle = c_.problem.vehicle;
+            if (sawVehicle_ && c_.vehicleLine > 0)
+                IniPlace{c_.file, "problem", c_.vehicleLine}.fail(
+                    "vehicle", "give vehicle = in [problem] or a [vehicle] section, not both");
+            for (const auto &q : c_.queries)
+            {
+                const IniPlace w{c_.file, "query." + q.name};
+                for (const auto &[heading, key, text] :
+                     {std::tuple(q.startHeading, "start", q.startText), std::tuple(q.goalHeading, "goal", q.goalText)})
+                {
+                    if (heading && vehicle.isPoint())
+                        w.fail(key, echoedText(text) +
+                                        ": a heading is for a vehicle ([vehicle] or [problem] "
+                                        "vehicle = car|FILE); the point robot takes X,Y");
+                    if (!heading && !vehicle.isPoint())
+                        w.fail(key, echoedText(text) + ": the " + vehicle.name +
+                                        " needs a heading: X,Y,HEADING [deg] (0 = east, 90 = north, "
+                                        "counter-clockwise)");
+                }
+            }
+            if (vehicle.isPoint())
+                return;
+            for (const auto &p : c_.planners)
+                if (plansForPointOnly(p.type))
+                    throw std::invalid_argument(c_.file + (p.line > 0 ? ":" + std::to_string(p.line) : "") + ": [" +
+                                                escapeText(p.section.empty() ? "planner." + p.name : p.section) +
+                                                "]: " + pointPlannerRefusal(p.type, vehicle.name));
+        }
+
         /** [problem]: the problem keys (apps/ProblemKeys.h) and OMPL.app's (apps/OmplAppConfig.h). */
         void readProblem(const IniPlace &ws, const IniSection &section)
         {
@@ -213,7 +259,11 @@ namespace
             {
                 const IniPlace w = ws.at(kv);
                 if (const ProblemKey *key = findIniProblemKey(kv.name))
+                {
                     readIniProblemKey(w, *key, kv, base_, c_.problem);
+                    if (key->kind == ProblemValueKind::VEHICLE)
+                        c_.vehicleLine = kv.line;
+                }
                 else if (!omplApp.read(w, kv, c_))
                     w.fail(kv.name,
                            "unknown key (" + iniProblemKeyList() + "; OMPL.app's " + OMPL_APP_PROBLEM_KEYS + ")");
@@ -247,6 +297,7 @@ namespace
         std::string base_;  ///< the config file's folder: relative paths are relative to it
         std::set<std::string> plannerNames_, queryNames_;
         bool sawProblem_{false};
+        bool sawVehicle_{false};  ///< a [vehicle] section
     };
 }  // namespace
 
@@ -286,7 +337,7 @@ terraplan::apps::Problem terraplan::apps::checkBenchConfig(const BenchConfig &co
         const IniPlace w{config.file, "query." + q.name};
         try
         {
-            checkPoint(problem, q.start, "start");
+            checkQueryPose(problem, {q.start, q.startHeading}, "start", q.startText);
         }
         catch (const std::invalid_argument &e)
         {
@@ -294,7 +345,7 @@ terraplan::apps::Problem terraplan::apps::checkBenchConfig(const BenchConfig &co
         }
         try
         {
-            checkPoint(problem, q.goal, "goal");
+            checkQueryPose(problem, {q.goal, q.goalHeading}, "goal", q.goalText);
         }
         catch (const std::invalid_argument &e)
         {
@@ -325,9 +376,14 @@ const char *terraplan::apps::benchConfigFormat()
 config (INI; '#' or ';' starts a comment; paths relative to the config file):
   [problem]      map, legend (a file or paper), mask (or roads), weights, weight, nodata,
                  cell_size = DX[,DY] [m], dem, z_scale, z_offset, k_up, k_down, max_grade,
-                 max_cells, cost = exact | paper | slope, warp = utm | none
+                 max_cells, cost = exact | paper | slope, warp = utm | none,
+                 vehicle = car | point | FILE (a vehicle file; or a [vehicle] section, not both)
+  [vehicle]      a vehicle file's keys (plan --help-vehicle): length, width, rear_overhang or
+                 footprint, turning_radius, reverse, reverse_factor, max_grade, max_roll, name
   [query.NAME]   start = X,Y   goal = X,Y   (pixels: x = column, y = row; whole numbers
-                 are the cell's centre, e.g. 8,30 is (8.5, 30.5))
+                 are the cell's centre, e.g. 8,30 is (8.5, 30.5)); with a vehicle
+                 X,Y,HEADING (degrees, 0 = east, 90 = north, counter-clockwise); a vehicle
+                 is planned by OMPL's planners only (not GridDijkstra, GridAStar, NIACO)
   [benchmark]    time_limit [s] (inf: none), memory_limit or mem_limit [MB], run_count,
                  seed, output (results folder), plots = true | false,
                  save_paths = none | all | shortest

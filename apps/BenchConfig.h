@@ -19,6 +19,9 @@ namespace terraplan
             std::string name;  ///< from [query.NAME]; safe for file names
             std::array<double, 2> start{}, goal{};
             std::string startText, goalText;
+            /** \brief A vehicle's headings [deg] (start = X,Y,HEADING; 0 = east, counter-clockwise
+                as the map is seen); none for the point robot. */
+            std::optional<double> startHeading, goalHeading;
         };
 
         /** \brief One planner configuration: [planner.NAME] with type (default NAME) and params. */
@@ -51,6 +54,7 @@ namespace terraplan
             bool plots{true};                     ///< plots.pdf and summary.png ([benchmark] plots; bench --no-plots)
             std::string savePaths{"none"};        ///< none | all | shortest (OMPL.app's save_paths)
             std::optional<double> costThreshold;  ///< OMPL.app's objective.threshold, in cost units
+            int vehicleLine{0};                   ///< the config line of [problem] vehicle = (0: none), for messages
         };
 
         /** \brief Whether \e name is a query or planner name: letters, digits, _ and - (it names

@@ -3,10 +3,12 @@
 #include "apps/AtomicFile.h"
 #include "apps/PathFile.h"
 #include "apps/PathImage.h"
+#include "apps/VehicleProblem.h"
 #include <terraplan/maps/ElevationMapIO.h>
 
 #include <filesystem>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -50,10 +52,28 @@ void terraplan::apps::writeQueryPaths(const BenchConfig &config, const Problem &
         if (it == best.end())
             continue;
         const auto &points = it->second.points;
+        if (it->second.path)
+        {
+            const auto v = scoreVehicle(problem, *it->second.path);
+            records.emplace_back();
+            auto &record = records.back();
+            record.points = points;
+            record.attributes.planner = config.planners[index].name;
+            record.attributes.status = "Exact solution";
+            record.attributes.cost = v.cost;
+            record.attributes.paperCost = std::numeric_limits<double>::quiet_NaN();
+            record.attributes.lengthMetres = v.lengthMetres;
+            record.attributes.vehicle = &problem.vehicle;
+            record.geometry = trackPoints(v.track);
+            continue;
+        }
         const auto score = problem.score(points);
         records.push_back({points,
                            {config.planners[index].name, "Exact solution", score.exact, score.paper,
-                            pathLengthMetres(problem.roads->cell(), points)}});
+                            pathLengthMetres(problem.roads->cell(), points)},
+                           {},
+                           {},
+                           {}});
     }
     addPathLayer(dir + "/" + benchPathsFile(suffix), query.name, grid, records);
 }
@@ -89,7 +109,11 @@ std::vector<std::string> terraplan::apps::writeQueryPicture(const BenchConfig &c
         const auto it = best.find(index);
         if (it == best.end())
             continue;
-        drawn.push_back({it->second.points, plannerColour(pc.type, index), pc.name});
+        if (it->second.path)
+            drawn.push_back(vehicleDrawnPath(problem, scoreVehicle(problem, *it->second.path),
+                                             plannerColour(pc.type, index), pc.name));
+        else
+            drawn.push_back({it->second.points, plannerColour(pc.type, index), pc.name, {}, {}});
         legend.push_back(pc.name);
         if (config.savePaths == "shortest")
             saved.push_back({index, it->second.run, it->second.points});
@@ -98,7 +122,10 @@ std::vector<std::string> terraplan::apps::writeQueryPicture(const BenchConfig &c
     writeQueryPaths(config, problem, query, suffix, dir, best);
     const auto shade = problem.dem ? maps::hillshadeMap(*problem.dem) : std::vector<std::uint8_t>();
     const std::string picture = dir + "/" + query.name + suffix + ".png";
+    QueryHeadings headings;
+    if (query.startHeading && query.goalHeading)
+        headings = {headingRadians(*query.startHeading), headingRadians(*query.goalHeading)};
     writeFileBytes(picture, encodePathImage(picture, *problem.roads, drawn, query.start, query.goal,
-                                            problem.dem ? &shade : nullptr));
+                                            problem.dem ? &shade : nullptr, headings));
     return legend;
 }

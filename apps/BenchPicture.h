@@ -2,6 +2,10 @@
 #define TERRAPLAN_APPS_BENCH_PICTURE_H
 
 #include "apps/BenchConfig.h"
+
+#include <ompl/geometric/PathGeometric.h>
+
+#include <memory>
 #include "apps/Problem.h"
 
 #include <array>
@@ -23,6 +27,9 @@ namespace terraplan
             double cost;
             BenchPoints points;
             std::size_t run;
+            /** \brief A vehicle's path (its states with headings: the pictures and paths.gpkg draw
+                its driven curve); null for the point robot. */
+            std::shared_ptr<const ompl::geometric::PathGeometric> path;
         };
 
         /** \brief A solution path to save (save_paths): configuration index, run, states. */

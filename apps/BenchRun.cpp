@@ -6,11 +6,14 @@
 #include "apps/Iterations.h"
 #include "apps/RunLimits.h"
 #include "apps/Simplify.h"
+#include "apps/VehicleProblem.h"
 #include <terraplan/ompl_ext/BenchmarkGlue.h>
 #include <terraplan/ompl_ext/GuardedPlanner.h>
 #include <terraplan/ompl_ext/PlannerRegistry.h>
 
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
@@ -28,6 +31,31 @@ namespace
     using namespace terraplan::apps;
     using Benchmark = ompl::tools::Benchmark;
 
+    std::string real17(double v)
+    {
+        std::ostringstream text;
+        text << std::setprecision(17) << v;
+        return text.str();
+    }
+
+    /** The vehicle's parameters as experiment properties (ompl_benchmark_statistics and Planner
+        Arena show them): its name for the point too, the rest for a vehicle. */
+    void addVehicleParameters(const terraplan::state_spaces::VehicleModel &v, Benchmark &bench)
+    {
+        bench.addExperimentParameter("vehicle name", "VARCHAR", v.name);
+        if (v.isPoint())
+            return;
+        bench.addExperimentParameter("vehicle length", "REAL", real17(v.length));
+        bench.addExperimentParameter("vehicle width", "REAL", real17(v.width));
+        bench.addExperimentParameter("vehicle turning radius", "REAL", real17(v.turningRadius));
+        bench.addExperimentParameter("vehicle reverse", "BOOLEAN", v.reverse ? "1" : "0");
+        bench.addExperimentParameter("vehicle reverse factor", "REAL", real17(v.reverseFactor));
+        if (std::isfinite(v.maxGrade))
+            bench.addExperimentParameter("vehicle max grade", "REAL", real17(v.maxGrade));
+        if (std::isfinite(v.maxRoll))
+            bench.addExperimentParameter("vehicle max roll", "REAL", real17(v.maxRoll));
+    }
+
     /** The query's SimpleSetup and the Benchmark on it (which keeps a pointer to it), with the
         experiment's properties. */
     struct QueryBenchmark
@@ -38,11 +66,10 @@ namespace
         QueryBenchmark(const Problem &problem, const BenchQuery &q, Shard shard)
             : setup(problem.si), bench(setup, q.name)
         {
+            const auto pdef = makeQueryProblem(problem, {q.start, q.startHeading}, {q.goal, q.goalHeading});
             ompl::base::ScopedState<> s(problem.si), g(problem.si);
-            s[0] = q.start[0];
-            s[1] = q.start[1];
-            g[0] = q.goal[0];
-            g[1] = q.goal[1];
+            s = pdef->getStartState(0);
+            g = pdef->getGoal()->as<ompl::base::GoalState>()->getState();
             setup.setStartAndGoalStates(s, g);
             setup.setOptimizationObjective(problem.objective);
             bench.addExperimentParameter("map", "VARCHAR", problem.roads->source());
@@ -52,6 +79,7 @@ namespace
             bench.addExperimentParameter("cost_model", "VARCHAR", problem.model);
             bench.addExperimentParameter("shard", "VARCHAR",
                                          std::to_string(shard.index) + "/" + std::to_string(shard.count));
+            addVehicleParameters(problem.vehicle, bench);
         }
     };
 
@@ -81,8 +109,16 @@ namespace
     {
         BenchPoints pts;
         const auto *path = solution->as<ompl::geometric::PathGeometric>();
+        const bool vehicle =
+            terraplan::state_spaces::vehicleSpaceOf(path->getSpaceInformation()->getStateSpace().get()) != nullptr;
         for (std::size_t i = 0; i < path->getStateCount(); ++i)
         {
+            if (vehicle)
+            {
+                const auto *s = path->getState(i)->as<ompl::base::SE2StateSpace::StateType>();
+                pts.push_back({s->getX(), s->getY()});
+                continue;
+            }
             const auto *v = path->getState(i)->as<ompl::base::RealVectorStateSpace::StateType>()->values;
             pts.push_back({v[0], v[1]});
         }
@@ -137,6 +173,20 @@ namespace
         if (!pdef->hasExactSolution())
             return;
         const BenchPoints pts = pointsOf(pdef->getSolutionPath());
+        if (problem_.forVehicle())
+        {
+            // A vehicle's curve: its objective's cost (the step model is the point's; the
+            // simplifier is the point's too).
+            const auto &path = *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+            const auto v = scoreVehicle(problem_, path);
+            recordReal(run, "path cost REAL", v.cost);
+            recordReal(run, "path length m REAL", v.lengthMetres);
+            run["cusps INTEGER"] = std::to_string(v.cusps);
+            auto &b = best[index];
+            if (b.points.empty() || v.cost < b.cost)
+                b = {v.cost, pts, runIndex, std::make_shared<ompl::geometric::PathGeometric>(path)};
+            return;
+        }
         const auto score = problem_.score(pts);
         recordReal(run, "path cost REAL", score.exact);
         recordReal(run, "paper cost REAL", score.paper);
@@ -145,7 +195,7 @@ namespace
                                 pdef->getGoal(), run);
         auto &b = best[index];
         if (b.points.empty() || score.exact < b.cost)
-            b = {score.exact, pts, runIndex};
+            b = {score.exact, pts, runIndex, nullptr};
     }
 
     /** Benchmark::benchmark, then the log. Interrupted: the runs that finished are logged (if

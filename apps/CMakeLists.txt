@@ -32,6 +32,9 @@ add_executable(terraplan_app
   Simplify.cpp
   SlurmShard.cpp
   SynthCommand.cpp
+  VehicleFile.cpp
+  VehicleProblem.cpp
+  VehicleTrack.cpp
   Version.cpp
   WarpInput.cpp
   main.cpp)

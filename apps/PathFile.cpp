@@ -114,19 +114,27 @@ namespace
     }
 
     /** The fields of every path layer, in order. */
-    void createFields(OGRLayer &layer, const std::string &shownAs)
+    void createFields(OGRLayer &layer, const std::string &shownAs, bool vehicle)
     {
         const std::pair<const char *, OGRFieldType> fields[] = {{"planner", OFTString},
                                                                 {"status", OFTString},
                                                                 {"cost", OFTReal},
                                                                 {"paper_cost", OFTReal},
                                                                 {"length_m", OFTReal}};
-        for (const auto &[name, type] : fields)
+        const std::pair<const char *, OGRFieldType> vehicleFields[] = {
+            {"vehicle", OFTString}, {"veh_length", OFTReal}, {"veh_width", OFTReal},
+            {"turn_rad", OFTReal},  {"reverse", OFTInteger}, {"rev_factor", OFTReal}};
+        const auto add = [&](const char *name, OGRFieldType type)
         {
             OGRFieldDefn defn(name, type);
             if (layer.CreateField(&defn) != OGRERR_NONE)
                 cannotWrite(shownAs, std::string("the field ") + name);
-        }
+        };
+        for (const auto &[name, type] : fields)
+            add(name, type);
+        if (vehicle)
+            for (const auto &[name, type] : vehicleFields)
+                add(name, type);
     }
 
     /** One feature: the LineString (Z on terrain) of \e record and its attributes. */
@@ -147,8 +155,17 @@ namespace
         real("cost", a.cost);
         real("paper_cost", a.paperCost);
         real("length_m", a.lengthMetres);
+        if (const auto *v = a.vehicle)
+        {
+            feature->SetField("vehicle", v->name.c_str());
+            real("veh_length", v->length);
+            real("veh_width", v->width);
+            real("turn_rad", v->turningRadius);
+            feature->SetField("reverse", v->reverse ? 1 : 0);
+            real("rev_factor", v->reverseFactor);
+        }
         OGRLineString line;
-        for (const auto &p : record.points)
+        for (const auto &p : record.geometry.empty() ? record.points : record.geometry)
         {
             const std::array<double, 2> xy = grid.geo ? grid.geo->toMap(p[0], p[1]) : p;
             if (grid.dem)
@@ -168,7 +185,7 @@ namespace
         OGRLayer *layer = ds.CreateLayer(name.c_str(), srs.get(), grid.dem ? wkbLineString25D : wkbLineString, options);
         if (!layer)
             cannotWrite(shownAs, "the layer " + name);
-        createFields(*layer, shownAs);
+        createFields(*layer, shownAs, !records.empty() && records.front().attributes.vehicle);
         for (const auto &r : records)
             addFeature(*layer, grid, r, shownAs);
     }
@@ -417,13 +434,39 @@ std::string terraplan::apps::pathCsv(const PathGrid &grid, const std::vector<std
     return csv.str();
 }
 
+std::string terraplan::apps::pathCsv(const PathGrid &grid, const PathRecord &record)
+{
+    const std::string plain = pathCsv(grid, record.points);
+    if (record.headingsDegrees.empty())
+        return plain;
+    if (record.headingsDegrees.size() != record.points.size() || record.reverse.size() != record.points.size())
+        throw std::logic_error("pathCsv: one heading and one direction per point");
+    // The same rows with the vehicle's columns at the end.
+    std::ostringstream csv;
+    csv << std::setprecision(12);
+    std::size_t row = 0, begin = 0;
+    while (begin < plain.size())
+    {
+        const std::size_t end = plain.find('\n', begin);
+        csv << plain.substr(begin, end - begin);
+        if (row == 0)
+            csv << ",heading_deg,direction";
+        else
+            csv << "," << record.headingsDegrees[row - 1] << "," << (record.reverse[row - 1] ? "reverse" : "forward");
+        csv << "\n";
+        begin = end + 1;
+        ++row;
+    }
+    return csv.str();
+}
+
 void terraplan::apps::writePathFile(OutputSet &outputs, const std::string &path, const PathGrid &grid,
                                     const PathRecord &record)
 {
     switch (pathFormat(path))
     {
         case PathFormat::CSV:
-            outputs.write(path, pathCsv(grid, record.points));
+            outputs.write(path, pathCsv(grid, record));
             return;
         case PathFormat::GEOJSON:
             writeSingleFile(outputs, "GeoJSON", path, grid, record);

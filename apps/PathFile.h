@@ -5,6 +5,7 @@
 #include <terraplan/maps/ElevationMap.h>
 #include <terraplan/maps/RoadMap.h>
 #include <terraplan/maps/Types.h>
+#include <terraplan/state_spaces/VehicleModel.h>
 
 #include <array>
 #include <optional>
@@ -61,7 +62,11 @@ namespace terraplan
             std::string status;   ///< e.g. "Exact solution"
             double cost;          ///< the main cost: exact line integral or weighted slope [weight x m]
             double paperCost;     ///< the paper step model [weight x steps]; NaN: null
-            double lengthMetres;  ///< length_m: the planned path's pathLengthMetres() [m]
+            double lengthMetres;  ///< length_m: the planned path's pathLengthMetres() [m]; a vehicle's: its curve's
+            /** \brief A vehicle's path: null for the point robot. The vector formats then add the
+                attributes vehicle (name), veh_length and veh_width [m], turn_rad [m], reverse (0/1)
+                and rev_factor (names of at most 10 letters, for shapefiles). */
+            const state_spaces::VehicleModel *vehicle{nullptr};
         };
 
         /** \brief One path to write: its vertices in continuous pixel coordinates (x = column,
@@ -70,6 +75,15 @@ namespace terraplan
         {
             std::vector<std::array<double, 2>> points;
             PathAttributes attributes;
+            /** \brief A vehicle's path: per point, its heading [deg] (CSV column heading_deg); empty for
+                the point robot. */
+            std::vector<double> headingsDegrees;
+            /** \brief Per point with headingsDegrees: whether the motion leaving it begins in reverse
+                (CSV column direction: forward | reverse). */
+            std::vector<bool> reverse;
+            /** \brief The vector formats' line when it is not the polyline of \e points: a vehicle's
+                driven curve (sampled every 0.5 m at most). */
+            std::vector<std::array<double, 2>> geometry;
         };
 
         /** \brief The centres of every cell the polyline \e points crosses, in order: the chain
@@ -89,6 +103,12 @@ namespace terraplan
             arriving at the vertex, the run [m] measured with the DEM's (dx, dy); map_x,map_y in
             the map's CRS when the grid is georeferenced. */
         std::string pathCsv(const PathGrid &grid, const std::vector<std::array<double, 2>> &points);
+
+        /** \brief pathCsv with a vehicle's columns at the end of each row: heading_deg (0 = east,
+            counter-clockwise as the map is seen) and direction (forward | reverse), from \e record
+            (its headingsDegrees and reverse, one per point); pathCsv(grid, record.points) when
+            headingsDegrees is empty. */
+        std::string pathCsv(const PathGrid &grid, const PathRecord &record);
 
         /** \brief Write \e record to \e path in the format of its extension through \e outputs
             (renamed into place by OutputSet::commit(), all or nothing, a shapefile's files

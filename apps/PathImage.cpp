@@ -116,19 +116,70 @@ namespace
 
     const cv::Scalar START_COLOUR(255, 128, 0), GOAL_COLOUR(255, 0, 255);
 
-    /** Draws the paths as polylines; returns them in picture pixels. */
+    /** A segment drawn in dashes about 3 line widths long (reversing). */
+    void dashedLine(cv::Mat &img, const cv::Point2d &a, const cv::Point2d &b, const cv::Scalar &col, int thick,
+                    double &phase)
+    {
+        const double dash = 3.0 * thick, len = cv::norm(b - a);
+        double s = 0.0;
+        while (s < len)
+        {
+            const double inDash = std::fmod(phase, 2.0 * dash);
+            const double left = (inDash < dash ? dash : 2.0 * dash) - inDash;
+            const double e = std::min(len, s + left);
+            if (inDash < dash)
+                cv::line(img, a + (b - a) * (s / len), a + (b - a) * (e / len), col, thick, cv::LINE_AA);
+            phase += e - s;
+            s = e;
+        }
+    }
+
+    /** Draws the paths as polylines (footprint outlines first, reversing segments dashed in a
+        lighter shade); returns them in picture pixels. */
     std::vector<std::vector<cv::Point>> drawPaths(Canvas &c, const std::vector<terraplan::apps::DrawnPath> &paths)
     {
         std::vector<std::vector<cv::Point>> drawn;
         for (const auto &p : paths)
         {
+            for (const auto &outline : p.outlines)
+            {
+                std::vector<cv::Point> pts;
+                for (const auto &q : outline)
+                    pts.push_back(c.toPx(q));
+                cv::polylines(c.img, pts, true, cv::Scalar(40, 40, 40), std::max(1, c.thick / 2), cv::LINE_AA);
+            }
             std::vector<cv::Point> pts;
             for (const auto &q : p.points)
                 pts.push_back(c.toPx(q));
-            cv::polylines(c.img, pts, false, colour(p.bgr), c.thick, cv::LINE_AA);
+            if (p.reverse.size() != p.points.size())
+                cv::polylines(c.img, pts, false, colour(p.bgr), c.thick, cv::LINE_AA);
+            else
+            {
+                const cv::Scalar light((p.bgr[0] + 255) / 2, (p.bgr[1] + 255) / 2, (p.bgr[2] + 255) / 2);
+                double phase = 0.0;
+                for (std::size_t i = 1; i < pts.size(); ++i)
+                {
+                    if (p.reverse[i])
+                        dashedLine(c.img, pts[i - 1], pts[i], light, c.thick, phase);
+                    else
+                        cv::line(c.img, pts[i - 1], pts[i], colour(p.bgr), c.thick, cv::LINE_AA);
+                }
+            }
             drawn.push_back(std::move(pts));
         }
         return drawn;
+    }
+
+    /** The start or goal marker: a dot, with an arrow along \e yaw [rad] when there is one. */
+    void drawMarker(Canvas &c, const cv::Point &at, const std::optional<double> &yaw, const cv::Scalar &col)
+    {
+        cv::circle(c.img, at, c.r, col, cv::FILLED, cv::LINE_AA);
+        if (!yaw)
+            return;
+        const double len = 4.0 * c.r;  // y grows downwards in the picture: north is -y
+        const cv::Point tip(at.x + static_cast<int>(std::lround(len * std::cos(*yaw))),
+                            at.y - static_cast<int>(std::lround(len * std::sin(*yaw))));
+        cv::arrowedLine(c.img, at, tip, col, c.thick, cv::LINE_AA, 0, 0.35);
     }
 
     /** Legend: one line per path, then start and goal, on a white box in the corner where it
@@ -184,12 +235,13 @@ namespace
 
 std::string terraplan::apps::encodePathImage(const std::string &path, const maps::RoadMap &map,
                                              const std::vector<DrawnPath> &paths, const std::array<double, 2> &start,
-                                             const std::array<double, 2> &goal, const std::vector<std::uint8_t> *shade)
+                                             const std::array<double, 2> &goal, const std::vector<std::uint8_t> *shade,
+                                             const QueryHeadings &headings)
 {
     Canvas c(mapColours(map, shade));
     const auto drawn = drawPaths(c, paths);
-    cv::circle(c.img, c.toPx(start), c.r, START_COLOUR, cv::FILLED, cv::LINE_AA);
-    cv::circle(c.img, c.toPx(goal), c.r, GOAL_COLOUR, cv::FILLED, cv::LINE_AA);
+    drawMarker(c, c.toPx(start), headings.start, START_COLOUR);
+    drawMarker(c, c.toPx(goal), headings.goal, GOAL_COLOUR);
     drawLegend(c, paths, drawn, c.toPx(start), c.toPx(goal));
     return encode(path, c.img);
 }

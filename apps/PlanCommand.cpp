@@ -13,6 +13,8 @@
 #include "apps/PointText.h"
 #include "apps/RunLimits.h"
 #include "apps/Simplify.h"
+#include "apps/VehicleFile.h"
+#include "apps/VehicleProblem.h"
 #include <terraplan/objectives/RoadCost.h>
 #include <terraplan/objectives/LatticeView.h>
 #include <terraplan/ompl_ext/GridPlanner.h>
@@ -37,6 +39,7 @@
 #include <iostream>
 #include <malloc.h>
 #include <sstream>
+#include <tuple>
 #include <unistd.h>
 
 namespace po = boost::program_options;
@@ -65,6 +68,8 @@ namespace
         s << "usage: terraplan plan --map FILE [--legend paper|FILE] --start X,Y --goal X,Y [options]\n"
           << "       terraplan plan --mask FILE [--weight W | --weights FILE] --start X,Y --goal X,Y [options]\n"
           << "       terraplan plan --roads MASK --dem DEM [--z-scale M] [--k-up K] [--k-down K] [--max-grade G] ...\n"
+          << "       terraplan plan ... --vehicle car|FILE --start X,Y,HEADING --goal X,Y,HEADING [--planner RRTstar]\n"
+          << "         (HEADING [deg]: 0 = east, counter-clockwise as the map is seen, 90 = north; --help-vehicle)\n"
           << desc;
         return s.str();
     }
@@ -117,9 +122,11 @@ namespace
         po::options_description desc("options");
         addProblemOptions(desc);
         desc.add_options()("start", po::value(&o.start)->required(),
-                           "start X,Y (pixel column,row; integers mean the cell centre)")(
-            "goal", po::value(&o.goal)->required(), "goal X,Y")(
-            "planner", po::value(&o.planner), "planner name (default GridAStar; see --list-planners)")(
+                           "start X,Y (pixel column,row; integers mean the cell centre); with --vehicle X,Y,HEADING "
+                           "(degrees, 0 = east, 90 = north, counter-clockwise as the map is seen)")(
+            "goal", po::value(&o.goal)->required(), "goal X,Y (with --vehicle X,Y,HEADING)")(
+            "planner", po::value(&o.planner),
+            "planner name (default GridAStar; RRTstar with a --vehicle; see --list-planners)")(
             "set", po::value(&o.settings)->composing(), "planner setting name.param=value (repeatable)")(
             "time", po::value<std::string>(),
             "time limit [s] (default 1; none with --iterations and for the complete grid planners GridDijkstra and "
@@ -138,13 +145,19 @@ namespace
             "json", po::bool_switch(&o.json), "print one JSON object instead of text")(
             "timings", po::bool_switch(&o.timings),
             "print the phases' wall times [s] on stderr: load (maps), prepare (planner setup, lattice), search "
-            "(solve, time_s), write (path, outputs, report), total")(
-            "list-planners", "print the planner names and exit")("help", "print this help");
+            "(solve, time_s), write (path, outputs, report), total")("list-planners",
+                                                                     "print the planner names and exit")(
+            "help-vehicle", "print the vehicle file's format and exit")("help", "print this help");
         po::variables_map vm;
         po::store(po::command_line_parser(args).options(desc).run(), vm);
         if (vm.count("help"))
         {
             std::cout << usage(desc);
+            return std::nullopt;
+        }
+        if (vm.count("help-vehicle"))
+        {
+            std::cout << vehicleFileFormat();
             return std::nullopt;
         }
         if (vm.count("list-planners"))
@@ -160,6 +173,22 @@ namespace
             throw std::invalid_argument("give --mask or --roads, not both");
         if (vm.count("seed"))
             o.seed = static_cast<std::uint32_t>(wholeArgument("--seed", vm["seed"].as<std::string>(), 0, UINT32_MAX));
+        o.problem.map.limits.overrideHint = "--max-cells N";
+        readProblemOptions(vm, o.problem);  // reads --vehicle FILE: its errors come first
+        const auto &vehicle = o.problem.vehicle;
+        if (!vehicle.isPoint())
+        {
+            if (!vm.count("planner"))
+                o.planner = "RRTstar";  // the grid planners plan for points
+            if (plansForPointOnly(o.planner))
+                throw std::invalid_argument(pointPlannerRefusal(o.planner, vehicle.name));
+            if (o.simplify)
+                throw std::invalid_argument("--simplify is for the point robot's paths (not for the " + vehicle.name +
+                                            "'s curves)");
+            if (o.pathCells)
+                throw std::invalid_argument("--path-cells is for the point robot's paths (a " + vehicle.name +
+                                            "'s path has states with headings)");
+        }
         if (vm.count("time"))
             o.time = timeLimitArgument("--time", vm["time"].as<std::string>());
         else if (o.planner == "GridDijkstra" || o.planner == "GridAStar")
@@ -170,8 +199,6 @@ namespace
             if (!vm.count("time"))
                 o.time = std::numeric_limits<double>::infinity();  // the count alone ends the run
         }
-        o.problem.map.limits.overrideHint = "--max-cells N";
-        readProblemOptions(vm, o.problem);
         return o;
     }
 
@@ -179,7 +206,7 @@ namespace
     struct PlanInput
     {
         terraplan::apps::Problem problem;
-        std::array<double, 2> start, goal;
+        terraplan::apps::QueryPose start, goal;
     };
 
     /** The problem and query of \e o, everything the user named checked before planning starts. */
@@ -213,7 +240,20 @@ namespace
         checkImageFormat(o.imageOut);
         if (o.seed)
             ompl::RNG::setSeed(*o.seed);  // before any planner makes its RNG
-        PlanInput in{buildProblem(o.problem), {}, {}};
+        // The query's form (a heading or not) before the maps load.
+        const auto start = parsePose(o.start, "start"), goal = parsePose(o.goal, "goal");
+        for (const auto &[pose, what, text] : {std::tuple(start, "start", o.start), std::tuple(goal, "goal", o.goal)})
+        {
+            if (pose.headingDegrees && o.problem.vehicle.isPoint())
+                throw std::invalid_argument(std::string(what) + " " + text +
+                                            ": a heading is for a vehicle (--vehicle car or --vehicle FILE); the "
+                                            "point robot takes X,Y");
+            if (!pose.headingDegrees && !o.problem.vehicle.isPoint())
+                throw std::invalid_argument(std::string(what) + " " + text + ": the " + o.problem.vehicle.name +
+                                            " needs a heading: X,Y,HEADING [deg] (0 = east, 90 = north, "
+                                            "counter-clockwise)");
+        }
+        PlanInput in{buildProblem(o.problem), start, goal};
         if (!in.problem.note.empty())
             std::cerr << "terraplan: note: " << in.problem.note << std::endl;
         const auto geo = gridGeoReference(*in.problem.roads, in.problem.dem.get());
@@ -222,10 +262,8 @@ namespace
             std::cerr << "terraplan: note: the map has no CRS, so " << o.pathOut << " holds " << (geo ? "map" : "pixel")
                       << " coordinates without one, which GeoJSON readers take for WGS 84 "
                       << "longitude and latitude (.gpkg or .shp say \"no CRS\")" << std::endl;
-        in.start = parsePoint(o.start, "start");
-        in.goal = parsePoint(o.goal, "goal");
-        checkPoint(in.problem, in.start, "start");
-        checkPoint(in.problem, in.goal, "goal");
+        checkQueryPose(in.problem, in.start, "start", o.start);
+        checkQueryPose(in.problem, in.goal, "goal", o.goal);
         return in;
     }
     /** What one solve() gave: its status, its time and the planner's own figures. */
@@ -266,6 +304,7 @@ namespace
     {
         std::vector<std::array<double, 2>> points;
         std::optional<terraplan::apps::SimplifiedPath> simplified;
+        std::optional<terraplan::apps::VehicleScore> vehicle;  ///< a vehicle's path: its score and curve
     };
 
     ReportedPath reportedPath(const PlanOptions &o, const terraplan::apps::Problem &problem,
@@ -273,7 +312,13 @@ namespace
     {
         ReportedPath r;
         const auto *path = pdef.getSolutionPath()->as<ompl::geometric::PathGeometric>();
-        if (o.simplify)
+        if (problem.forVehicle())
+        {
+            r.vehicle = terraplan::apps::scoreVehicle(problem, *path);
+            for (const auto &s : r.vehicle->states)
+                r.points.push_back({s.x, s.y});
+        }
+        else if (o.simplify)
         {
             r.simplified = terraplan::apps::simplifyForProblem(problem, *path, pdef.getGoal());
             r.points = r.simplified->points;
@@ -288,6 +333,7 @@ namespace
     {
         std::string status;
         double cost, paper, paperPrinted, seconds, unsimplified;
+        double lengthMetres;  ///< the path's length [m] (a vehicle's: its curve's)
         std::size_t memory;
         std::optional<std::uint64_t> expansions, cells;
     };
@@ -297,45 +343,68 @@ namespace
     {
         const bool solved = run.status == ompl::base::PlannerStatus::EXACT_SOLUTION;
         const double nan = std::numeric_limits<double>::quiet_NaN();
-        const auto score = problem.score(path.points);
+        const auto score = problem.forVehicle() ? terraplan::objectives::PathScore{} : problem.score(path.points);
         PlanReport r;
         // "Aborted: goal unreachable", "Crashed: <exception>" (OMPL 1.5.2 prints ABORT as "Unknown status").
         r.status = terraplan::ompl_ext::statusText(planner, run.status);
         r.cost = solved ? score.exact : nan;
         r.paper = solved ? score.paper : nan;
         r.paperPrinted = solved ? score.paper + score.startWeight : nan;
+        r.lengthMetres = solved ? terraplan::apps::pathLengthMetres(problem.roads->cell(), path.points) : nan;
+        if (path.vehicle)
+        {
+            r.cost = path.vehicle->cost;
+            r.paper = r.paperPrinted = nan;  // the step model is the point's
+            r.lengthMetres = path.vehicle->lengthMetres;
+        }
         r.seconds = run.seconds;
         r.unsimplified = path.simplified ? path.simplified->before.exact : nan;
         r.memory = run.figures.memoryBytes;
         r.expansions = run.figures.expansions;
-        if (solved)
+        if (solved && !problem.forVehicle())
             r.cells = score.cells;
         return r;
     }
 
     /** --path and --image, written together or not at all. */
-    void writeOutputs(const PlanOptions &o, const PlanInput &in, const std::vector<std::array<double, 2>> &points,
-                      const PlanReport &report)
+    void writeOutputs(const PlanOptions &o, const PlanInput &in, const ReportedPath &path, const PlanReport &report)
     {
         using namespace terraplan;
         const apps::Problem &problem = in.problem;
+        const auto &points = path.points;
         apps::OutputSet outputs;
         if (!o.pathOut.empty())
         {
             const apps::PathGrid grid{problem.roads.get(), problem.dem.get(),
                                       apps::gridGeoReference(*problem.roads, problem.dem.get())};
             // length_m is the planned path's, also when the vertices are the crossed cells' centres.
-            const apps::PathAttributes attributes{o.planner, report.status, report.cost, report.paper,
-                                                  apps::pathLengthMetres(problem.roads->cell(), points)};
-            apps::writePathFile(outputs, o.pathOut, grid,
-                                {o.pathCells ? apps::crossedCellCentres(points) : points, attributes});
+            apps::PathAttributes attributes{o.planner, report.status, report.cost, report.paper, report.lengthMetres};
+            apps::PathRecord record{o.pathCells ? apps::crossedCellCentres(points) : points, attributes, {}, {}, {}};
+            if (path.vehicle)
+            {
+                record.attributes.vehicle = &problem.vehicle;
+                for (const auto &s : path.vehicle->states)
+                {
+                    record.headingsDegrees.push_back(s.headingDegrees);
+                    record.reverse.push_back(s.reverse);
+                }
+                record.geometry = apps::trackPoints(path.vehicle->track);
+            }
+            apps::writePathFile(outputs, o.pathOut, grid, record);
         }
         if (!o.imageOut.empty())
         {
             const auto shade = problem.dem ? maps::hillshadeMap(*problem.dem) : std::vector<std::uint8_t>();
-            outputs.write(o.imageOut,
-                          apps::encodePathImage(o.imageOut, *problem.roads, {{points, {{0, 0, 230}}, o.planner}},
-                                                in.start, in.goal, problem.dem ? &shade : nullptr));
+            apps::DrawnPath drawn{points, {{0, 0, 230}}, o.planner, {}, {}};
+            apps::QueryHeadings headings;
+            if (path.vehicle)
+            {
+                drawn = apps::vehicleDrawnPath(problem, *path.vehicle, {0, 0, 230}, o.planner);
+                headings = {apps::headingRadians(*in.start.headingDegrees),
+                            apps::headingRadians(*in.goal.headingDegrees)};
+            }
+            outputs.write(o.imageOut, apps::encodePathImage(o.imageOut, *problem.roads, {drawn}, in.start.point,
+                                                            in.goal.point, problem.dem ? &shade : nullptr, headings));
         }
         outputs.commit();
     }
@@ -345,7 +414,23 @@ namespace
         return v ? std::to_string(*v) : none;
     }
 
-    void printJson(const PlanOptions &o, const PlanReport &r)
+    /** The vehicle as a JSON object. */
+    std::string vehicleJson(const terraplan::state_spaces::VehicleModel &v)
+    {
+        std::ostringstream s;
+        s << "{\"name\": " << jsonString(v.name) << ", \"length_m\": " << jsonNumber(v.length)
+          << ", \"width_m\": " << jsonNumber(v.width) << ", \"turning_radius_m\": " << jsonNumber(v.turningRadius)
+          << ", \"reverse\": " << (v.reverse ? "true" : "false")
+          << ", \"reverse_factor\": " << jsonNumber(v.reverseFactor) << ", \"max_grade\": " << jsonNumber(v.maxGrade)
+          << ", \"max_roll\": " << jsonNumber(v.maxRoll) << ", \"footprint\": [";
+        for (std::size_t i = 0; i < v.footprint.size(); ++i)
+            s << (i ? ", " : "") << "[" << jsonNumber(v.footprint[i][0]) << ", " << jsonNumber(v.footprint[i][1])
+              << "]";
+        s << "]}";
+        return s.str();
+    }
+
+    void printJson(const PlanOptions &o, const terraplan::apps::Problem &problem, const PlanReport &r)
     {
         std::cout << "{\"planner\": " << jsonString(o.planner) << ", \"status\": " << jsonString(r.status)
                   << ", \"cost\": " << jsonNumber(r.cost) << ", \"paper_cost\": " << jsonNumber(r.paper)
@@ -354,11 +439,16 @@ namespace
                   << ", \"path_cells\": " << optionalText(r.cells, "null");
         if (o.simplify)
             std::cout << ", \"unsimplified_cost\": " << jsonNumber(r.unsimplified);
+        if (problem.forVehicle())
+            std::cout << ", \"vehicle\": " << vehicleJson(problem.vehicle)
+                      << ", \"length_m\": " << jsonNumber(r.lengthMetres);
         std::cout << "}" << std::endl;
     }
 
     void printText(const PlanOptions &o, const terraplan::apps::Problem &problem, const PlanReport &r)
     {
+        if (problem.forVehicle())
+            std::cout << "vehicle       " << terraplan::apps::vehicleText(problem.vehicle) << "\n";
         std::cout << std::setprecision(10) << "planner       " << o.planner << "\n"
                   << "status        " << r.status << "\n"
                   << "cost          " << num(r.cost) << "  (" << problem.costDescription() << ")\n"
@@ -368,6 +458,8 @@ namespace
                   << "memory_bytes  " << r.memory << "\n"
                   << "expansions    " << optionalText(r.expansions, "-") << "\n"
                   << "path_cells    " << optionalText(r.cells, "-") << std::endl;
+        if (problem.forVehicle())
+            std::cout << "length_m      " << num(r.lengthMetres) << "  (the reference point's curve)" << std::endl;
         if (o.simplify)
             std::cout << "unsimplified  " << num(r.unsimplified)
                       << "  (the planner's cost; cost above is the simplified path's)" << std::endl;
@@ -425,8 +517,7 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     //    objective, not to the search.
     auto planner = ompl_ext::PlannerRegistry::instance().allocate(o.planner, problem.si);
     ompl_ext::applySettings(*planner, o.settings);
-    const auto pdef = state_spaces::makeRasterProblem(problem.si, input.start[0], input.start[1], input.goal[0],
-                                                      input.goal[1], problem.objective);
+    const auto pdef = makeQueryProblem(problem, input.start, input.goal);
     planner->setProblemDefinition(pdef);
     planner->setup();
     if (const auto *lattice = dynamic_cast<const objectives::LatticeObjective *>(problem.objective.get()))
@@ -447,9 +538,9 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     const ReportedPath path = solved ? reportedPath(o, problem, *pdef) : ReportedPath{};
     const PlanReport report = planReport(problem, *planner, run, path);
     if (solved)
-        writeOutputs(o, input, path.points, report);
+        writeOutputs(o, input, path, report);
     if (o.json)
-        printJson(o, report);
+        printJson(o, problem, report);
     else
         printText(o, problem, report);
     clock.lap(writeS);

@@ -54,6 +54,26 @@ std::array<double, 2> terraplan::apps::parsePoint(const std::string &text, const
     return {x, y};
 }
 
+terraplan::apps::QueryPose terraplan::apps::parsePose(const std::string &text, const std::string &what)
+{
+    const auto first = text.find(',');
+    const auto second = first == std::string::npos ? std::string::npos : text.find(',', first + 1);
+    if (second == std::string::npos)
+        return {parsePoint(text, what), std::nullopt};
+    const std::string heading = text.substr(second + 1);
+    QueryPose pose{parsePoint(text.substr(0, second), what), maps::parseFiniteNumber(heading)};
+    if (!pose.headingDegrees)
+        throw std::invalid_argument(what + " '" + maps::escapeText(text) + "': the heading '" +
+                                    maps::escapeText(heading) +
+                                    "' is not a finite number of degrees (X,Y,HEADING: 0 = east, 90 = north)");
+    return pose;
+}
+
+double terraplan::apps::headingRadians(double degrees)
+{
+    return std::remainder(degrees, 360.0) * (M_PI / 180.0);  // exact reduction first: 360 is 0
+}
+
 void terraplan::apps::checkPoint(const maps::RoadMap &map, const std::array<double, 2> &p, const std::string &what)
 {
     std::ostringstream where;

@@ -2,6 +2,7 @@
 
 #include "apps/Phase.h"
 #include "apps/PointText.h"
+#include "apps/VehicleProblem.h"
 #include "apps/WarpInput.h"
 #include <terraplan/maps/GdalMessages.h>
 #include <terraplan/maps/TerrainRoads.h>
@@ -41,6 +42,7 @@ namespace
         using namespace terraplan;
         using namespace terraplan::apps;
         Problem p;
+        p.vehicle = spec.vehicle;
         const Phase loading("loading the road map " + filesOf(spec.map));
         auto roads = loadMap(spec.map);
         if (spec.dem.empty())
@@ -49,6 +51,11 @@ namespace
             if (p.model == "slope")
                 throw std::invalid_argument("--cost slope needs a DEM (--dem FILE)");
             p.roads = roads;
+            if (p.forVehicle())
+            {
+                wireVehicleProblem(p, p.model, spec.slope);
+                return p;
+            }
             p.si = state_spaces::makeRoadSpaceInformation(p.roads);
             p.objective = std::make_shared<objectives::RoadCostObjective>(p.si, p.roads,
                                                                           objectives::costModelFromString(p.model));
@@ -68,6 +75,11 @@ namespace
         p.dem = aligned;
         p.givenRoads = roads;
         p.roads = std::make_shared<maps::RoadMap>(maps::roadsWithElevation(*roads, *aligned));
+        if (p.forVehicle())
+        {
+            wireVehicleProblem(p, p.model, spec.slope);
+            return p;
+        }
         p.si = state_spaces::makeTerrainSpaceInformation(p.roads, p.dem, spec.slope.maxGrade);
         p.objective = std::make_shared<objectives::WeightedSlopeObjective>(p.si, p.roads, p.dem, spec.slope);
         return p;

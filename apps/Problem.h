@@ -7,6 +7,7 @@
 #include <terraplan/maps/RoadMap.h>
 #include <terraplan/objectives/RoadCost.h>
 #include <terraplan/objectives/SlopeModel.h>
+#include <terraplan/state_spaces/VehicleModel.h>
 
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/SpaceInformation.h>
@@ -28,6 +29,10 @@ namespace terraplan
             objectives::SlopeParams slope;  ///< --k-up, --k-down, --max-grade
             std::string cost;               ///< exact | paper (2D), slope (terrain); empty = default
             std::string warp;               ///< --warp: "utm" warps every raster to UTM first (apps/WarpInput.h)
+            std::string vehicleSource;      ///< --vehicle / vehicle =: car, point or a file; empty: not given
+            /** \brief The vehicle planned for (apps/VehicleFile.h): the point unless --vehicle, bench's
+                vehicle = or its [vehicle] section says otherwise. */
+            state_spaces::VehicleModel vehicle{state_spaces::pointVehicle()};
         };
 
         /** \brief A planning problem wired for OMPL: map(s), space information and objective. */
@@ -40,6 +45,13 @@ namespace terraplan
             ompl::base::OptimizationObjectivePtr objective;
             std::string model;  ///< "exact", "paper" or "slope"
             std::string note;   ///< e.g. that the DEM was resampled; empty if nothing to say
+            /** \brief The vehicle planned for: the point (the 2D raster spaces, as before vehicles),
+                or a vehicle on its SE(2) space (state_spaces::makeVehicleSpaceInformation). On
+                terrain its maxGrade is the smaller of the vehicle's and --max-grade. */
+            state_spaces::VehicleModel vehicle{state_spaces::pointVehicle()};
+
+            /** \brief Whether the problem is a vehicle's (SE(2) states), not the point's. */
+            bool forVehicle() const { return !vehicle.isPoint(); }
 
             /** \brief A path's score: \e exact holds the main cost (line integral in 2D, weighted
                 slope on terrain), \e paper the paper step model over the road map. */

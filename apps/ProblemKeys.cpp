@@ -2,6 +2,7 @@
 
 #include "apps/CommandLine.h"
 #include "apps/IniFile.h"
+#include "apps/VehicleFile.h"
 #include "apps/WarpInput.h"
 #include <terraplan/maps/RasterLimits.h>
 #include <terraplan/maps/TextNumber.h>
@@ -75,6 +76,10 @@ namespace
         {"warp", "warp", Kind::WARP,
          "utm: first warp every raster to the UTM zone of the road map's centre (roads nearest, DEM bilinear)",
          "none", true, [](ProblemSpec &p, const ProblemValue &v) { p.warp = text(v); }},
+        {"vehicle", "vehicle", Kind::VEHICLE,
+         "vehicle planned for: car (4.5 x 1.8 m, radius 5 m, reverses), point, or a vehicle file (plan --help-vehicle); "
+         "a vehicle's start and goal take a heading X,Y,HEADING [deg]", "point", true,
+         [](ProblemSpec &p, const ProblemValue &v) { p.vehicle = terraplan::apps::vehicleArgument(text(v)); p.vehicleSource = text(v); }},
     };
     // clang-format on
 }  // namespace
@@ -142,6 +147,8 @@ terraplan::apps::ProblemValue terraplan::apps::iniProblemValue(const ProblemKey 
             if (!isWarpValue(text))
                 throw std::invalid_argument(echoedText(text) + " is not utm or none");
             return text;
+        case Kind::VEHICLE:
+            return terraplan::state_spaces::builtinVehicle(text) ? text : resolve(base, text);
         case Kind::NUMBER:
         case Kind::FLOAT:
         {

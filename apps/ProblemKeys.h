@@ -26,10 +26,11 @@ namespace terraplan
             FLOAT,   ///< a float (the same)
             CELLS,   ///< a whole number of cells from 1 to maps::MAX_INDEXABLE_CELLS
             CELL,    ///< a cell size [m]: DX (square) or DX,DY, each finite and > 0 (parseCellSize)
-            WARP     ///< utm | none (apps/WarpInput.h)
+            WARP,    ///< utm | none (apps/WarpInput.h)
+            VEHICLE  ///< car | point | a vehicle file (bench: relative to the config file's folder)
         };
 
-        /** \brief A problem key's value once read: std::string for PATH, LEGEND, COST and WARP, double
+        /** \brief A problem key's value once read: std::string for PATH, LEGEND, COST, WARP and VEHICLE, double
             for NUMBER, float for FLOAT, std::uint64_t for CELLS, maps::CellSize for CELL. */
         using ProblemValue = std::variant<std::string, double, float, std::uint64_t, maps::CellSize>;
 

@@ -1,0 +1,203 @@
+#include "apps/VehicleProblem.h"
+
+#include <terraplan/state_spaces/RasterProblem.h>
+#include <terraplan/state_spaces/VehicleSpaceInformation.h>
+#include <terraplan/state_spaces/VehicleStateSpace.h>
+// The collision and cost parts of issue 14 (until both are merged, vehicles are refused).
+#if __has_include(<terraplan/objectives/VehicleRoadObjective.h>) && \
+    __has_include(<terraplan/state_spaces/VehicleValidityChecker.h>)
+#define TERRAPLAN_APPS_VEHICLES 1
+#include <terraplan/objectives/VehiclePathScore.h>
+#include <terraplan/objectives/VehicleRoadObjective.h>
+#include <terraplan/objectives/VehicleSlopeObjective.h>
+#include <terraplan/state_spaces/VehicleValidityChecker.h>
+#endif
+
+#include <ompl/base/ScopedState.h>
+
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace
+{
+    [[maybe_unused]] std::string metres(double v)
+    {
+        std::ostringstream s;
+        s << std::setprecision(3) << v;
+        return s.str();
+    }
+
+    [[maybe_unused]] void needVehicles()
+    {
+#ifndef TERRAPLAN_APPS_VEHICLES
+        throw std::invalid_argument("this build has no vehicle collision and cost yet (issue 14); use --vehicle point");
+#endif
+    }
+}  // namespace
+
+void terraplan::apps::wireVehicleProblem(Problem &p, const std::string &cost, const objectives::SlopeParams &slope)
+{
+    const std::string problem = state_spaces::vehicleProblem(p.vehicle);
+    if (!problem.empty())
+        throw std::invalid_argument("vehicle " + p.vehicle.name + ": " + problem);
+    if (!p.dem && cost == "paper")
+        throw std::invalid_argument("--cost paper is the paper's step model for a point robot; a vehicle (" +
+                                    p.vehicle.name + ") is planned with the exact line integral (--cost exact)");
+    needVehicles();
+#ifdef TERRAPLAN_APPS_VEHICLES
+    if (!p.dem)
+    {
+        p.si = state_spaces::makeVehicleSpaceInformation(p.roads, p.vehicle);
+        p.objective = objectives::makeVehicleRoadObjective(p.si, p.roads);
+        return;
+    }
+    objectives::SlopeParams params = slope;
+    params.maxGrade = std::min(params.maxGrade, p.vehicle.maxGrade);
+    p.vehicle.maxGrade = params.maxGrade;
+    p.si = state_spaces::makeVehicleSpaceInformation(p.roads, p.vehicle, p.dem);
+    p.objective = objectives::makeVehicleSlopeObjective(p.si, p.roads, p.dem, params);
+#else
+    (void)slope;
+#endif
+}
+
+void terraplan::apps::checkQueryPose(const Problem &problem, const QueryPose &pose, const std::string &what,
+                                     const std::string &text)
+{
+    if (!problem.forVehicle())
+    {
+        if (pose.headingDegrees)
+            throw std::invalid_argument(what + " " + text +
+                                        ": a heading is for a vehicle (--vehicle car or --vehicle FILE); the point "
+                                        "robot takes X,Y");
+        checkPoint(problem, pose.point, what);
+        return;
+    }
+    if (!pose.headingDegrees)
+        throw std::invalid_argument(what + " " + text + ": the " + problem.vehicle.name +
+                                    " needs a heading: X,Y,HEADING [deg] (0 = east, 90 = north, counter-clockwise)");
+#ifdef TERRAPLAN_APPS_VEHICLES
+    const auto *checker =
+        dynamic_cast<const state_spaces::VehicleValidityChecker *>(problem.si->getStateValidityChecker().get());
+    if (!checker)
+        throw std::logic_error("checkQueryPose: the vehicle problem has no VehicleValidityChecker");
+    ompl::base::ScopedState<> s(problem.si);
+    state_spaces::VehicleSpace::setPose(s.get(), pose.point[0], pose.point[1], headingRadians(*pose.headingDegrees));
+    const auto report = checker->collisionReport(s.get());
+    if (!report.collides())
+        return;
+    std::string why;
+    if (report.blockedCells > 0)
+        why = "overlaps " + std::to_string(report.blockedCells) + " blocked cell" +
+              (report.blockedCells == 1 ? "" : "s") + " (by up to " + metres(report.penetration) + " m)";
+    if (report.leavesMap)
+        why += (why.empty() ? "" : " and ") + std::string("leaves the map (by ") + metres(report.outside) + " m)";
+    throw std::invalid_argument(what + " " + text + ": the " + problem.vehicle.name + "'s footprint " + why + " on " +
+                                problem.roads->source());
+#endif
+}
+
+ompl::base::ProblemDefinitionPtr terraplan::apps::makeQueryProblem(const Problem &problem, const QueryPose &start,
+                                                                   const QueryPose &goal)
+{
+    if (!problem.forVehicle())
+        return state_spaces::makeRasterProblem(problem.si, start.point[0], start.point[1], goal.point[0], goal.point[1],
+                                               problem.objective);
+    auto pdef = std::make_shared<ompl::base::ProblemDefinition>(problem.si);
+    ompl::base::ScopedState<> s(problem.si), g(problem.si);
+    state_spaces::VehicleSpace::setPose(s.get(), start.point[0], start.point[1],
+                                        headingRadians(start.headingDegrees.value_or(0.0)));
+    state_spaces::VehicleSpace::setPose(g.get(), goal.point[0], goal.point[1],
+                                        headingRadians(goal.headingDegrees.value_or(0.0)));
+    pdef->setStartAndGoalStates(s, g);
+    pdef->setOptimizationObjective(problem.objective);
+    return pdef;
+}
+
+bool terraplan::apps::plansForPointOnly(const std::string &type)
+{
+    return type == "GridDijkstra" || type == "GridAStar" || type == "NIACO";
+}
+
+std::string terraplan::apps::pointPlannerRefusal(const std::string &type, const std::string &vehicle)
+{
+    return type +
+           " plans for a point robot on the 2D lattice; use --vehicle point, or an OMPL planner (e.g. "
+           "RRTstar, BITstar) for the " +
+           vehicle;
+}
+
+std::string terraplan::apps::defaultPlanner(const Problem &problem)
+{
+    return problem.forVehicle() ? "RRTstar" : "GridAStar";
+}
+
+terraplan::apps::VehicleScore terraplan::apps::scoreVehicle(const Problem &problem,
+                                                            const ompl::geometric::PathGeometric &path)
+{
+    const auto *space = state_spaces::vehicleSpaceOf(problem.si->getStateSpace().get());
+    if (!space)
+        throw std::logic_error("scoreVehicle: not a vehicle problem");
+    VehicleScore v;
+#ifdef TERRAPLAN_APPS_VEHICLES
+    const auto score = objectives::scoreVehiclePath(problem.si, problem.objective, path);
+    v.cost = score.cost;
+    v.lengthMetres = score.length;
+    v.cusps = score.cusps;
+#endif
+    v.states = vehiclePathStates(*space, path);
+    v.track = vehicleTrack(*space, path);
+    return v;
+}
+
+terraplan::apps::DrawnPath terraplan::apps::vehicleDrawnPath(const Problem &problem, const VehicleScore &score,
+                                                             const std::array<int, 3> &bgr, const std::string &label)
+{
+    DrawnPath drawn{trackPoints(score.track), bgr, label, {}, {}};
+    const auto *space = state_spaces::vehicleSpaceOf(problem.si->getStateSpace().get());
+    if (!space || score.track.empty())
+        return drawn;
+    const auto &frame = space->frame();
+    const auto outline = [&](const TrackSample &t)
+    { drawn.outlines.push_back(footprintOutline(problem.vehicle, frame, t.point[0], t.point[1], t.yaw)); };
+    const double every = std::max(problem.vehicle.length, 1e-9);  // [m]
+    double since = 0.0;
+    outline(score.track.front());
+    for (std::size_t i = 0; i < score.track.size(); ++i)
+    {
+        const auto &t = score.track[i];
+        drawn.reverse.push_back(t.reverse);
+        if (i == 0)
+            continue;
+        const auto &a = score.track[i - 1].point;
+        since += frame.cell.length(t.point[0] - a[0], t.point[1] - a[1]);
+        if (since >= every && i + 1 < score.track.size())
+        {
+            outline(t);
+            since = 0.0;
+        }
+    }
+    outline(score.track.back());
+    return drawn;
+}
+
+std::string terraplan::apps::vehicleText(const state_spaces::VehicleModel &vehicle)
+{
+    if (vehicle.isPoint())
+        return vehicle.name + " (a point that turns on the spot)";
+    std::ostringstream s;
+    s << std::setprecision(6) << vehicle.name << " (" << vehicle.length << " x " << vehicle.width
+      << " m, turning radius " << vehicle.turningRadius << " m, ";
+    if (vehicle.reverse)
+        s << "reverses at cost x" << vehicle.reverseFactor;
+    else
+        s << "forward only";
+    if (std::isfinite(vehicle.maxGrade))
+        s << ", max grade " << vehicle.maxGrade;
+    if (std::isfinite(vehicle.maxRoll))
+        s << ", max roll " << vehicle.maxRoll;
+    s << ")";
+    return s.str();
+}
