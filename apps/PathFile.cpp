@@ -434,7 +434,7 @@ std::string terraplan::apps::pathCsv(const PathGrid &grid, const std::vector<std
     return csv.str();
 }
 
-std::string terraplan::apps::pathCsv(const PathGrid &grid, const PathRecord &record)
+std::string terraplan::apps::recordCsv(const PathGrid &grid, const PathRecord &record)
 {
     const std::string plain = pathCsv(grid, record.points);
     if (record.headingsDegrees.empty())
@@ -466,7 +466,7 @@ void terraplan::apps::writePathFile(OutputSet &outputs, const std::string &path,
     switch (pathFormat(path))
     {
         case PathFormat::CSV:
-            outputs.write(path, pathCsv(grid, record));
+            outputs.write(path, recordCsv(grid, record));
             return;
         case PathFormat::GEOJSON:
             writeSingleFile(outputs, "GeoJSON", path, grid, record);

@@ -77,13 +77,13 @@ namespace terraplan
             PathAttributes attributes;
             /** \brief A vehicle's path: per point, its heading [deg] (CSV column heading_deg); empty for
                 the point robot. */
-            std::vector<double> headingsDegrees;
+            std::vector<double> headingsDegrees{};
             /** \brief Per point with headingsDegrees: whether the motion leaving it begins in reverse
                 (CSV column direction: forward | reverse). */
-            std::vector<bool> reverse;
+            std::vector<bool> reverse{};
             /** \brief The vector formats' line when it is not the polyline of \e points: a vehicle's
                 driven curve (sampled every 0.5 m at most). */
-            std::vector<std::array<double, 2>> geometry;
+            std::vector<std::array<double, 2>> geometry{};
         };
 
         /** \brief The centres of every cell the polyline \e points crosses, in order: the chain
@@ -104,11 +104,11 @@ namespace terraplan
             the map's CRS when the grid is georeferenced. */
         std::string pathCsv(const PathGrid &grid, const std::vector<std::array<double, 2>> &points);
 
-        /** \brief pathCsv with a vehicle's columns at the end of each row: heading_deg (0 = east,
+        /** \brief The CSV of \e record: pathCsv with a vehicle's columns at the end of each row: heading_deg (0 = east,
             counter-clockwise as the map is seen) and direction (forward | reverse), from \e record
             (its headingsDegrees and reverse, one per point); pathCsv(grid, record.points) when
             headingsDegrees is empty. */
-        std::string pathCsv(const PathGrid &grid, const PathRecord &record);
+        std::string recordCsv(const PathGrid &grid, const PathRecord &record);
 
         /** \brief Write \e record to \e path in the format of its extension through \e outputs
             (renamed into place by OutputSet::commit(), all or nothing, a shapefile's files

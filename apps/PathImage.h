@@ -20,10 +20,10 @@ namespace terraplan
             std::string label;
             /** \brief Empty, or one flag per point: the segment ending at that point is driven in
                 reverse (drawn dashed, in a lighter shade). */
-            std::vector<bool> reverse;
+            std::vector<bool> reverse{};
             /** \brief Vehicle footprints along the path (closed polygons, pixel coordinates), drawn
                 as thin outlines. */
-            std::vector<std::vector<std::array<double, 2>>> outlines;
+            std::vector<std::vector<std::array<double, 2>>> outlines{};
         };
 
         /** \brief Headings [rad] of the start and goal (0 = east, counter-clockwise as the map is

@@ -85,12 +85,16 @@ terraplan_test(test_apps apps/test_plan_cli.cpp apps/test_bench_cli.cpp apps/tes
                apps/test_problem_keys.cpp
                apps/test_warp_input_cli.cpp
                apps/test_path_file.cpp
+               apps/test_vehicle_file.cpp
+               apps/test_vehicle_cli.cpp
                ${PROJECT_SOURCE_DIR}/apps/AtomicFile.cpp
                ${PROJECT_SOURCE_DIR}/apps/PathFile.cpp
                ${PROJECT_SOURCE_DIR}/apps/CommandLine.cpp
                ${PROJECT_SOURCE_DIR}/apps/IniFile.cpp
+               ${PROJECT_SOURCE_DIR}/apps/PointText.cpp
                ${PROJECT_SOURCE_DIR}/apps/ProblemKeys.cpp
                ${PROJECT_SOURCE_DIR}/apps/RunLimits.cpp
+               ${PROJECT_SOURCE_DIR}/apps/VehicleFile.cpp
                ${PROJECT_SOURCE_DIR}/apps/WarpInput.cpp)
 target_compile_definitions(test_apps PRIVATE TERRAPLAN_BINARY="$<TARGET_FILE:terraplan_app>")
 target_link_libraries(test_apps PRIVATE GDAL::GDAL)

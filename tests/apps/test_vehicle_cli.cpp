@@ -1,0 +1,321 @@
+// `terraplan plan --vehicle` and bench's vehicles, run as a user runs them: vehicle file errors,
+// headings, the point's byte-identical CSV, the grid planners' refusal, a car's path file and
+// the start whose footprint collides.
+
+#include "tests/support/CliRunner.h"
+#include "tests/support/TestRasters.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using terraplan::test::CliResult;
+using terraplan::test::describe;
+using terraplan::test::filesIn;
+using terraplan::test::readFile;
+using terraplan::test::tempDir;
+using terraplan::test::writeTextFile;
+
+namespace
+{
+    CliResult run(const std::string &command, const std::vector<std::string> &args)
+    {
+        return terraplan::test::runCommand(TERRAPLAN_BINARY, command, args);
+    }
+
+    /** A fresh, empty folder for the current test's outputs. */
+    std::string outDir()
+    {
+        const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
+        const std::string dir = tempDir() + "/vehicle_" + info->test_suite_name() + "_" + info->name();
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+        return dir;
+    }
+
+    /** 80 x 40 cells of 0.5 m (40 x 20 m), paper colours: green (weight 1) everywhere but a
+        blocked block at columns 40-43, rows 0-9. */
+    const std::string &openMap()
+    {
+        static const std::string path = []
+        {
+            std::vector<std::uint8_t> px;
+            for (int y = 0; y < 40; ++y)
+                for (int x = 0; x < 80; ++x)
+                {
+                    const bool blocked = x >= 40 && x < 44 && y < 10;
+                    px.insert(px.end(), {0, static_cast<std::uint8_t>(blocked ? 0 : 255), 0});
+                }
+            return terraplan::test::writeImage("vehicle_open.png", 80, 40, 3, px);
+        }();
+        return path;
+    }
+
+    std::vector<std::string> mapArgs()
+    {
+        return {"--map", openMap(), "--legend", "paper", "--cell-size", "0.5"};
+    }
+
+    std::vector<std::string> planArgs(std::vector<std::string> extra)
+    {
+        auto args = mapArgs();
+        args.insert(args.end(), extra.begin(), extra.end());
+        return args;
+    }
+
+    std::vector<std::string> lines(const std::string &text)
+    {
+        std::vector<std::string> out;
+        std::istringstream in(text);
+        for (std::string line; std::getline(in, line);)
+            out.push_back(line);
+        return out;
+    }
+
+    std::vector<std::string> fields(const std::string &line)
+    {
+        std::vector<std::string> out;
+        std::istringstream in(line);
+        for (std::string f; std::getline(in, f, ',');)
+            out.push_back(f);
+        return out;
+    }
+
+    /** Whether this build plans for vehicles (the collision and cost parts of issue 14). */
+    bool vehiclesBuilt()
+    {
+        const auto r = run("plan", planArgs({"--vehicle", "car", "--start", "10,30,0", "--goal", "12,30,0", "--planner",
+                                             "RRTConnect", "--time", "0.5"}));
+        return r.err.find("no vehicle collision and cost yet") == std::string::npos;
+    }
+}  // namespace
+
+TEST(VehicleCli, EachVehicleFileErrorIsOneLineExitTwoNothingWritten)
+{
+    const std::string base = "[vehicle]\nlength = 4\nwidth = 2\nturning_radius = 5\n";
+    struct Case
+    {
+        std::string name, text, expected;
+    };
+    const Case cases[] = {
+        {"nolength.ini", "[vehicle]\nwidth = 2\nturning_radius = 5\n", "nolength.ini: [vehicle] length: missing"},
+        {"zerowidth.ini", "[vehicle]\nlength = 4\nwidth = 0\nturning_radius = 5\n",
+         "zerowidth.ini:3: [vehicle] width: '0' must be a number > 0"},
+        {"noradius.ini", "[vehicle]\nlength = 4\nwidth = 2\n", "noradius.ini: [vehicle] turning_radius: missing"},
+        {"negradius.ini", "[vehicle]\nlength = 4\nwidth = 2\nturning_radius = -1\n",
+         "negradius.ini:4: [vehicle] turning_radius: '-1' must be a number > 0"},
+        {"unknown.ini", base + "wheels = 4\n", "unknown.ini:5: [vehicle] wheels: unknown key"},
+        {"badnumber.ini", "[vehicle]\nlength = 4m\nwidth = 2\nturning_radius = 5\n",
+         "badnumber.ini:2: [vehicle] length: '4m' is not a number"},
+        {"concave.ini", "[vehicle]\nfootprint = 0,0 4,0 2,1 4,2 0,2\nturning_radius = 5\n",
+         "concave.ini:2: [vehicle] footprint:"},
+        {"factor.ini", base + "reverse = true\nreverse_factor = 0.9\n",
+         "factor.ini:6: [vehicle] reverse_factor: '0.9' must be a number >= 1"},
+    };
+    for (const auto &c : cases)
+    {
+        const std::string dir = outDir();
+        const std::string file = writeTextFile(c.name, c.text);
+        const auto r = run("plan", planArgs({"--vehicle", file, "--start", "10,30,0", "--goal", "70,30,0", "--path",
+                                             dir + "/p.csv", "--image", dir + "/p.png"}));
+        EXPECT_EQ(r.code, 2) << describe(r);
+        EXPECT_EQ(r.out, "") << describe(r);
+        const auto err = lines(r.err);
+        ASSERT_EQ(err.size(), 1u) << describe(r);
+        EXPECT_NE(err[0].find(c.expected), std::string::npos) << c.name << ": " << err[0];
+        EXPECT_NE(err[0].find(file), std::string::npos) << err[0];
+        EXPECT_TRUE(filesIn(dir).empty()) << c.name;
+    }
+}
+
+TEST(VehicleCli, HeadingsAreForVehiclesAndVehiclesNeedThem)
+{
+    const auto point = run("plan", planArgs({"--start", "10,30,90", "--goal", "70,30"}));
+    EXPECT_EQ(point.code, 2) << describe(point);
+    EXPECT_NE(point.err.find("--vehicle"), std::string::npos) << point.err;
+    EXPECT_NE(point.err.find("start 10,30,90"), std::string::npos) << point.err;
+
+    const auto car = run("plan", planArgs({"--vehicle", "car", "--start", "10,30,0", "--goal", "70,30"}));
+    EXPECT_EQ(car.code, 2) << describe(car);
+    EXPECT_NE(car.err.find("goal 70,30: the car needs a heading"), std::string::npos) << car.err;
+
+    for (const char *bad : {"nan", "inf", "-inf", "x"})
+    {
+        const auto r =
+            run("plan", planArgs({"--vehicle", "car", "--start", std::string("10,30,") + bad, "--goal", "70,30,0"}));
+        EXPECT_EQ(r.code, 2) << describe(r);
+        EXPECT_NE(r.err.find("is not a finite number of degrees"), std::string::npos) << r.err;
+        EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+    }
+}
+
+TEST(VehicleCli, PointVehicleWritesTheSameBytesAsNoVehicle)
+{
+    const std::string dir = outDir();
+    const auto plain = run("plan", planArgs({"--start", "10,30", "--goal", "70,5", "--path", dir + "/plain.csv"}));
+    ASSERT_EQ(plain.code, 0) << describe(plain);
+    const auto point = run(
+        "plan", planArgs({"--vehicle", "point", "--start", "10,30", "--goal", "70,5", "--path", dir + "/point.csv"}));
+    ASSERT_EQ(point.code, 0) << describe(point);
+    const std::string a = readFile(dir + "/plain.csv"), b = readFile(dir + "/point.csv");
+    EXPECT_FALSE(a.empty());
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(a.rfind("x,y\n", 0), 0u) << a;  // no vehicle columns
+    // The report is the same too, but for the time and memory figures.
+    EXPECT_EQ(plain.out.substr(0, plain.out.find("time_s")), point.out.substr(0, point.out.find("time_s")));
+}
+
+TEST(VehicleCli, GridPlannersRefuseAVehicle)
+{
+    for (const char *planner : {"GridDijkstra", "GridAStar", "NIACO"})
+    {
+        const std::string dir = outDir();
+        const auto r = run("plan", planArgs({"--vehicle", "car", "--planner", planner, "--start", "10,30,0", "--goal",
+                                             "70,30,0", "--path", dir + "/p.csv"}));
+        EXPECT_EQ(r.code, 2) << describe(r);
+        EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+        EXPECT_NE(r.err.find(std::string(planner) + " plans for a point robot on the 2D lattice; use --vehicle "
+                                                    "point, or an OMPL planner (e.g. RRTstar, BITstar) for the car"),
+                  std::string::npos)
+            << r.err;
+        EXPECT_TRUE(filesIn(dir).empty());
+    }
+    // The point keeps them.
+    const auto point = run(
+        "plan", planArgs({"--vehicle", "point", "--planner", "GridDijkstra", "--start", "10,30", "--goal", "70,30"}));
+    EXPECT_EQ(point.code, 0) << describe(point);
+}
+
+TEST(VehicleCli, BenchRefusesGridPlannersAndMixedVehiclesAtConfigReading)
+{
+    const std::string dir = outDir();
+    const std::string head = "[problem]\nmap = " + openMap() + "\nlegend = paper\ncell_size = 0.5\n";
+    const std::string query =
+        "[query.q]\nstart = 10,30,0\ngoal = 70,30,0\n[benchmark]\ntime_limit = 0.2\n"
+        "run_count = 1\n";
+    const std::string grid = writeTextFile(
+        "vgrid.cfg", head + "vehicle = car\n" + query + "[planner.RRTstar]\n[planner.astar]\ntype = GridAStar\n");
+    auto r = run("bench", {grid, "--output", dir + "/grid", "--no-plots"});
+    EXPECT_EQ(r.code, 2) << describe(r);
+    EXPECT_NE(r.err.find("vgrid.cfg: [planner.astar]: GridAStar plans for a point robot"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir + "/grid"));
+
+    const std::string both = writeTextFile("vboth.cfg", head + "vehicle = car\n" + query +
+                                                            "[vehicle]\nlength = 4\nwidth = 2\nturning_radius = 5\n"
+                                                            "[planner.RRTstar]\n");
+    r = run("bench", {both, "--output", dir + "/both", "--no-plots"});
+    EXPECT_EQ(r.code, 2) << describe(r);
+    EXPECT_NE(r.err.find("vboth.cfg:5: [problem] vehicle: give vehicle = in [problem] or a [vehicle] section"),
+              std::string::npos)
+        << r.err;
+
+    const std::string noHeading =
+        writeTextFile("vnohead.cfg", head +
+                                         "vehicle = car\n[query.q]\nstart = 10,30\ngoal = 70,30,0\n"
+                                         "[planner.RRTstar]\n");
+    r = run("bench", {noHeading, "--output", dir + "/nohead", "--no-plots"});
+    EXPECT_EQ(r.code, 2) << describe(r);
+    EXPECT_NE(r.err.find("[query.q] start: '10,30': the car needs a heading"), std::string::npos) << r.err;
+
+    const std::string badSection =
+        writeTextFile("vbadsec.cfg", head + query + "[vehicle]\nlength = 4\nwidth = 2\n[planner.RRTstar]\n");
+    r = run("bench", {badSection, "--output", dir + "/badsec", "--no-plots"});
+    EXPECT_EQ(r.code, 2) << describe(r);
+    EXPECT_NE(r.err.find("vbadsec.cfg: [vehicle] turning_radius: missing"), std::string::npos) << r.err;
+}
+
+TEST(VehicleCli, StartWhoseFootprintCollidesSaysSoAndByHowMuch)
+{
+    if (!vehiclesBuilt())
+        GTEST_SKIP() << "this build has no vehicle collision and cost yet";
+    const std::string dir = outDir();
+    // The reference point (column 38) is on a free cell, 1 m before the block; the car's nose
+    // reaches 3.5 m ahead.
+    const auto r =
+        run("plan", planArgs({"--vehicle", "car", "--start", "38,5,0", "--goal", "70,30,0", "--path", dir + "/p.csv"}));
+    EXPECT_EQ(r.code, 2) << describe(r);
+    ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
+    EXPECT_NE(r.err.find("start 38,5,0: the car's footprint overlaps "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("blocked cells (by up to "), std::string::npos) << r.err;
+    EXPECT_TRUE(filesIn(dir).empty());
+    // Turned round, the car's body is clear of the block.
+    const auto clear = run("plan", planArgs({"--vehicle", "car", "--start", "38,5,180", "--goal", "10,5,180",
+                                             "--planner", "RRTConnect", "--seed", "1", "--time", "2"}));
+    EXPECT_NE(clear.code, 2) << describe(clear);
+    // Leaving the map.
+    const auto edge = run("plan", planArgs({"--vehicle", "car", "--start", "1,20,180", "--goal", "70,30,0"}));
+    EXPECT_EQ(edge.code, 2) << describe(edge);
+    EXPECT_NE(edge.err.find("footprint leaves the map"), std::string::npos) << edge.err;
+}
+
+TEST(VehicleCli, CarPathHasHeadingsAndDirectionsConsistentWithTheStates)
+{
+    if (!vehiclesBuilt())
+        GTEST_SKIP() << "this build has no vehicle collision and cost yet";
+    const std::string forward =
+        writeTextFile("forward.ini", "[vehicle]\nlength = 4.5\nwidth = 1.8\nrear_overhang = 1\nturning_radius = 5\n");
+    for (const std::string &vehicle : {std::string("car"), forward})
+    {
+        const std::string dir = outDir();
+        const auto r = run(
+            "plan", planArgs({"--vehicle", vehicle, "--start", "10,30,0", "--goal", "70,30,180", "--seed", "1",
+                              "--iterations", "1500", "--path", dir + "/p.csv", "--json", "--image", dir + "/p.png"}));
+        ASSERT_EQ(r.code, 0) << describe(r);
+        EXPECT_NE(r.out.find("\"vehicle\": {\"name\": "), std::string::npos) << r.out;
+        EXPECT_NE(r.out.find("\"length_m\": "), std::string::npos) << r.out;
+        EXPECT_TRUE(fs::exists(dir + "/p.png"));
+        const auto rows = lines(readFile(dir + "/p.csv"));
+        ASSERT_GE(rows.size(), 3u);
+        EXPECT_EQ(rows[0], "x,y,heading_deg,direction");
+        const auto first = fields(rows[1]), last = fields(rows.back());
+        ASSERT_EQ(first.size(), 4u);
+        EXPECT_NEAR(std::stod(first[0]), 10.5, 1e-9);
+        EXPECT_NEAR(std::stod(first[1]), 30.5, 1e-9);
+        EXPECT_NEAR(std::stod(first[2]), 0.0, 1e-9);
+        EXPECT_NEAR(std::stod(last[0]), 70.5, 1e-9);
+        EXPECT_NEAR(std::abs(std::stod(last[2])), 180.0, 1e-9);
+        bool anyReverse = false;
+        for (std::size_t i = 1; i < rows.size(); ++i)
+        {
+            const auto f = fields(rows[i]);
+            ASSERT_EQ(f.size(), 4u) << rows[i];
+            const double h = std::stod(f[2]);
+            EXPECT_TRUE(h > -180.0 && h <= 180.0) << rows[i];
+            EXPECT_TRUE(f[3] == "forward" || f[3] == "reverse") << rows[i];
+            anyReverse = anyReverse || f[3] == "reverse";
+        }
+        if (vehicle == forward)
+        {
+            EXPECT_FALSE(anyReverse) << "a forward-only vehicle reversed";
+        }
+    }
+}
+
+TEST(VehicleCli, BenchWithAVehicleSectionRecordsItsParameters)
+{
+    if (!vehiclesBuilt())
+        GTEST_SKIP() << "this build has no vehicle collision and cost yet";
+    const std::string dir = outDir();
+    const std::string cfg = writeTextFile(
+        "vbench.cfg", "[problem]\nmap = " + openMap() +
+                          "\nlegend = paper\ncell_size = 0.5\n[vehicle]\nname = van\nlength = 5\nwidth = 2\n"
+                          "turning_radius = 6\nreverse = true\nreverse_factor = 3\n"
+                          "[query.q]\nstart = 10,30,0\ngoal = 70,30,90\n[benchmark]\ntime_limit = 1\n"
+                          "iterations = 500\nrun_count = 2\nseed = 2\n[planner.RRTstar]\n");
+    const auto r = run("bench", {cfg, "--output", dir + "/out", "--no-plots"});
+    ASSERT_EQ(r.code, 0) << describe(r);
+    const std::string db = dir + "/out/benchmark.db";
+    EXPECT_EQ(terraplan::test::sqlite(db,
+                                      "SELECT \"vehicle name\", \"vehicle length\", \"vehicle width\", "
+                                      "\"vehicle turning radius\", \"vehicle reverse\", \"vehicle reverse factor\" "
+                                      "FROM experiments"),
+              "van|5.0|2.0|6.0|1|3.0");
+    EXPECT_EQ(terraplan::test::sqlite(db, "SELECT count(*) FROM runs"), "2");
+    EXPECT_TRUE(fs::exists(dir + "/out/q.png"));
+}
