@@ -15,6 +15,7 @@
 #include "apps/Simplify.h"
 #include "apps/VehicleFile.h"
 #include "apps/VehicleProblem.h"
+#include <terraplan/maps/TextEscape.h>
 #include <terraplan/objectives/RoadCost.h>
 #include <terraplan/objectives/LatticeView.h>
 #include <terraplan/ompl_ext/GridPlanner.h>
@@ -245,11 +246,12 @@ namespace
         for (const auto &[pose, what, text] : {std::tuple(start, "start", o.start), std::tuple(goal, "goal", o.goal)})
         {
             if (pose.headingDegrees && o.problem.vehicle.isPoint())
-                throw std::invalid_argument(std::string(what) + " " + text +
+                throw std::invalid_argument(std::string(what) + " '" + terraplan::maps::escapeText(text) + "'" +
                                             ": a heading is for a vehicle (--vehicle car or --vehicle FILE); the "
                                             "point robot takes X,Y");
             if (!pose.headingDegrees && !o.problem.vehicle.isPoint())
-                throw std::invalid_argument(std::string(what) + " " + text + ": the " + o.problem.vehicle.name +
+                throw std::invalid_argument(std::string(what) + " '" + terraplan::maps::escapeText(text) + "'" +
+                                            ": the " + o.problem.vehicle.name +
                                             " needs a heading: X,Y,HEADING [deg] (0 = east, 90 = north, "
                                             "counter-clockwise)");
         }

@@ -1,5 +1,6 @@
 #include "apps/VehicleProblem.h"
 
+#include <terraplan/maps/TextEscape.h>
 #include <terraplan/state_spaces/RasterProblem.h>
 #include <terraplan/state_spaces/VehicleSpaceInformation.h>
 #include <terraplan/state_spaces/VehicleStateSpace.h>
@@ -69,14 +70,14 @@ void terraplan::apps::checkQueryPose(const Problem &problem, const QueryPose &po
     if (!problem.forVehicle())
     {
         if (pose.headingDegrees)
-            throw std::invalid_argument(what + " " + text +
+            throw std::invalid_argument(what + " '" + maps::escapeText(text) + "'" +
                                         ": a heading is for a vehicle (--vehicle car or --vehicle FILE); the point "
                                         "robot takes X,Y");
         checkPoint(problem, pose.point, what);
         return;
     }
     if (!pose.headingDegrees)
-        throw std::invalid_argument(what + " " + text + ": the " + problem.vehicle.name +
+        throw std::invalid_argument(what + " '" + maps::escapeText(text) + "'" + ": the " + problem.vehicle.name +
                                     " needs a heading: X,Y,HEADING [deg] (0 = east, 90 = north, counter-clockwise)");
 #ifdef TERRAPLAN_APPS_VEHICLES
     const auto *checker =
@@ -94,8 +95,8 @@ void terraplan::apps::checkQueryPose(const Problem &problem, const QueryPose &po
               (report.blockedCells == 1 ? "" : "s") + " (by up to " + metres(report.penetration) + " m)";
     if (report.leavesMap)
         why += (why.empty() ? "" : " and ") + std::string("leaves the map (by ") + metres(report.outside) + " m)";
-    throw std::invalid_argument(what + " " + text + ": the " + problem.vehicle.name + "'s footprint " + why + " on " +
-                                problem.roads->source());
+    throw std::invalid_argument(what + " '" + maps::escapeText(text) + "'" + ": the " + problem.vehicle.name +
+                                "'s footprint " + why + " on " + problem.roads->source());
 #endif
 }
 

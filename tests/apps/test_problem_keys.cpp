@@ -35,6 +35,8 @@ namespace
                 return "100";
             case ProblemValueKind::WARP:
                 return "none";
+            case ProblemValueKind::VEHICLE:
+                return "car";
             default:
                 return "1";
         }
@@ -126,7 +128,7 @@ TEST(ProblemKeys, NamesAreUniqueAndEachDialectSpellsItsOwnWay)
     // As bench's "unknown key" message has always listed them (roads is mask's synonym).
     EXPECT_EQ(terraplan::apps::iniProblemKeyList(),
               "map, legend, mask, weights, weight, nodata, cell_size, dem, "
-              "z_scale, z_offset, k_up, k_down, max_grade, max_cells, cost, warp");
+              "z_scale, z_offset, k_up, k_down, max_grade, max_cells, cost, warp, vehicle");
 }
 
 TEST(ProblemKeys, BenchReadsValuesRelativeToTheConfigAndChecksThem)
@@ -180,6 +182,7 @@ TEST(ProblemKeys, EachKeySetsItsField)
     EXPECT_EQ(spec.dem, "no_such_file.png");
     EXPECT_EQ(spec.map.limits.maxCells, 100u);
     EXPECT_EQ(spec.cost, "exact");
+    EXPECT_EQ(spec.vehicle.name, "car");
     // The same again with other numbers, for the fields that had 1 as their default.
     for (const char *ini : {"z_scale", "z_offset", "k_up", "k_down", "max_grade"})
         terraplan::apps::readIniProblemKey(place, *terraplan::apps::findIniProblemKey(ini), {ini, "0.25", 1}, "", spec);

@@ -139,11 +139,11 @@ TEST(VehicleCli, HeadingsAreForVehiclesAndVehiclesNeedThem)
     const auto point = run("plan", planArgs({"--start", "10,30,90", "--goal", "70,30"}));
     EXPECT_EQ(point.code, 2) << describe(point);
     EXPECT_NE(point.err.find("--vehicle"), std::string::npos) << point.err;
-    EXPECT_NE(point.err.find("start 10,30,90"), std::string::npos) << point.err;
+    EXPECT_NE(point.err.find("start '10,30,90'"), std::string::npos) << point.err;
 
     const auto car = run("plan", planArgs({"--vehicle", "car", "--start", "10,30,0", "--goal", "70,30"}));
     EXPECT_EQ(car.code, 2) << describe(car);
-    EXPECT_NE(car.err.find("goal 70,30: the car needs a heading"), std::string::npos) << car.err;
+    EXPECT_NE(car.err.find("goal '70,30': the car needs a heading"), std::string::npos) << car.err;
 
     for (const char *bad : {"nan", "inf", "-inf", "x"})
     {
@@ -241,7 +241,7 @@ TEST(VehicleCli, StartWhoseFootprintCollidesSaysSoAndByHowMuch)
         run("plan", planArgs({"--vehicle", "car", "--start", "38,5,0", "--goal", "70,30,0", "--path", dir + "/p.csv"}));
     EXPECT_EQ(r.code, 2) << describe(r);
     ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
-    EXPECT_NE(r.err.find("start 38,5,0: the car's footprint overlaps "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("start '38,5,0': the car's footprint overlaps "), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("blocked cells (by up to "), std::string::npos) << r.err;
     EXPECT_TRUE(filesIn(dir).empty());
     // Turned round, the car's body is clear of the block.
