@@ -4,11 +4,19 @@ terraplan_library(objectives
     src/LatticeView.cpp
     src/RoadCost.cpp
     src/RoadCostObjective.cpp
+    src/VehicleCurveCost.cpp
+    src/VehiclePathScore.cpp
+    src/VehicleRoadObjective.cpp
+    src/VehicleSlopeObjective.cpp
     src/WeightedSlopeObjective.cpp
   HEADERS
     LatticeView.h
     RoadCost.h
     RoadCostObjective.h
     SlopeModel.h
+    VehicleCurveCost.h
+    VehiclePathScore.h
+    VehicleRoadObjective.h
+    VehicleSlopeObjective.h
     WeightedSlopeObjective.h
   PUBLIC_DEPS terraplan_state_spaces terraplan_maps terraplan_ompl)
