@@ -9,11 +9,17 @@
 #include "tests/support/TestRasters.h"
 #include "tests/support/TestTerrain.h"
 
+#include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <gtest/gtest.h>
 
@@ -235,4 +241,52 @@ TEST(VehicleObjectives, PathScoreGivesCostLengthAndDirections)
     auto plane = std::make_shared<ob::RealVectorStateSpace>(2);
     plane->setBounds(0, 10);
     EXPECT_THROW(to::scoreVehiclePath(std::make_shared<ob::SpaceInformation>(plane), opt, path), ompl::Exception);
+}
+
+TEST(VehicleObjectives, InformedPlannersSolveWithTheHeuristics)
+{
+    // BIT* and Informed RRT* over a car on a uniform map, states valid inside the raster's bounds
+    // (the FCL footprint checker is another part's; the objective does not depend on it). BIT*
+    // tries the start -> goal edge first (its heuristic is the smallest f-value); on a uniform
+    // map that curve is the optimum, w x its length, and BIT* must return it.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    ompl::RNG::setSeed(14);
+    const float w = 2.f;
+    const auto roads = uniform(100, 100, 0.5, w);
+    for (const bool bit : {true, false})
+    {
+        const auto si = vehicleSi(*roads, car(true));
+        si->setStateValidityChecker([si](const ob::State *s) { return si->satisfiesBounds(s); });
+        si->setup();
+        const auto opt = to::makeVehicleRoadObjective(si, roads);
+        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+        ob::ScopedState<> start(si), goal(si);
+        set(start.get(), 30, 60, 0.3);
+        set(goal.get(), 70, 40, 0.6);  // ahead to the left: the shortest curve drives forwards
+        pdef->setStartAndGoalStates(start, goal);
+        pdef->setOptimizationObjective(opt);
+        ob::PlannerPtr planner;
+        if (bit)
+            planner = std::make_shared<ompl::geometric::BITstar>(si);
+        else
+            planner = std::make_shared<ompl::geometric::InformedRRTstar>(si);
+        planner->setProblemDefinition(pdef);
+        planner->setup();
+        ob::IterationTerminationCondition iterations(bit ? 20 : 300);
+        ASSERT_EQ(planner->solve(iterations), ob::PlannerStatus::EXACT_SOLUTION) << planner->getName();
+        const auto &path = *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+        const auto score = to::scoreVehiclePath(si, opt, path);
+        const auto *space = tss::vehicleSpaceOf(si->getStateSpace().get());
+        const double best = w * space->curveLengthBetween(start.get(), goal.get());
+        for (const auto &piece : space->curve(start.get(), goal.get()))
+            ASSERT_FALSE(piece.reverse);
+        EXPECT_NEAR(opt->costToGo(start.get(), pdef->getGoal().get()).value(), best, 1e-9);
+        EXPECT_NEAR(score.cost, pdef->getSolutionPath()->cost(opt).value(), 1e-9);
+        EXPECT_GE(score.cost, best * (1 - 1e-12)) << planner->getName();
+        EXPECT_GE(score.length, best / w * (1 - 1e-12));
+        if (bit)
+        {
+            EXPECT_NEAR(score.cost, best, 1e-9 * best);
+        }
+    }
 }
