@@ -1,6 +1,7 @@
 // The vehicle objectives (VehicleRoadObjective, VehicleSlopeObjective) over OMPL's Dubins and
 // Reeds-Shepp vehicle spaces: closed forms through states, admissible heuristics on random state
 // pairs, and the path score the path CSV uses.
+#include <terraplan/objectives/RoadCost.h>
 #include <terraplan/objectives/VehicleCurveCost.h>
 #include <terraplan/objectives/VehiclePathScore.h>
 #include <terraplan/objectives/VehicleRoadObjective.h>
@@ -288,5 +289,53 @@ TEST(VehicleObjectives, InformedPlannersSolveWithTheHeuristics)
         {
             EXPECT_NEAR(score.cost, best, 1e-9 * best);
         }
+    }
+}
+
+TEST(VehicleObjectives, MotionCostEqualsAFinePolylineAlongTheWholeCurve)
+{
+    // End to end: OMPL's curve between two random states, its pieces as 10,000 chords each, every
+    // chord's exact line integral, reversing pieces at the reverse factor.
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const int n = 80;
+    const mp::CellSize cell(0.5, 0.7);
+    const auto roads = terraplan::test::randomMap(rng, n, n, 0.0, true, cell);
+    for (const bool reverse : {false, true})
+    {
+        const auto si = vehicleSi(*roads, car(reverse));
+        const auto opt = to::makeVehicleRoadObjective(si, roads);
+        const auto *space = tss::vehicleSpaceOf(si->getStateSpace().get());
+        ob::ScopedState<> a(si), b(si);
+        int compared = 0;
+        for (int i = 0; i < 200; ++i)
+        {
+            set(a.get(), 20 + 40 * u(rng), 20 + 40 * u(rng), 2 * M_PI * u(rng));
+            set(b.get(), 20 + 40 * u(rng), 20 + 40 * u(rng), 2 * M_PI * u(rng));
+            const double got = opt->motionCost(a.get(), b.get()).value();
+            double want = 0.0;
+            for (const auto &piece : space->curve(a.get(), b.get()))
+            {
+                const int chords = 10000;
+                double sum = 0.0;
+                tss::Pose p = piece.start;
+                for (int k = 1; k <= chords; ++k)
+                {
+                    const tss::Pose q = piece.at(piece.length * k / chords);
+                    sum += to::exactSegmentCost(*roads, space->frame().pixelX(p), space->frame().pixelY(p),
+                                                space->frame().pixelX(q), space->frame().pixelY(q));
+                    p = q;
+                }
+                want += sum * (piece.reverse ? space->vehicle().reverseFactor : 1.0);
+            }
+            if (want == INF)
+            {
+                EXPECT_EQ(got, INF);
+                continue;
+            }
+            ++compared;
+            ASSERT_NEAR(got, want, 1e-6 * want) << "pair " << i;
+        }
+        EXPECT_GT(compared, 100);
     }
 }
