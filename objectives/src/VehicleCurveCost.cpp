@@ -67,8 +67,7 @@ namespace
         const tss::Pose end = piece.end();
         double xMin = std::min(piece.start.x, end.x), xMax = std::max(piece.start.x, end.x);
         double yMin = std::min(piece.start.y, end.y), yMax = std::max(piece.start.y, end.y);
-        thread_local std::vector<double> cuts;
-        cuts.clear();
+        thread_local std::vector<double> cuts;  // crossing angles along the arc [rad], reused
         for (int q = 0; q < 4; ++q)
         {
             cuts.clear();
@@ -108,7 +107,7 @@ namespace
         for (const double u1 : cuts)
         {
             if (u1 - u0 < terraplan::objectives::ARC_SLIVER)
-                continue;  // a corner pass or a repeated crossing: no length to charge
+                continue;  // a corner pass or a repeated crossing: merged into the next sub-arc
             const double mid = c.theta0 + c.sigma * 0.5 * (u0 + u1);
             const double x = (c.cx + c.radius * std::cos(mid)) / dx;
             const double y = -(c.cy + c.radius * std::sin(mid)) / dy;
