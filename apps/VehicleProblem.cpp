@@ -23,13 +23,6 @@
 
 namespace
 {
-    [[maybe_unused]] std::string metres(double v)
-    {
-        std::ostringstream s;
-        s << std::setprecision(3) << v;
-        return s.str();
-    }
-
     [[maybe_unused]] void needVehicles()
     {
 #ifndef TERRAPLAN_APPS_VEHICLES
@@ -89,14 +82,9 @@ void terraplan::apps::checkQueryPose(const Problem &problem, const QueryPose &po
     const auto report = checker->collisionReport(s.get());
     if (!report.collides())
         return;
-    std::string why;
-    if (report.blockedCells > 0)
-        why = "overlaps " + std::to_string(report.blockedCells) + " blocked cell" +
-              (report.blockedCells == 1 ? "" : "s") + " (by up to " + metres(report.penetration) + " m)";
-    if (report.leavesMap)
-        why += (why.empty() ? "" : " and ") + std::string("leaves the map (by ") + metres(report.outside) + " m)";
     throw std::invalid_argument(what + " '" + maps::escapeText(text) + "'" + ": the " + problem.vehicle.name +
-                                "'s footprint " + why + " on " + problem.roads->source());
+                                "'s footprint " + state_spaces::collisionText(report) + " on " +
+                                problem.roads->source());
 #endif
 }
 
