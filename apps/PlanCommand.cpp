@@ -454,8 +454,11 @@ namespace
         std::cout << std::setprecision(10) << "planner       " << o.planner << "\n"
                   << "status        " << r.status << "\n"
                   << "cost          " << num(r.cost) << "  (" << problem.costDescription() << ")\n"
-                  << "paper_cost    " << num(r.paper)
-                  << "  (paper step model; the paper prints it + w(start) = " << num(r.paperPrinted) << ")\n"
+                  << "paper_cost    "
+                  << (problem.forVehicle() ? std::string("-  (the paper's step model is for a point robot)")
+                                           : num(r.paper) + "  (paper step model; the paper prints it + w(start) = " +
+                                                 num(r.paperPrinted) + ")")
+                  << "\n"
                   << "time_s        " << num(r.seconds) << "\n"
                   << "memory_bytes  " << r.memory << "\n"
                   << "expansions    " << optionalText(r.expansions, "-") << "\n"

@@ -235,17 +235,17 @@ TEST(VehicleCli, StartWhoseFootprintCollidesSaysSoAndByHowMuch)
     if (!vehiclesBuilt())
         GTEST_SKIP() << "this build has no vehicle collision and cost yet";
     const std::string dir = outDir();
-    // The reference point (column 38) is on a free cell, 1 m before the block; the car's nose
-    // reaches 3.5 m ahead.
+    // The reference point (column 36) is on a free cell, 1.75 m before the block; the car's nose
+    // reaches 3.5 m ahead, its rear 1 m behind.
     const auto r =
-        run("plan", planArgs({"--vehicle", "car", "--start", "38,5,0", "--goal", "70,30,0", "--path", dir + "/p.csv"}));
+        run("plan", planArgs({"--vehicle", "car", "--start", "36,5,0", "--goal", "70,30,0", "--path", dir + "/p.csv"}));
     EXPECT_EQ(r.code, 2) << describe(r);
     ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
-    EXPECT_NE(r.err.find("start '38,5,0': the car's footprint overlaps "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("start '36,5,0': the car's footprint overlaps "), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("blocked cells (by up to "), std::string::npos) << r.err;
     EXPECT_TRUE(filesIn(dir).empty());
     // Turned round, the car's body is clear of the block.
-    const auto clear = run("plan", planArgs({"--vehicle", "car", "--start", "38,5,180", "--goal", "10,5,180",
+    const auto clear = run("plan", planArgs({"--vehicle", "car", "--start", "36,5,180", "--goal", "10,5,180",
                                              "--planner", "RRTConnect", "--seed", "1", "--time", "2"}));
     EXPECT_NE(clear.code, 2) << describe(clear);
     // Leaving the map.
@@ -264,8 +264,8 @@ TEST(VehicleCli, CarPathHasHeadingsAndDirectionsConsistentWithTheStates)
     {
         const std::string dir = outDir();
         const auto r = run(
-            "plan", planArgs({"--vehicle", vehicle, "--start", "10,30,0", "--goal", "70,30,180", "--seed", "1",
-                              "--iterations", "1500", "--path", dir + "/p.csv", "--json", "--image", dir + "/p.png"}));
+            "plan", planArgs({"--vehicle", vehicle, "--start", "10,30,0", "--goal", "60,30,180", "--seed", "1",
+                              "--iterations", "500", "--path", dir + "/p.csv", "--json", "--image", dir + "/p.png"}));
         ASSERT_EQ(r.code, 0) << describe(r);
         EXPECT_NE(r.out.find("\"vehicle\": {\"name\": "), std::string::npos) << r.out;
         EXPECT_NE(r.out.find("\"length_m\": "), std::string::npos) << r.out;
@@ -278,7 +278,7 @@ TEST(VehicleCli, CarPathHasHeadingsAndDirectionsConsistentWithTheStates)
         EXPECT_NEAR(std::stod(first[0]), 10.5, 1e-9);
         EXPECT_NEAR(std::stod(first[1]), 30.5, 1e-9);
         EXPECT_NEAR(std::stod(first[2]), 0.0, 1e-9);
-        EXPECT_NEAR(std::stod(last[0]), 70.5, 1e-9);
+        EXPECT_NEAR(std::stod(last[0]), 60.5, 1e-9);
         EXPECT_NEAR(std::abs(std::stod(last[2])), 180.0, 1e-9);
         bool anyReverse = false;
         for (std::size_t i = 1; i < rows.size(); ++i)
@@ -311,10 +311,10 @@ TEST(VehicleCli, BenchWithAVehicleSectionRecordsItsParameters)
     const auto r = run("bench", {cfg, "--output", dir + "/out", "--no-plots"});
     ASSERT_EQ(r.code, 0) << describe(r);
     const std::string db = dir + "/out/benchmark.db";
+    // ompl_benchmark_statistics makes a column of each "words TYPE" property without its spaces.
     EXPECT_EQ(terraplan::test::sqlite(db,
-                                      "SELECT \"vehicle name\", \"vehicle length\", \"vehicle width\", "
-                                      "\"vehicle turning radius\", \"vehicle reverse\", \"vehicle reverse factor\" "
-                                      "FROM experiments"),
+                                      "SELECT vehiclename, vehiclelength, vehiclewidth, vehicleturningradius, "
+                                      "vehiclereverse, vehiclereversefactor FROM experiments"),
               "van|5.0|2.0|6.0|1|3.0");
     EXPECT_EQ(terraplan::test::sqlite(db, "SELECT count(*) FROM runs"), "2");
     EXPECT_TRUE(fs::exists(dir + "/out/q.png"));
