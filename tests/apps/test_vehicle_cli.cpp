@@ -5,6 +5,9 @@
 #include "tests/support/CliRunner.h"
 #include "tests/support/TestRasters.h"
 
+#include <gdal.h>
+#include <ogr_api.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -318,4 +321,56 @@ TEST(VehicleCli, BenchWithAVehicleSectionRecordsItsParameters)
               "van|5.0|2.0|6.0|1|3.0");
     EXPECT_EQ(terraplan::test::sqlite(db, "SELECT count(*) FROM runs"), "2");
     EXPECT_TRUE(fs::exists(dir + "/out/q.png"));
+}
+
+TEST(VehicleCli, VectorPathIsTheDrivenCurveWithTheVehiclesAttributes)
+{
+    if (!vehiclesBuilt())
+        GTEST_SKIP() << "this build has no vehicle collision and cost yet";
+    const std::string dir = outDir();
+    const auto r = run("plan", planArgs({"--vehicle", "car", "--start", "10,30,0", "--goal", "60,30,180", "--seed", "1",
+                                         "--iterations", "300", "--path", dir + "/p.gpkg"}));
+    ASSERT_EQ(r.code, 0) << describe(r);
+    const auto csv = run("plan", planArgs({"--vehicle", "car", "--start", "10,30,0", "--goal", "60,30,180", "--seed",
+                                           "1", "--iterations", "300", "--path", dir + "/p.csv"}));
+    ASSERT_EQ(csv.code, 0) << describe(csv);
+    const std::size_t states = lines(readFile(dir + "/p.csv")).size() - 1;
+
+    GDALAllRegister();
+    GDALDatasetH ds =
+        GDALOpenEx((dir + "/p.gpkg").c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr);
+    ASSERT_NE(ds, nullptr);
+    OGRLayerH layer = GDALDatasetGetLayer(ds, 0);
+    ASSERT_NE(layer, nullptr);
+    OGRFeatureH f = OGR_L_GetNextFeature(layer);
+    ASSERT_NE(f, nullptr);
+    EXPECT_STREQ(OGR_F_GetFieldAsString(f, OGR_F_GetFieldIndex(f, "vehicle")), "car");
+    EXPECT_DOUBLE_EQ(OGR_F_GetFieldAsDouble(f, OGR_F_GetFieldIndex(f, "veh_length")), 4.5);
+    EXPECT_DOUBLE_EQ(OGR_F_GetFieldAsDouble(f, OGR_F_GetFieldIndex(f, "veh_width")), 1.8);
+    EXPECT_DOUBLE_EQ(OGR_F_GetFieldAsDouble(f, OGR_F_GetFieldIndex(f, "turn_rad")), 5.0);
+    EXPECT_EQ(OGR_F_GetFieldAsInteger(f, OGR_F_GetFieldIndex(f, "reverse")), 1);
+    EXPECT_DOUBLE_EQ(OGR_F_GetFieldAsDouble(f, OGR_F_GetFieldIndex(f, "rev_factor")), 2.0);
+    const double length = OGR_F_GetFieldAsDouble(f, OGR_F_GetFieldIndex(f, "length_m"));
+    OGRGeometryH line = OGR_F_GetGeometryRef(f);
+    ASSERT_NE(line, nullptr);
+    const int n = OGR_G_GetPointCount(line);
+    // The curve, sampled every 0.5 m at most (1 px of 0.5 m cells; no CRS: pixel coordinates),
+    // from the start state to the goal state, as long as length_m says.
+    EXPECT_GT(static_cast<std::size_t>(n), states);
+    EXPECT_NEAR(OGR_G_GetX(line, 0), 10.5, 1e-9);
+    EXPECT_NEAR(OGR_G_GetY(line, 0), 30.5, 1e-9);
+    EXPECT_NEAR(OGR_G_GetX(line, n - 1), 60.5, 1e-9);
+    EXPECT_NEAR(OGR_G_GetY(line, n - 1), 30.5, 1e-9);
+    double polyline = 0.0;
+    for (int i = 1; i < n; ++i)
+    {
+        const double step =
+            std::hypot(OGR_G_GetX(line, i) - OGR_G_GetX(line, i - 1), OGR_G_GetY(line, i) - OGR_G_GetY(line, i - 1));
+        EXPECT_LE(step, 1.0 + 1e-6) << i;
+        polyline += 0.5 * step;  // [m]
+    }
+    EXPECT_LE(polyline, length + 1e-6);  // chords of the arcs are shorter than the arcs
+    EXPECT_GT(polyline, 0.99 * length);
+    OGR_F_Destroy(f);
+    GDALClose(ds);
 }
