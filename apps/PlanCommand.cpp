@@ -15,7 +15,6 @@
 #include "apps/Simplify.h"
 #include "apps/VehicleFile.h"
 #include "apps/VehicleProblem.h"
-#include <terraplan/maps/TextEscape.h>
 #include <terraplan/objectives/RoadCost.h>
 #include <terraplan/objectives/LatticeView.h>
 #include <terraplan/ompl_ext/GridPlanner.h>
@@ -40,7 +39,6 @@
 #include <iostream>
 #include <malloc.h>
 #include <sstream>
-#include <tuple>
 #include <unistd.h>
 
 namespace po = boost::program_options;
@@ -243,18 +241,8 @@ namespace
             ompl::RNG::setSeed(*o.seed);  // before any planner makes its RNG
         // The query's form (a heading or not) before the maps load.
         const auto start = parsePose(o.start, "start"), goal = parsePose(o.goal, "goal");
-        for (const auto &[pose, what, text] : {std::tuple(start, "start", o.start), std::tuple(goal, "goal", o.goal)})
-        {
-            if (pose.headingDegrees && o.problem.vehicle.isPoint())
-                throw std::invalid_argument(std::string(what) + " '" + terraplan::maps::escapeText(text) + "'" +
-                                            ": a heading is for a vehicle (--vehicle car or --vehicle FILE); the "
-                                            "point robot takes X,Y");
-            if (!pose.headingDegrees && !o.problem.vehicle.isPoint())
-                throw std::invalid_argument(std::string(what) + " '" + terraplan::maps::escapeText(text) + "'" +
-                                            ": the " + o.problem.vehicle.name +
-                                            " needs a heading: X,Y,HEADING [deg] (0 = east, 90 = north, "
-                                            "counter-clockwise)");
-        }
+        checkQueryHeading(o.problem.vehicle, start, "start", o.start);
+        checkQueryHeading(o.problem.vehicle, goal, "goal", o.goal);
         PlanInput in{buildProblem(o.problem), start, goal};
         if (!in.problem.note.empty())
             std::cerr << "terraplan: note: " << in.problem.note << std::endl;

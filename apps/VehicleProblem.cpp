@@ -57,21 +57,28 @@ void terraplan::apps::wireVehicleProblem(Problem &p, const std::string &cost, co
 #endif
 }
 
+void terraplan::apps::checkQueryHeading(const state_spaces::VehicleModel &vehicle, const QueryPose &pose,
+                                        const std::string &what, const std::string &text)
+{
+    const std::string query = what + " '" + maps::escapeText(text) + "'";
+    if (pose.headingDegrees && vehicle.isPoint())
+        throw std::invalid_argument(query +
+                                    ": a heading is for a vehicle (--vehicle car or --vehicle FILE); the point "
+                                    "robot takes X,Y");
+    if (!pose.headingDegrees && !vehicle.isPoint())
+        throw std::invalid_argument(query + ": the " + vehicle.name +
+                                    " needs a heading: X,Y,HEADING [deg] (0 = east, 90 = north, counter-clockwise)");
+}
+
 void terraplan::apps::checkQueryPose(const Problem &problem, const QueryPose &pose, const std::string &what,
                                      const std::string &text)
 {
+    checkQueryHeading(problem.vehicle, pose, what, text);
     if (!problem.forVehicle())
     {
-        if (pose.headingDegrees)
-            throw std::invalid_argument(what + " '" + maps::escapeText(text) + "'" +
-                                        ": a heading is for a vehicle (--vehicle car or --vehicle FILE); the point "
-                                        "robot takes X,Y");
         checkPoint(problem, pose.point, what);
         return;
     }
-    if (!pose.headingDegrees)
-        throw std::invalid_argument(what + " '" + maps::escapeText(text) + "'" + ": the " + problem.vehicle.name +
-                                    " needs a heading: X,Y,HEADING [deg] (0 = east, 90 = north, counter-clockwise)");
 #ifdef TERRAPLAN_APPS_VEHICLES
     const auto *checker =
         dynamic_cast<const state_spaces::VehicleValidityChecker *>(problem.si->getStateValidityChecker().get());

@@ -24,6 +24,12 @@ namespace terraplan
             terrain the grade limit is the smaller of the vehicle's max_grade and \e slope.maxGrade. */
         void wireVehicleProblem(Problem &p, const std::string &cost, const objectives::SlopeParams &slope);
 
+        /** \brief Throws std::invalid_argument for a heading given to the point robot (naming
+            --vehicle) or a vehicle's query without one; \e what names the query ("start") and \e text
+            is the query as given. Needs no map. */
+        void checkQueryHeading(const state_spaces::VehicleModel &vehicle, const QueryPose &pose,
+                               const std::string &what, const std::string &text);
+
         /** \brief Throws std::invalid_argument when \e pose does not suit \e problem: a heading
             for the point robot (naming --vehicle), no heading for a vehicle, the point outside the
             map or on a blocked cell (the point), or a footprint that overlaps blocked cells or
