@@ -374,3 +374,18 @@ TEST(VehicleCli, VectorPathIsTheDrivenCurveWithTheVehiclesAttributes)
     OGR_F_Destroy(f);
     GDALClose(ds);
 }
+
+TEST(VehicleCli, GoalFacingWestIsSampledByBidirectionalPlanners)
+{
+    // 180 degrees is pi: the state must hold it as -pi, inside OMPL's SO2 bounds [-pi, pi), or a
+    // planner that samples the goal (RRTConnect, PRM, BIT*) finds no valid goal state.
+    if (!vehiclesBuilt())
+        GTEST_SKIP() << "this build has no vehicle collision and cost yet";
+    for (const char *planner : {"RRTConnect", "PRMstar"})
+    {
+        const auto r = run("plan", planArgs({"--vehicle", "car", "--start", "10,30,0", "--goal", "60,30,180",
+                                             "--planner", planner, "--seed", "1", "--iterations", "2000"}));
+        EXPECT_EQ(r.code, 0) << planner << ": " << describe(r);
+        EXPECT_EQ(r.err.find("valid"), std::string::npos) << planner << ": " << r.err;
+    }
+}
