@@ -305,6 +305,14 @@ namespace
         if (problem.forVehicle())
         {
             r.vehicle = terraplan::apps::scoreVehicle(problem, *path);
+            // The path as driven, state to state, through the vehicle's motion validator and the
+            // cost: a bidirectional planner may have validated a motion the other way round.
+            const bool valid = path->check();
+            if (!valid || !std::isfinite(r.vehicle->cost))
+                std::cerr << "terraplan: warning: the " << o.planner << " path "
+                          << (valid ? std::string("passes the motion check between its states, but its cost is ")
+                                    : "fails the " + problem.vehicle.name + "'s motion check between its states (cost ")
+                          << num(r.vehicle->cost) << (valid ? "" : ")") << ": do not drive it" << std::endl;
             for (const auto &s : r.vehicle->states)
                 r.points.push_back({s.x, s.y});
         }
