@@ -389,3 +389,30 @@ TEST(VehicleCli, GoalFacingWestIsSampledByBidirectionalPlanners)
         EXPECT_EQ(r.err.find("valid"), std::string::npos) << planner << ": " << r.err;
     }
 }
+
+TEST(VehicleCli, OnTerrainTheSmallerGradeLimitWins)
+{
+    if (!vehiclesBuilt())
+        GTEST_SKIP() << "this build has no vehicle collision and cost yet";
+    // A plane rising 0.05 m per metre eastwards under the open map (0.5 m cells, UTM 33N).
+    std::vector<float> z;
+    for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < 80; ++x)
+            z.push_back(static_cast<float>(0.05 * 0.5 * x));
+    const std::string dem = terraplan::test::writeFloatTiff(
+        "vehicle_plane.tif", 80, 40, z, std::nullopt, std::array<double, 6>{500000, 0.5, 0, 5000000, 0, -0.5}, 32633);
+    const std::string steep = writeTextFile("steep.ini",
+                                            "[vehicle]\nlength = 4.5\nwidth = 1.8\nturning_radius = 5\n"
+                                            "max_grade = 0.2\n");
+    const auto grade = [&](const std::string &maxGrade)
+    {
+        const auto r = run("plan", {"--roads", openMap(), "--dem", dem, "--vehicle", steep, "--max-grade", maxGrade,
+                                    "--start", "10,30,0", "--goal", "60,30,0", "--planner", "RRTConnect", "--seed", "1",
+                                    "--iterations", "500", "--json"});
+        EXPECT_EQ(r.code, 0) << describe(r);
+        const auto at = r.out.find("\"max_grade\": ");
+        return at == std::string::npos ? std::string("(none)") : r.out.substr(at + 13, r.out.find(',', at) - at - 13);
+    };
+    EXPECT_EQ(grade("0.5"), "0.2");  // the vehicle's
+    EXPECT_EQ(grade("0.1"), "0.1");  // --max-grade's
+}
