@@ -5,6 +5,9 @@
 #include "apps/PathImage.h"
 #include "apps/VehicleProblem.h"
 #include <terraplan/maps/ElevationMapIO.h>
+#include <terraplan/state_spaces/VehicleStateSpace.h>
+
+#include <ompl/base/spaces/SE2StateSpace.h>
 
 #include <filesystem>
 #include <iomanip>
@@ -19,12 +22,17 @@ namespace
     void writeSavedPaths(const terraplan::apps::BenchConfig &config, const std::string &stem, const std::string &dir,
                          const std::vector<terraplan::apps::SavedPath> &saved)
     {
-        for (const auto &[index, run, points] : saved)
+        for (const auto &[index, run, points, yaws] : saved)
         {
             std::ostringstream text;
             text << std::setprecision(17);
-            for (const auto &p : points)
-                text << p[0] << " " << p[1] << "\n";
+            for (std::size_t i = 0; i < points.size(); ++i)
+            {
+                text << points[i][0] << " " << points[i][1];
+                if (i < yaws.size())
+                    text << " " << yaws[i];  // OMPL.app's SE(2): x y yaw
+                text << "\n";
+            }
             fs::create_directories(dir + "/paths");
             terraplan::apps::writeFileBytes(dir + "/paths/" + stem + "_geometric_" + config.planners[index].name + "_" +
                                                 std::to_string(run) + ".path",
@@ -32,6 +40,16 @@ namespace
         }
     }
 }  // namespace
+
+std::vector<double> terraplan::apps::pathYaws(const ompl::geometric::PathGeometric &path)
+{
+    std::vector<double> yaws;
+    if (!state_spaces::vehicleSpaceOf(path.getSpaceInformation()->getStateSpace().get()))
+        return yaws;
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        yaws.push_back(path.getState(i)->as<ompl::base::SE2StateSpace::StateType>()->getYaw());
+    return yaws;
+}
 
 std::string terraplan::apps::benchPathsFile(const std::string &suffix)
 {
@@ -116,7 +134,8 @@ std::vector<std::string> terraplan::apps::writeQueryPicture(const BenchConfig &c
             drawn.push_back({it->second.points, plannerColour(pc.type, index), pc.name, {}, {}});
         legend.push_back(pc.name);
         if (config.savePaths == "shortest")
-            saved.push_back({index, it->second.run, it->second.points});
+            saved.push_back({index, it->second.run, it->second.points,
+                             it->second.path ? pathYaws(*it->second.path) : std::vector<double>()});
     }
     writeSavedPaths(config, query.name + suffix, dir, saved);
     writeQueryPaths(config, problem, query, suffix, dir, best);

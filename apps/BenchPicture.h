@@ -37,7 +37,12 @@ namespace terraplan
         {
             std::size_t planner, run;
             BenchPoints points;
+            std::vector<double> yaws{};  ///< a vehicle's headings [rad], one per point (empty: the point robot)
         };
+
+        /** \brief The headings [rad] of a vehicle path's states (empty when \e path is not a
+            vehicle's), as OMPL.app's SE(2) path files write them after x and y. */
+        std::vector<double> pathYaws(const ompl::geometric::PathGeometric &path);
 
         /** \brief The paper's colours for its planners (B, G, R), distinct others for the rest
             (by the configuration's \e index). */

@@ -169,7 +169,8 @@ namespace
             run["iteration limit reached BOOLEAN"] = std::to_string(iterations_->reached());
         const std::size_t runIndex = runsDone_[index]++;
         if (config_.savePaths == "all" && pdef->hasSolution())  // approximate ones too, as OMPL.app
-            saved.push_back({index, runIndex, pointsOf(pdef->getSolutionPath())});
+            saved.push_back({index, runIndex, pointsOf(pdef->getSolutionPath()),
+                             pathYaws(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>())});
         if (!pdef->hasExactSolution())
             return;
         const BenchPoints pts = pointsOf(pdef->getSolutionPath());

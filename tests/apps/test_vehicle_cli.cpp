@@ -310,7 +310,7 @@ TEST(VehicleCli, BenchWithAVehicleSectionRecordsItsParameters)
                           "\nlegend = paper\ncell_size = 0.5\n[vehicle]\nname = van\nlength = 5\nwidth = 2\n"
                           "turning_radius = 6\nreverse = true\nreverse_factor = 3\n"
                           "[query.q]\nstart = 10,30,0\ngoal = 70,30,90\n[benchmark]\ntime_limit = 1\n"
-                          "iterations = 500\nrun_count = 2\nseed = 2\n[planner.RRTstar]\n");
+                          "iterations = 500\nrun_count = 2\nseed = 2\nsave_paths = all\n[planner.RRTstar]\n");
     const auto r = run("bench", {cfg, "--output", dir + "/out", "--no-plots"});
     ASSERT_EQ(r.code, 0) << describe(r);
     const std::string db = dir + "/out/benchmark.db";
@@ -321,6 +321,18 @@ TEST(VehicleCli, BenchWithAVehicleSectionRecordsItsParameters)
               "van|5.0|2.0|6.0|1|3.0");
     EXPECT_EQ(terraplan::test::sqlite(db, "SELECT count(*) FROM runs"), "2");
     EXPECT_TRUE(fs::exists(dir + "/out/q.png"));
+    // OMPL.app's SE(2) path files: x y yaw per state, from the start to the goal (90 degrees).
+    const auto path = lines(readFile(dir + "/out/paths/q_geometric_RRTstar_0.path"));
+    ASSERT_GE(path.size(), 2u);
+    std::istringstream first(path.front()), last(path.back());
+    double x = 0, y = 0, yaw = 0;
+    first >> x >> y >> yaw;
+    EXPECT_NEAR(x, 10.5, 1e-9);
+    EXPECT_NEAR(y, 30.5, 1e-9);
+    EXPECT_NEAR(yaw, 0.0, 1e-9);
+    last >> x >> y >> yaw;
+    EXPECT_NEAR(x, 70.5, 1e-9);
+    EXPECT_NEAR(yaw, M_PI / 2, 1e-9);
 }
 
 TEST(VehicleCli, VectorPathIsTheDrivenCurveWithTheVehiclesAttributes)
