@@ -227,9 +227,15 @@ namespace
             for (const auto &q : c_.queries)
             {
                 const IniPlace w{c_.file, "query." + q.name};
-                for (const auto &[heading, key, text] :
-                     {std::tuple(q.startHeading, "start", q.startText), std::tuple(q.goalHeading, "goal", q.goalText)})
+                for (const auto &[heading, key, text, thetaLine] :
+                     {std::tuple(q.startHeading, "start", q.startText, q.startThetaLine),
+                      std::tuple(q.goalHeading, "goal", q.goalText, q.goalThetaLine)})
                 {
+                    if (heading && vehicle.isPoint() && thetaLine > 0)
+                        IniPlace{c_.file, "problem", thetaLine}.fail(
+                            std::string(key) + ".theta",
+                            "not applicable: a heading needs an SE(2) vehicle ([vehicle] or [problem] vehicle = "
+                            "car|FILE); the point robot's state is x, y");
                     if (heading && vehicle.isPoint())
                         w.fail(key, echoedText(text) +
                                         ": a heading is for a vehicle ([vehicle] or [problem] "
@@ -390,12 +396,13 @@ config (INI; '#' or ';' starts a comment; paths relative to the config file):
   [planner.NAME] type = REGISTRY_NAME (default NAME), then PARAM = VALUE lines
 OMPL.app's form (ompl_benchmark) is read too:
   [problem]      name = QUERY, start.x, start.y, goal.x, goal.y (pixels, as above),
+                 start.theta, goal.theta (a vehicle's headings [rad], counter-clockwise from east),
                  objective = exact | paper | slope (as cost), objective.threshold (a cost),
                  threshold (<= 1e-6: the goal state), sampler = uniform
   [planner]      rrtconnect=  (a new instance; any case; kpiece, bkpiece, lbkpiece, spars2 as
                  in OMPL.app), rrtconnect.range=100 (a parameter of the last instance),
                  rrtconnect.name=wide (its name; unnamed instances: RRTConnect, RRTConnect_2, ...)
-  refused, naming the key: world, robot (use map =), start.theta, goal.theta, start.z,
+  refused, naming the key: world, robot (use map =), start.z,
   *.axis.*, volume.*, control, solution_length, problem.* in [planner], objective = length,
   max_min_clearance or mechanical_work
 )";

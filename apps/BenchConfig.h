@@ -22,6 +22,7 @@ namespace terraplan
             /** \brief A vehicle's headings [deg] (start = X,Y,HEADING; 0 = east, counter-clockwise
                 as the map is seen); none for the point robot. */
             std::optional<double> startHeading, goalHeading;
+            int startThetaLine{0}, goalThetaLine{0};  ///< OMPL.app's start.theta, goal.theta lines (0: none)
         };
 
         /** \brief One planner configuration: [planner.NAME] with type (default NAME) and params. */

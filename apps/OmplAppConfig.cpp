@@ -6,7 +6,10 @@
 #include <terraplan/ompl_ext/PlannerRegistry.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 const char *const terraplan::apps::OMPL_APP_PROBLEM_KEYS =
@@ -24,9 +27,9 @@ namespace
         if (k == "world" || k == "robot")
             return "not applicable: OMPL.app's meshes; terraplan plans for a point vehicle on a raster (give map = "
                    "ROADS.png and legend = ..., or mask = ..., instead)";
-        if (k == "start.theta" || k == "goal.theta" || k.rfind("start.axis.", 0) == 0 || k.rfind("goal.axis.", 0) == 0)
-            return "not applicable: a heading needs an SE(2) vehicle, which terraplan does not have yet (a state is "
-                   "a point x, y)";
+        if (k.rfind("start.axis.", 0) == 0 || k.rfind("goal.axis.", 0) == 0)
+            return "not applicable: a vehicle's heading is start.theta, goal.theta [rad] (SE(2)); axis-angle "
+                   "rotations are SE(3)'s";
         if (k == "start.z" || k == "goal.z")
             return "not applicable: a state is a point x, y on the raster (the height comes from the dem)";
         if (k.rfind("volume.", 0) == 0)
@@ -96,7 +99,8 @@ bool terraplan::apps::OmplAppProblem::read(const IniPlace &place, const IniKey &
         readObjective(place, key, config.problem);
     else if (readSetting(place, key, config))
         return true;
-    else if (k == "name" || k == "start.x" || k == "start.y" || k == "goal.x" || k == "goal.y")
+    else if (k == "name" || k == "start.x" || k == "start.y" || k == "goal.x" || k == "goal.y" || k == "start.theta" ||
+             k == "goal.theta")
         query_[k] = {key.value, key.line};
     else if (!refusal(k).empty())
         place.fail(k, refusal(k));
@@ -144,6 +148,32 @@ std::optional<terraplan::apps::BenchQuery> terraplan::apps::OmplAppProblem::quer
     catch (const std::invalid_argument &e)
     {
         section.at(line("goal.x")).fail("goal.x, goal.y", e.what());
+    }
+    // OMPL.app's SE(2) headings [rad], counter-clockwise from x, as terraplan's (degrees, 0 = east,
+    // counter-clockwise as the map is seen): a vehicle's query.
+    struct Heading
+    {
+        const char *key;
+        std::optional<double> &heading;
+        std::string &text;
+        int &line;
+    };
+    for (const Heading &h : {Heading{"start.theta", q.startHeading, q.startText, q.startThetaLine},
+                             Heading{"goal.theta", q.goalHeading, q.goalText, q.goalThetaLine}})
+    {
+        const char *key = h.key;
+        auto &heading = h.heading;
+        auto &text = h.text;
+        if (!query_.count(key))
+            continue;
+        const auto theta = maps::parseFiniteNumber(value(key));
+        if (!theta)
+            section.at(line(key)).fail(key, echoedText(value(key)) + " is not a number (radians)");
+        heading = *theta * (180.0 / M_PI);
+        h.line = line(key);
+        std::ostringstream degrees;
+        degrees << std::setprecision(15) << *heading;
+        text += "," + degrees.str();
     }
     return q;
 }

@@ -428,3 +428,27 @@ TEST(VehicleCli, OnTerrainTheSmallerGradeLimitWins)
     EXPECT_EQ(grade("0.5"), "0.2");  // the vehicle's
     EXPECT_EQ(grade("0.1"), "0.1");  // --max-grade's
 }
+
+TEST(VehicleCli, OmplAppThetaIsAVehiclesHeadingInRadians)
+{
+    const std::string dir = outDir();
+    const std::string problem = "[problem]\nmap = " + openMap() +
+                                "\nlegend = paper\ncell_size = 0.5\nname = turn\nstart.x = 10\nstart.y = 30\n"
+                                "start.theta = 0\ngoal.x = 60\ngoal.y = 30\ngoal.theta = 3.14159265358979\n";
+    const std::string bench = "[benchmark]\ntime_limit = 1\niterations = 300\nrun_count = 1\n[planner]\nrrtconnect=\n";
+    // The point robot has no heading.
+    auto r =
+        run("bench", {writeTextFile("theta_point.cfg", problem + bench), "--output", dir + "/point", "--no-plots"});
+    EXPECT_EQ(r.code, 2) << describe(r);
+    EXPECT_NE(r.err.find("theta_point.cfg:8: [problem] start.theta: not applicable: a heading needs an SE(2) "
+                         "vehicle"),
+              std::string::npos)
+        << r.err;
+    const std::string car = writeTextFile("theta_car.cfg", problem + "vehicle = car\n" + bench);
+    if (!vehiclesBuilt())
+        GTEST_SKIP() << "this build has no vehicle collision and cost yet";
+    r = run("bench", {car, "--output", dir + "/car", "--no-plots"});
+    ASSERT_EQ(r.code, 0) << describe(r);
+    EXPECT_EQ(terraplan::test::sqlite(dir + "/car/benchmark.db", "SELECT query FROM experiments"),
+              "10,30,0 -> 60,30,179.999999999999");
+}
