@@ -449,6 +449,7 @@ TEST(VehicleCli, OmplAppThetaIsAVehiclesHeadingInRadians)
         GTEST_SKIP() << "this build has no vehicle collision and cost yet";
     r = run("bench", {car, "--output", dir + "/car", "--no-plots"});
     ASSERT_EQ(r.code, 0) << describe(r);
+    // 3.14159265358979 rad = 179.99999999999983 degrees, 15 significant digits in the query text.
     EXPECT_EQ(terraplan::test::sqlite(dir + "/car/benchmark.db", "SELECT query FROM experiments"),
-              "10,30,0 -> 60,30,179.999999999999");
+              "10,30,0 -> 60,30,180");
 }
