@@ -10,8 +10,12 @@ terraplan_library(state_spaces
     src/TerrainMotionValidator.cpp
     src/TerrainSpaceInformation.cpp
     src/TerrainStateSpace.cpp
+    src/VehicleCollision.cpp
     src/VehicleModel.cpp
+    src/VehicleMotionValidator.cpp
+    src/VehicleSpaceInformation.cpp
     src/VehicleStateSpace.cpp
+    src/VehicleValidityChecker.cpp
   HEADERS
     RasterMotionValidator.h
     RasterProblem.h
@@ -22,8 +26,12 @@ terraplan_library(state_spaces
     TerrainMotionValidator.h
     TerrainSpaceInformation.h
     TerrainStateSpace.h
+    VehicleCollision.h
     VehicleCurve.h
     VehicleModel.h
+    VehicleMotionValidator.h
+    VehicleSpaceInformation.h
     VehicleStateSpace.h
+    VehicleValidityChecker.h
   PUBLIC_DEPS terraplan_maps terraplan_ompl
   PRIVATE_DEPS fcl)

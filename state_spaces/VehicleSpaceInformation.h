@@ -15,7 +15,7 @@ namespace terraplan
             DEM on the same grid: the vehicle's SE(2) space (makeVehicleStateSpace), the FCL
             footprint validity checker (VehicleValidityChecker) and the exact swept motion
             validator (VehicleMotionValidator), which also applies the vehicle's grade and roll
-            limits when \\e dem is given; set up and ready. \\e roads must already exclude cells
+            limits when \e dem is given; set up and ready. \e roads must already exclude cells
             without DEM data (maps::roadsWithElevation). */
         ompl::base::SpaceInformationPtr makeVehicleSpaceInformation(const maps::RoadMapPtr &roads,
                                                                     const VehicleModel &vehicle,

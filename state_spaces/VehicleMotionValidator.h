@@ -1,0 +1,85 @@
+#ifndef TERRAPLAN_STATE_SPACES_VEHICLE_MOTION_VALIDATOR_H
+#define TERRAPLAN_STATE_SPACES_VEHICLE_MOTION_VALIDATOR_H
+
+#include <terraplan/maps/ElevationMap.h>
+#include <terraplan/state_spaces/VehicleCollision.h>
+#include <terraplan/state_spaces/VehicleStateSpace.h>
+
+#include <ompl/base/MotionValidator.h>
+
+#include <memory>
+#include <utility>
+
+namespace terraplan
+{
+    namespace state_spaces
+    {
+        /** \brief The exact motion check of a vehicle: the motion is the space's curve
+            (VehicleSpace::curve: straights and arcs, each a screw motion about a vertical axis),
+            swept against the map's BlockedGeometry by conservative advancement; with a DEM, also
+            the vehicle's grade and roll limits.
+
+            Why not FCL's continuous collision: FCL 0.7's continuousCollide with CCDM_SCREW and
+            conservative advancement handles mesh (BVH) pairs and a few shape pairs, and returns
+            only a time of contact without a guarantee for our box-vs-broadphase query; it is not
+            used.
+
+            The sweep's bound: along a piece of yaw rate k [rad/m] (0 on a straight), a body point
+            at distance r <= R from the reference point (R = VehicleModel::bodyRadius()) moves at
+            most (1 + |k| r) <= (1 + |k| R) metres per metre the reference point travels. At a pose
+            with clearance d (FCL distance to the nearest blocked box or the map edge), the next
+            d / (1 + |k| R) metres of the piece are therefore collision free, and the sweep
+            advances by that much, by at least FLOOR [m]. A collision is declared only where the
+            footprint collides at a checked pose, so the only motions it can accept wrongly graze
+            a blocked cell for less than FLOOR of travel (with less than about FLOOR (1 + |k| R)
+            of penetration). No resolution is left to tune.
+
+            Terrain (when a DEM is given): the curve is cut by forEachCurveStep (steps at most one
+            cell along either axis); a step is invalid when its grade |z(b) - z(a)| / length
+            exceeds the vehicle's maxGrade, or when the roll at either end exceeds maxRoll. z is
+            the DEM's bilinear elevation at the reference point (ElevationMap::at); the roll at a
+            pose is |z(p + h n) - z(p - h n)| / (2 h) with n the body's left axis and h = half the
+            smaller cell side: the bilinear DEM's slope across the heading, exact on planes. A NaN
+            elevation makes the step invalid. Safe to call from several threads. */
+        class VehicleMotionValidator : public ompl::base::MotionValidator
+        {
+        public:
+            /** \brief The smallest advance of the sweep [m]. */
+            static constexpr double FLOOR = 1e-4;
+
+            /** \brief Validator for \e si's vehicle space against \e geometry (shared with the
+                validity checker); \e dem (may be null) on the map's grid for the terrain
+                limits. */
+            VehicleMotionValidator(const ompl::base::SpaceInformationPtr &si,
+                                   std::shared_ptr<const BlockedGeometry> geometry,
+                                   maps::ElevationMapPtr dem = nullptr);
+
+            bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
+            /** \brief As the other overload; on failure \e lastValid gets the last pose along the
+                curve known valid (the last swept pose before the collision, or the start of the
+                first step over a terrain limit) and its fraction of the curve's length. */
+            bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                             std::pair<ompl::base::State *, double> &lastValid) const override;
+
+            /** \brief A negative number when the whole of \e curve is valid, else the arc length
+                [m] of the last pose known valid before the first invalid one (the last swept pose
+                before the collision, or the start of the first step over a terrain limit). */
+            double lastValidLength(const VehicleCurve &curve) const;
+
+            /** \brief The footprint against the map. */
+            const VehicleCollision &collision() const { return collision_; }
+
+        private:
+            /** \brief As lastValidLength, for the collision sweep only. */
+            double sweep(const VehicleCurve &curve) const;
+            /** \brief As lastValidLength, for the terrain limits only. */
+            double terrain(const VehicleCurve &curve) const;
+
+            const VehicleSpace *space_;
+            VehicleCollision collision_;
+            maps::ElevationMapPtr dem_;
+        };
+    }  // namespace state_spaces
+}  // namespace terraplan
+
+#endif

@@ -1,0 +1,367 @@
+#include <terraplan/state_spaces/VehicleCollision.h>
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace
+{
+    using terraplan::state_spaces::BodyPoint;
+    using terraplan::state_spaces::Pose;
+
+    /** \brief A blocked rectangle of cells: columns [c0, c1), rows [r0, r1). */
+    struct CellRect
+    {
+        int c0, c1, r0, r1;
+    };
+
+    /** \brief The blocked cells of \e roads merged into rectangles: each row's blocked runs, a
+        run extended downwards while the next row has exactly the same run. */
+    std::vector<CellRect> mergeBlocked(const terraplan::maps::RoadMap &roads)
+    {
+        std::vector<CellRect> done;
+        std::vector<CellRect> open;  // rectangles whose last row is the previous row, by c0
+        std::vector<CellRect> next;
+        for (int r = 0; r < roads.height(); ++r)
+        {
+            next.clear();
+            std::size_t k = 0;  // the first open rectangle not yet passed
+            int c = 0;
+            while (c < roads.width())
+            {
+                if (roads.isFree(c, r))
+                {
+                    ++c;
+                    continue;
+                }
+                const int c0 = c;
+                while (c < roads.width() && !roads.isFree(c, r))
+                    ++c;
+                while (k < open.size() && open[k].c0 < c0)
+                    done.push_back(open[k++]);
+                if (k < open.size() && open[k].c0 == c0 && open[k].c1 == c)
+                {
+                    CellRect grown = open[k++];
+                    grown.r1 = r + 1;
+                    next.push_back(grown);
+                }
+                else
+                    next.push_back({c0, c, r, r + 1});
+            }
+            while (k < open.size())
+                done.push_back(open[k++]);
+            std::swap(open, next);
+        }
+        done.insert(done.end(), open.begin(), open.end());
+        return done;
+    }
+
+    /** \brief The FCL transform of a planar pose (rotation about z by \e yaw). */
+    fcl::Transform3d planar(double x, double y, double yaw)
+    {
+        fcl::Transform3d t = fcl::Transform3d::Identity();
+        t.translation() = fcl::Vector3d(x, y, 0.0);
+        t.linear() = fcl::AngleAxisd(yaw, fcl::Vector3d::UnitZ()).toRotationMatrix();
+        return t;
+    }
+
+    /** \brief Whether the convex CCW polygon \e p is a rectangle; if so its side along its first
+        edge (\e a), the other side (\e b), centre and the first edge's angle. */
+    bool asRectangle(const std::vector<BodyPoint> &p, double &a, double &b, BodyPoint &centre, double &angle)
+    {
+        if (p.size() != 4)
+            return false;
+        double ex[4], ey[4];
+        for (int i = 0; i < 4; ++i)
+        {
+            ex[i] = p[(i + 1) % 4][0] - p[i][0];
+            ey[i] = p[(i + 1) % 4][1] - p[i][1];
+        }
+        a = std::hypot(ex[0], ey[0]);
+        b = std::hypot(ex[1], ey[1]);
+        const double tol = 1e-12 * std::max(a, b) * std::max(a, b);
+        const bool rect = std::abs(ex[0] * ex[1] + ey[0] * ey[1]) <= tol && std::abs(ex[0] + ex[2]) <= 1e-12 * a &&
+                          std::abs(ey[0] + ey[2]) <= 1e-12 * a && std::abs(ex[1] + ex[3]) <= 1e-12 * b &&
+                          std::abs(ey[1] + ey[3]) <= 1e-12 * b;
+        if (!rect)
+            return false;
+        centre = {(p[0][0] + p[1][0] + p[2][0] + p[3][0]) / 4.0, (p[0][1] + p[1][1] + p[2][1] + p[3][1]) / 4.0};
+        angle = std::atan2(ey[0], ex[0]);
+        return true;
+    }
+
+    /** \brief Per-query collision data: FCL's request and result live on the caller's stack. */
+    struct CollideData
+    {
+        fcl::CollisionRequestd request;
+        fcl::CollisionResultd result;
+        bool hit{false};
+    };
+
+    bool collideCallback(fcl::CollisionObjectd *o1, fcl::CollisionObjectd *o2, void *data)
+    {
+        auto *d = static_cast<CollideData *>(data);
+        fcl::collide(o1, o2, d->request, d->result);
+        if (d->result.isCollision())
+            d->hit = true;
+        return d->hit;
+    }
+
+    /** \brief Per-query distance data. */
+    struct DistanceData
+    {
+        fcl::DistanceRequestd request;
+        double best{std::numeric_limits<double>::infinity()};
+    };
+
+    bool distanceCallback(fcl::CollisionObjectd *o1, fcl::CollisionObjectd *o2, void *data, double &dist)
+    {
+        auto *d = static_cast<DistanceData *>(data);
+        fcl::DistanceResultd result;
+        const double here = fcl::distance(o1, o2, d->request, result);
+        d->best = std::min(d->best, here);
+        dist = d->best;
+        return d->best <= 0.0;
+    }
+
+    /** \brief Penetration depth of convex CCW polygon \e p into the rectangle [x0, x1] x [y0, y1]
+        (separating axis theorem: the smallest overlap over the axes and the polygon's edge
+        normals); <= 0 when they are apart or only touch. */
+    double penetrationIntoRect(const std::vector<BodyPoint> &p, double x0, double x1, double y0, double y1)
+    {
+        double depth = std::numeric_limits<double>::infinity();
+        double pmin = p[0][0], pmax = p[0][0], qmin = p[0][1], qmax = p[0][1];
+        for (const auto &v : p)
+        {
+            pmin = std::min(pmin, v[0]);
+            pmax = std::max(pmax, v[0]);
+            qmin = std::min(qmin, v[1]);
+            qmax = std::max(qmax, v[1]);
+        }
+        depth = std::min({depth, pmax - x0, x1 - pmin, qmax - y0, y1 - qmin});
+        if (depth <= 0.0)
+            return depth;
+        const std::size_t n = p.size();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const auto &a = p[i];
+            const auto &b = p[(i + 1) % n];
+            double nx = b[1] - a[1], ny = a[0] - b[0];  // outward normal of a CCW polygon
+            const double len = std::hypot(nx, ny);
+            nx /= len;
+            ny /= len;
+            double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+            for (const auto &v : p)
+            {
+                const double t = v[0] * nx + v[1] * ny;
+                lo = std::min(lo, t);
+                hi = std::max(hi, t);
+            }
+            const double c[4] = {x0 * nx + y0 * ny, x1 * nx + y0 * ny, x0 * nx + y1 * ny, x1 * nx + y1 * ny};
+            const double rlo = std::min({c[0], c[1], c[2], c[3]});
+            const double rhi = std::max({c[0], c[1], c[2], c[3]});
+            depth = std::min({depth, hi - rlo, rhi - lo});
+            if (depth <= 0.0)
+                return depth;
+        }
+        return depth;
+    }
+}  // namespace
+
+struct terraplan::state_spaces::BlockedGeometry::Impl
+{
+    std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+    fcl::DynamicAABBTreeCollisionManagerd manager;
+};
+
+terraplan::state_spaces::BlockedGeometry::BlockedGeometry(maps::RoadMapPtr roads)
+    : roads_(std::move(roads)), frame_{roads_->cell()}, impl_(std::make_unique<Impl>())
+{
+    const auto start = std::chrono::steady_clock::now();
+    const auto rects = mergeBlocked(*roads_);
+    const double dx = frame_.cell.dx, dy = frame_.cell.dy;
+    impl_->objects.reserve(rects.size());
+    std::vector<fcl::CollisionObjectd *> raw;
+    raw.reserve(rects.size());
+    for (const auto &r : rects)
+    {
+        const double w = (r.c1 - r.c0) * dx - 2.0 * SHRINK;
+        const double h = (r.r1 - r.r0) * dy - 2.0 * SHRINK;
+        auto box = std::make_shared<fcl::Boxd>(w, h, 1.0);
+        const double cx = 0.5 * (r.c0 + r.c1) * dx;
+        const double cy = -0.5 * (r.r0 + r.r1) * dy;
+        impl_->objects.push_back(std::make_unique<fcl::CollisionObjectd>(box, planar(cx, cy, 0.0)));
+        raw.push_back(impl_->objects.back().get());
+    }
+    impl_->manager.registerObjects(raw);
+    impl_->manager.setup();
+    buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+terraplan::state_spaces::BlockedGeometry::~BlockedGeometry() = default;
+
+std::size_t terraplan::state_spaces::BlockedGeometry::boxCount() const
+{
+    return impl_->objects.size();
+}
+
+std::vector<terraplan::state_spaces::BodyPoint> terraplan::state_spaces::footprintAt(const VehicleModel &vehicle,
+                                                                                     const Pose &pose)
+{
+    const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+    std::vector<BodyPoint> out;
+    out.reserve(vehicle.footprint.size());
+    for (const auto &v : vehicle.footprint)
+        out.push_back({pose.x + c * v[0] - s * v[1], pose.y + s * v[0] + c * v[1]});
+    return out;
+}
+
+/** \brief The footprint as FCL geometry and its placement in the body frame. */
+struct terraplan::state_spaces::VehicleCollision::Shape
+{
+    std::shared_ptr<fcl::CollisionGeometryd> geometry;
+    fcl::Transform3d local;  ///< body frame -> shape frame
+    bool box{false};
+
+    /** \brief An FCL object of the footprint at \e pose. */
+    fcl::CollisionObjectd at(const Pose &pose) const
+    {
+        return fcl::CollisionObjectd(geometry, planar(pose.x, pose.y, pose.yaw) * local);
+    }
+};
+
+terraplan::state_spaces::VehicleCollision::VehicleCollision(std::shared_ptr<const BlockedGeometry> geometry,
+                                                            const VehicleModel &vehicle)
+    : geometry_(std::move(geometry)), vehicle_(vehicle), shape_(std::make_unique<Shape>())
+{
+    const std::string problem = vehicleProblem(vehicle_);
+    if (!problem.empty() || vehicle_.footprint.size() < 3)
+        throw ompl::Exception("VehicleCollision", "vehicle '" + vehicle_.name + "' has no usable footprint" +
+                                                      (problem.empty() ? std::string() : ": " + problem));
+    double a = 0.0, b = 0.0, angle = 0.0;
+    BodyPoint centre{};
+    if (asRectangle(vehicle_.footprint, a, b, centre, angle))
+    {
+        shape_->geometry = std::make_shared<fcl::Boxd>(a, b, 1.0);
+        shape_->local = planar(centre[0], centre[1], angle);
+        shape_->box = true;
+    }
+    else
+    {
+        // A prism of the polygon between z = -0.5 and 0.5: top, bottom, then one quad per edge.
+        const int n = static_cast<int>(vehicle_.footprint.size());
+        auto vertices = std::make_shared<std::vector<fcl::Vector3d>>();
+        for (const double z : {0.5, -0.5})
+            for (const auto &v : vehicle_.footprint)
+                vertices->emplace_back(v[0], v[1], z);
+        auto faces = std::make_shared<std::vector<int>>();
+        faces->push_back(n);
+        for (int i = 0; i < n; ++i)
+            faces->push_back(i);
+        faces->push_back(n);
+        for (int i = n - 1; i >= 0; --i)
+            faces->push_back(n + i);
+        for (int i = 0; i < n; ++i)
+        {
+            const int j = (i + 1) % n;
+            faces->insert(faces->end(), {4, n + i, n + j, j, i});
+        }
+        shape_->geometry = std::make_shared<fcl::Convexd>(vertices, n + 2, faces);
+        shape_->local = fcl::Transform3d::Identity();
+    }
+    shape_->geometry->computeLocalAABB();
+}
+
+terraplan::state_spaces::VehicleCollision::~VehicleCollision() = default;
+
+bool terraplan::state_spaces::VehicleCollision::isBox() const
+{
+    return shape_->box;
+}
+
+double terraplan::state_spaces::VehicleCollision::edgeMargin(const Pose &pose) const
+{
+    const double w = geometry_->roads()->width() * geometry_->frame().cell.dx;
+    const double h = geometry_->roads()->height() * geometry_->frame().cell.dy;
+    const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+    double margin = std::numeric_limits<double>::infinity();
+    for (const auto &v : vehicle_.footprint)
+    {
+        const double x = pose.x + c * v[0] - s * v[1];
+        const double y = pose.y + s * v[0] + c * v[1];
+        margin = std::min({margin, x, w - x, y + h, -y});
+    }
+    return margin;
+}
+
+bool terraplan::state_spaces::VehicleCollision::collides(const Pose &pose) const
+{
+    if (edgeMargin(pose) < 0.0)
+        return true;
+    auto object = shape_->at(pose);
+    CollideData data;
+    geometry_->impl().manager.collide(&object, &data, collideCallback);
+    return data.hit;
+}
+
+double terraplan::state_spaces::VehicleCollision::clearance(const Pose &pose) const
+{
+    const double margin = edgeMargin(pose);
+    if (margin < 0.0)
+        return 0.0;
+    auto object = shape_->at(pose);
+    DistanceData data;
+    geometry_->impl().manager.distance(&object, &data, distanceCallback);
+    if (data.best <= 2.0 * BlockedGeometry::SHRINK && collides(pose))
+        return 0.0;
+    return std::min(margin, std::max(0.0, data.best - BlockedGeometry::SHRINK));
+}
+
+terraplan::state_spaces::CollisionReport terraplan::state_spaces::VehicleCollision::report(const Pose &pose) const
+{
+    CollisionReport out;
+    const double margin = edgeMargin(pose);
+    out.leavesMap = margin < 0.0;
+    out.outside = std::max(0.0, -margin);
+    const auto poly = footprintAt(vehicle_, pose);
+    const auto &roads = *geometry_->roads();
+    const double dx = geometry_->frame().cell.dx, dy = geometry_->frame().cell.dy;
+    double xmin = poly[0][0], xmax = xmin, ymin = poly[0][1], ymax = ymin;
+    for (const auto &v : poly)
+    {
+        xmin = std::min(xmin, v[0]);
+        xmax = std::max(xmax, v[0]);
+        ymin = std::min(ymin, v[1]);
+        ymax = std::max(ymax, v[1]);
+    }
+    // Columns c with [c dx, (c+1) dx] meeting [xmin, xmax]; rows r with [-(r+1) dy, -r dy] meeting
+    // [ymin, ymax]; clamped to the map.
+    const int c0 = std::max(0, static_cast<int>(std::floor(xmin / dx)));
+    const int c1 = std::min(roads.width() - 1, static_cast<int>(std::floor(xmax / dx)));
+    const int r0 = std::max(0, static_cast<int>(std::floor(-ymax / dy)));
+    const int r1 = std::min(roads.height() - 1, static_cast<int>(std::floor(-ymin / dy)));
+    for (int r = r0; r <= r1; ++r)
+        for (int c = c0; c <= c1; ++c)
+        {
+            if (roads.isFree(c, r))
+                continue;
+            const double depth = penetrationIntoRect(poly, c * dx, (c + 1) * dx, -(r + 1) * dy, -r * dy);
+            if (depth > 0.0)
+            {
+                ++out.blockedCells;
+                out.penetration = std::max(out.penetration, depth);
+            }
+        }
+    return out;
+}
