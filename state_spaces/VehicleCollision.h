@@ -83,7 +83,10 @@ namespace terraplan
         /** \brief A vehicle's footprint against a map's BlockedGeometry: an FCL Box when the
             footprint is a rectangle (any rectangle, placed by a transform in the body frame), an
             FCL Convex prism otherwise. Every query builds its own FCL objects on the stack, so the
-            queries are safe from several threads. */
+            queries are safe from several threads. Collision tests use FCL's own GJK
+            (GST_INDEP): with libccd, a Convex footprint was reported colliding with a box 7 cm
+            away (2 of the brute-force test's 10,000 poses); box-box pairs use FCL's exact
+            box-box test either way. */
         class VehicleCollision
         {
         public:

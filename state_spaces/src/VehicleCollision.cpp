@@ -104,6 +104,7 @@ namespace
     /** \brief Per-query collision data: FCL's request and result live on the caller's stack. */
     struct CollideData
     {
+        CollideData() { request.gjk_solver_type = fcl::GST_INDEP; }
         fcl::CollisionRequestd request;
         fcl::CollisionResultd result;
         bool hit{false};
