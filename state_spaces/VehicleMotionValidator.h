@@ -46,6 +46,8 @@ namespace terraplan
         public:
             /** \brief The smallest advance of the sweep [m]. */
             static constexpr double FLOOR = 1e-4;
+            /** \brief How close [m] the lastValid pose is put to a contact (bisection). */
+            static constexpr double REFINE = 1e-6;
 
             /** \brief Validator for \e si's vehicle space against \e geometry (shared with the
                 validity checker); \e dem (may be null) on the map's grid for the terrain
@@ -56,22 +58,25 @@ namespace terraplan
 
             bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
             /** \brief As the other overload; on failure \e lastValid gets the last pose along the
-                curve known valid (the last swept pose before the collision, or the start of the
-                first step over a terrain limit) and its fraction of the curve's length. */
+                curve known valid (within REFINE of the contact, or the start of the first step
+                over a terrain limit) and its fraction of the curve's length. */
             bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                              std::pair<ompl::base::State *, double> &lastValid) const override;
 
             /** \brief A negative number when the whole of \e curve is valid, else the arc length
                 [m] of the last pose known valid before the first invalid one (the last swept pose
-                before the collision, or the start of the first step over a terrain limit). */
-            double lastValidLength(const VehicleCurve &curve) const;
+                before the collision, or the start of the first step over a terrain limit). With
+                \e refine, the last valid pose before a collision is refined by bisection to within
+                REFINE of the contact (the lastValid overload of checkMotion); without it, it is the
+                last swept pose. */
+            double lastValidLength(const VehicleCurve &curve, bool refine = true) const;
 
             /** \brief The footprint against the map. */
             const VehicleCollision &collision() const { return collision_; }
 
         private:
             /** \brief As lastValidLength, for the collision sweep only. */
-            double sweep(const VehicleCurve &curve) const;
+            double sweep(const VehicleCurve &curve, bool refine) const;
             /** \brief As lastValidLength, for the terrain limits only. */
             double terrain(const VehicleCurve &curve) const;
 

@@ -46,7 +46,9 @@ terraplan_test(test_state_spaces
   state_spaces/test_terrain_motion_validator.cpp
   state_spaces/test_terrain_space_information.cpp
   state_spaces/test_vehicle_state_space.cpp
-  state_spaces/test_vehicle_collision.cpp)
+  state_spaces/test_vehicle_collision.cpp
+  state_spaces/test_vehicle_validity_checker.cpp
+  state_spaces/test_vehicle_motion_validator.cpp)
 terraplan_test(test_objectives
   objectives/test_road_cost.cpp
   objectives/test_road_cost_objective.cpp

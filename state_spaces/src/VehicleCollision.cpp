@@ -17,6 +17,9 @@
 
 namespace
 {
+    /** \brief Below this FCL distance [m] a pose is also put to the exact collision test. */
+    constexpr double CONTACT_CHECK = 1e-5;
+
     using terraplan::state_spaces::BodyPoint;
     using terraplan::state_spaces::Pose;
 
@@ -324,7 +327,8 @@ double terraplan::state_spaces::VehicleCollision::clearance(const Pose &pose) co
     auto object = shape_->at(pose);
     DistanceData data;
     geometry_->impl().manager.distance(&object, &data, distanceCallback);
-    if (data.best <= 2.0 * BlockedGeometry::SHRINK && collides(pose))
+    // FCL's GJK distance is accurate to about 1e-6 m: near contact, the exact box test decides.
+    if (data.best <= CONTACT_CHECK && collides(pose))
         return 0.0;
     return std::min(margin, std::max(0.0, data.best - BlockedGeometry::SHRINK));
 }

@@ -29,7 +29,7 @@ terraplan::state_spaces::VehicleMotionValidator::VehicleMotionValidator(const om
         throw ompl::Exception("VehicleMotionValidator", "the DEM and the road map differ in size");
 }
 
-double terraplan::state_spaces::VehicleMotionValidator::sweep(const VehicleCurve &curve) const
+double terraplan::state_spaces::VehicleMotionValidator::sweep(const VehicleCurve &curve, bool refine) const
 {
     const double radius = space_->vehicle().bodyRadius();
     double done = 0.0;     // arc length of the pieces before this one [m]
@@ -43,7 +43,19 @@ double terraplan::state_spaces::VehicleMotionValidator::sweep(const VehicleCurve
             const Pose pose = piece.at(s);
             const double d = collision_.clearance(pose);
             if (d <= 0.0 && collision_.collides(pose))
-                return std::max(0.0, lastOk);
+            {
+                if (!refine || lastOk < done)
+                    return std::max(0.0, lastOk);
+                // The contact lies between the last valid pose and this one (both on this
+                // piece): bisect to REFINE [m] with exact collision tests.
+                double lo = lastOk - done, hi = s;
+                while (hi - lo > REFINE)
+                {
+                    const double mid = 0.5 * (lo + hi);
+                    (collision_.collides(piece.at(mid)) ? hi : lo) = mid;
+                }
+                return done + lo;
+            }
             lastOk = done + s;
             if (s >= piece.length)
                 break;
@@ -96,7 +108,7 @@ double terraplan::state_spaces::VehicleMotionValidator::terrain(const VehicleCur
     return bad;
 }
 
-double terraplan::state_spaces::VehicleMotionValidator::lastValidLength(const VehicleCurve &curve) const
+double terraplan::state_spaces::VehicleMotionValidator::lastValidLength(const VehicleCurve &curve, bool refine) const
 {
     const double t = terrain(curve);
     // The terrain check is cheap: when it fails, only the curve up to its failure is swept.
@@ -112,10 +124,10 @@ double terraplan::state_spaces::VehicleMotionValidator::lastValidLength(const Ve
             head.back().length = std::min(piece.length, left);
             left -= piece.length;
         }
-        const double c = sweep(head);
+        const double c = sweep(head, refine);
         return c >= 0.0 ? c : t;
     }
-    return sweep(curve);
+    return sweep(curve, refine);
 }
 
 bool terraplan::state_spaces::VehicleMotionValidator::checkMotion(const ompl::base::State *s1,
@@ -126,7 +138,7 @@ bool terraplan::state_spaces::VehicleMotionValidator::checkMotion(const ompl::ba
     if (curve.empty())
         ok = !collision_.collides(space_->metricPose(s2));
     else
-        ok = lastValidLength(curve) < 0.0;
+        ok = lastValidLength(curve, false) < 0.0;
     if (ok)
         ++valid_;
     else
@@ -142,7 +154,7 @@ bool terraplan::state_spaces::VehicleMotionValidator::checkMotion(
     if (curve.empty())
         bad = collision_.collides(space_->metricPose(s2)) ? 0.0 : -1.0;
     else
-        bad = lastValidLength(curve);
+        bad = lastValidLength(curve, true);
     if (bad < 0.0)
     {
         ++valid_;
