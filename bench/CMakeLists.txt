@@ -20,3 +20,8 @@ target_link_libraries(tile_bench PRIVATE terraplan GDAL::GDAL)
 target_include_directories(tile_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(tile_bench PRIVATE TERRAPLAN_APP="$<TARGET_FILE:terraplan_app>")
 terraplan_warnings(tile_bench)
+
+add_executable(vehicle_collision_bench vehicle_collision_bench.cpp)
+target_link_libraries(vehicle_collision_bench PRIVATE terraplan)
+target_include_directories(vehicle_collision_bench PRIVATE ${PROJECT_SOURCE_DIR})
+terraplan_warnings(vehicle_collision_bench)

@@ -32,7 +32,10 @@ namespace terraplan
             advances by that much, by at least FLOOR [m]. A collision is declared only where the
             footprint collides at a checked pose, so the only motions it can accept wrongly graze
             a blocked cell for less than FLOOR of travel (with less than about FLOOR (1 + |k| R)
-            of penetration). No resolution is left to tune.
+            of penetration). No resolution is left to tune. Before sweeping, the plain checkMotion
+            tests the footprint every half vehicle width along the curve (exact collision tests,
+            about 2 us each), which rejects most invalid motions sooner; it decides nothing that
+            the sweep would not.
 
             Terrain (when a DEM is given): the curve is cut by forEachCurveStep (steps at most one
             cell along either axis); a step is invalid when its grade |z(b) - z(a)| / length
@@ -77,12 +80,16 @@ namespace terraplan
         private:
             /** \brief As lastValidLength, for the collision sweep only. */
             double sweep(const VehicleCurve &curve, bool refine) const;
+            /** \brief Whether the footprint collides at one of the poses every sampleStep_ along
+                the curve (from its end backwards): a quick rejection before the sweep. */
+            bool collidesOnSamples(const VehicleCurve &curve) const;
             /** \brief As lastValidLength, for the terrain limits only. */
             double terrain(const VehicleCurve &curve) const;
 
             const VehicleSpace *space_;
             VehicleCollision collision_;
             maps::ElevationMapPtr dem_;
+            double sampleStep_{1.0};  ///< quick rejection step [m]: half the vehicle's width
         };
     }  // namespace state_spaces
 }  // namespace terraplan

@@ -25,6 +25,7 @@ terraplan::state_spaces::VehicleMotionValidator::VehicleMotionValidator(const om
       collision_(std::move(geometry), space_->vehicle()),
       dem_(std::move(dem))
 {
+    sampleStep_ = 0.5 * std::max(space_->vehicle().width, std::min(space_->frame().cell.dx, space_->frame().cell.dy));
     if (dem_ && (dem_->width() != space_->width() || dem_->height() != space_->height()))
         throw ompl::Exception("VehicleMotionValidator", "the DEM and the road map differ in size");
 }
@@ -108,6 +109,16 @@ double terraplan::state_spaces::VehicleMotionValidator::terrain(const VehicleCur
     return bad;
 }
 
+bool terraplan::state_spaces::VehicleMotionValidator::collidesOnSamples(const VehicleCurve &curve) const
+{
+    const double length = curveLength(curve);
+    const int n = static_cast<int>(std::floor(length / sampleStep_));
+    for (int i = n; i >= 1; --i)
+        if (collision_.collides(poseAlong(curve, std::min(length, i * sampleStep_))))
+            return true;
+    return false;
+}
+
 double terraplan::state_spaces::VehicleMotionValidator::lastValidLength(const VehicleCurve &curve, bool refine) const
 {
     const double t = terrain(curve);
@@ -138,7 +149,7 @@ bool terraplan::state_spaces::VehicleMotionValidator::checkMotion(const ompl::ba
     if (curve.empty())
         ok = !collision_.collides(space_->metricPose(s2));
     else
-        ok = lastValidLength(curve, false) < 0.0;
+        ok = !collidesOnSamples(curve) && lastValidLength(curve, false) < 0.0;
     if (ok)
         ++valid_;
     else
