@@ -25,3 +25,7 @@ add_executable(vehicle_collision_bench vehicle_collision_bench.cpp)
 target_link_libraries(vehicle_collision_bench PRIVATE terraplan)
 target_include_directories(vehicle_collision_bench PRIVATE ${PROJECT_SOURCE_DIR})
 terraplan_warnings(vehicle_collision_bench)
+
+add_executable(fcl_ccd_probe fcl_ccd_probe.cpp)
+target_link_libraries(fcl_ccd_probe PRIVATE fcl)
+terraplan_warnings(fcl_ccd_probe)

@@ -19,10 +19,11 @@ namespace terraplan
             swept against the map's BlockedGeometry by conservative advancement; with a DEM, also
             the vehicle's grade and roll limits.
 
-            Why not FCL's continuous collision: FCL 0.7's continuousCollide with CCDM_SCREW and
-            conservative advancement handles mesh (BVH) pairs and a few shape pairs, and returns
-            only a time of contact without a guarantee for our box-vs-broadphase query; it is not
-            used.
+            Why not FCL's continuous collision: FCL 0.7's continuousCollide supports the Box-Box
+            pair with CCDM_SCREW (a screw between two poses is exactly our straight or arc piece),
+            but on the car crossing a 0.5 m wall on a 20 m straight its conservative advancement
+            reports no collision at all, and its naive solver a time of contact of 0.017 instead
+            of 0.325 (bench/fcl_ccd_probe prints these cases); it is not used.
 
             The sweep's bound: along a piece of yaw rate k [rad/m] (0 on a straight), a body point
             at distance r <= R from the reference point (R = VehicleModel::bodyRadius()) moves at
