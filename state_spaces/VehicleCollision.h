@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <string>
 
 namespace terraplan
 {
@@ -79,6 +80,12 @@ namespace terraplan
             /** \brief Whether the pose is invalid. */
             bool collides() const { return leavesMap || blockedCells > 0; }
         };
+
+        /** \brief The report as the end of an error sentence, e.g. "overlaps 3 blocked cells (by
+            up to 0.42 m)", "leaves the map by 1.20 m", "leaves the map by 0.30 m and overlaps 1
+            blocked cell (by less than 0.01 m)"; "collides with nothing" when it does not. Lengths
+            to the centimetre. */
+        std::string collisionText(const CollisionReport &report);
 
         /** \brief A vehicle's footprint against a map's BlockedGeometry: an FCL Box when the
             footprint is a rectangle (any rectangle, placed by a transform in the body frame), an

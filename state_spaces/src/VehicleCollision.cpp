@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -369,4 +370,29 @@ terraplan::state_spaces::CollisionReport terraplan::state_spaces::VehicleCollisi
             }
         }
     return out;
+}
+
+std::string terraplan::state_spaces::collisionText(const CollisionReport &report)
+{
+    auto metres = [](double m)
+    {
+        if (m < 0.005)
+            return std::string("less than 0.01 m");
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.2f m", m);
+        return std::string(buf);
+    };
+    std::string out;
+    if (report.leavesMap)
+        out = "leaves the map by " + metres(report.outside);
+    if (report.blockedCells > 0)
+    {
+        if (!out.empty())
+            out += " and ";
+        out += "overlaps " + std::to_string(report.blockedCells) +
+               (report.blockedCells == 1 ? " blocked cell" : " blocked cells") +
+               (report.penetration < 0.005 ? std::string(" (by less than 0.01 m)")
+                                           : " (by up to " + metres(report.penetration) + ")");
+    }
+    return out.empty() ? "collides with nothing" : out;
 }

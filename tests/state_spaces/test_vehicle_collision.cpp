@@ -206,3 +206,18 @@ TEST(VehicleCollision, QueriesFromSeveralThreadsAgree)
     for (int t = 0; t < 4; ++t)
         EXPECT_EQ(wrong[t], 0);
 }
+
+TEST(VehicleCollision, CollisionTextSaysWhatAndHowMuch)
+{
+    state_spaces::CollisionReport r;
+    EXPECT_EQ(state_spaces::collisionText(r), "collides with nothing");
+    r.blockedCells = 3;
+    r.penetration = 0.42;
+    EXPECT_EQ(state_spaces::collisionText(r), "overlaps 3 blocked cells (by up to 0.42 m)");
+    r.blockedCells = 1;
+    r.penetration = 0.001;
+    r.leavesMap = true;
+    r.outside = 1.2;
+    EXPECT_EQ(state_spaces::collisionText(r),
+              "leaves the map by 1.20 m and overlaps 1 blocked cell (by less than 0.01 m)");
+}
