@@ -35,10 +35,13 @@ double terraplan::state_spaces::VehicleMotionValidator::sweep(const VehicleCurve
     const double radius = space_->vehicle().bodyRadius();
     double done = 0.0;     // arc length of the pieces before this one [m]
     double lastOk = -1.0;  // arc length of the last pose checked valid [m]
+    double lastD = -1.0;   // clearance there [m] (a piece starts where the previous one ends)
     for (const auto &piece : curve)
     {
         const double speed = 1.0 + std::abs(piece.yawRate()) * radius;  // body speed bound [m/m]
         double s = 0.0;
+        if (lastD >= 0.0)  // the previous piece's end, already checked
+            s = std::min(piece.length, std::max(lastD / speed, FLOOR));
         for (;;)
         {
             const Pose pose = piece.at(s);
@@ -58,6 +61,7 @@ double terraplan::state_spaces::VehicleMotionValidator::sweep(const VehicleCurve
                 return done + lo;
             }
             lastOk = done + s;
+            lastD = d;
             if (s >= piece.length)
                 break;
             s = std::min(piece.length, s + std::max(d / speed, FLOOR));
