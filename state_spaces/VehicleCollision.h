@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace terraplan
@@ -111,6 +112,11 @@ namespace terraplan
             /** \brief What the footprint at \e pose hits (exact geometry). */
             CollisionReport report(const Pose &pose) const;
 
+            /** \brief Exactly whether the footprint collides anywhere along the straight piece
+                \e piece, in one FCL query: when the footprint is a box with a side along the body's
+                x axis, the region it sweeps is that box stretched by the piece's length. Nothing
+                for arcs and other footprints. */
+            std::optional<bool> straightCollides(const CurvePiece &piece) const;
             /** \brief Whether the footprint is an FCL Box (a rectangle), else a Convex. */
             bool isBox() const;
             /** \brief The geometry checked against. */

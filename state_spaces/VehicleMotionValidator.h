@@ -19,6 +19,11 @@ namespace terraplan
             swept against the map's BlockedGeometry by conservative advancement; with a DEM, also
             the vehicle's grade and roll limits.
 
+            Straight pieces of a footprint that is a box with a side along the body's x axis
+            (the car) are decided exactly in one FCL query: the region they sweep is the box
+            stretched by the piece's length (VehicleCollision::straightCollides). Arcs, and
+            straights of other footprints, are swept as below.
+
             Why not FCL's continuous collision: FCL 0.7's continuousCollide supports the Box-Box
             pair with CCDM_SCREW (a screw between two poses is exactly our straight or arc piece),
             but on the car crossing a 0.5 m wall on a 20 m straight its conservative advancement

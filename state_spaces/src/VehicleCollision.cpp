@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -232,17 +233,34 @@ std::vector<terraplan::state_spaces::BodyPoint> terraplan::state_spaces::footpri
     return out;
 }
 
-/** \brief The footprint as FCL geometry and its placement in the body frame. */
+/** \brief The footprint as FCL geometry and its placement in the body frame. Queries copy the
+    prototype onto their own stack (FCL's CollisionObject constructor writes its geometry's local
+    AABB, so one shared geometry would be written from several threads), referenced by a
+    non-owning shared_ptr (the aliasing constructor: no allocation). */
 struct terraplan::state_spaces::VehicleCollision::Shape
 {
-    std::shared_ptr<fcl::CollisionGeometryd> geometry;
+    std::optional<fcl::Boxd> box;
+    std::optional<fcl::Convexd> convex;
     fcl::Transform3d local;  ///< body frame -> shape frame
-    bool box{false};
+    /** \brief For a box with a side along the body's x axis: that side [m], the other, and the
+        box centre in the body frame (the straight sweep); along = 0 otherwise. */
+    double along{0.0}, across{0.0};
+    BodyPoint centre{};
 
-    /** \brief An FCL object of the footprint at \e pose. */
-    fcl::CollisionObjectd at(const Pose &pose) const
+    /** \brief f(object) with an FCL object of the footprint at \e pose. */
+    template <class F>
+    auto with(const Pose &pose, F &&f) const
     {
-        return fcl::CollisionObjectd(geometry, planar(pose.x, pose.y, pose.yaw) * local);
+        const fcl::Transform3d tf = planar(pose.x, pose.y, pose.yaw) * local;
+        if (box)
+        {
+            fcl::Boxd g(*box);
+            fcl::CollisionObjectd o(std::shared_ptr<fcl::CollisionGeometryd>(std::shared_ptr<void>(), &g), tf);
+            return f(o);
+        }
+        fcl::Convexd g(*convex);
+        fcl::CollisionObjectd o(std::shared_ptr<fcl::CollisionGeometryd>(std::shared_ptr<void>(), &g), tf);
+        return f(o);
     }
 };
 
@@ -258,9 +276,15 @@ terraplan::state_spaces::VehicleCollision::VehicleCollision(std::shared_ptr<cons
     BodyPoint centre{};
     if (asRectangle(vehicle_.footprint, a, b, centre, angle))
     {
-        shape_->geometry = std::make_shared<fcl::Boxd>(a, b, 1.0);
+        shape_->box.emplace(a, b, 1.0);
         shape_->local = planar(centre[0], centre[1], angle);
-        shape_->box = true;
+        const double s = std::abs(std::sin(angle)), c = std::abs(std::cos(angle));
+        if (s <= 1e-12 || c <= 1e-12)
+        {
+            shape_->along = s <= 1e-12 ? a : b;
+            shape_->across = s <= 1e-12 ? b : a;
+            shape_->centre = centre;
+        }
     }
     else
     {
@@ -282,17 +306,16 @@ terraplan::state_spaces::VehicleCollision::VehicleCollision(std::shared_ptr<cons
             const int j = (i + 1) % n;
             faces->insert(faces->end(), {4, n + i, n + j, j, i});
         }
-        shape_->geometry = std::make_shared<fcl::Convexd>(vertices, n + 2, faces);
+        shape_->convex.emplace(vertices, n + 2, faces);
         shape_->local = fcl::Transform3d::Identity();
     }
-    shape_->geometry->computeLocalAABB();
 }
 
 terraplan::state_spaces::VehicleCollision::~VehicleCollision() = default;
 
 bool terraplan::state_spaces::VehicleCollision::isBox() const
 {
-    return shape_->box;
+    return shape_->box.has_value();
 }
 
 double terraplan::state_spaces::VehicleCollision::edgeMargin(const Pose &pose) const
@@ -314,7 +337,28 @@ bool terraplan::state_spaces::VehicleCollision::collides(const Pose &pose) const
 {
     if (edgeMargin(pose) < 0.0)
         return true;
-    auto object = shape_->at(pose);
+    return shape_->with(pose,
+                        [&](fcl::CollisionObjectd &object)
+                        {
+                            CollideData data;
+                            geometry_->impl().manager.collide(&object, &data, collideCallback);
+                            return data.hit;
+                        });
+}
+
+std::optional<bool> terraplan::state_spaces::VehicleCollision::straightCollides(const CurvePiece &piece) const
+{
+    if (piece.turn != 0 || shape_->along <= 0.0)
+        return std::nullopt;
+    // The region a box swept along its own axis covers is a box: the footprint stretched by the
+    // piece's length. Convex, so it lies inside the map iff both end footprints do.
+    if (edgeMargin(piece.start) < 0.0 || edgeMargin(piece.end()) < 0.0)
+        return true;
+    const double shift = (piece.reverse ? -0.5 : 0.5) * piece.length;
+    const auto &p = piece.start;
+    const fcl::Transform3d tf = planar(p.x, p.y, p.yaw) * planar(shape_->centre[0] + shift, shape_->centre[1], 0.0);
+    fcl::Boxd swept(shape_->along + piece.length, shape_->across, 1.0);
+    fcl::CollisionObjectd object(std::shared_ptr<fcl::CollisionGeometryd>(std::shared_ptr<void>(), &swept), tf);
     CollideData data;
     geometry_->impl().manager.collide(&object, &data, collideCallback);
     return data.hit;
@@ -325,9 +369,13 @@ double terraplan::state_spaces::VehicleCollision::clearance(const Pose &pose) co
     const double margin = edgeMargin(pose);
     if (margin < 0.0)
         return 0.0;
-    auto object = shape_->at(pose);
     DistanceData data;
-    geometry_->impl().manager.distance(&object, &data, distanceCallback);
+    shape_->with(pose,
+                 [&](fcl::CollisionObjectd &object)
+                 {
+                     geometry_->impl().manager.distance(&object, &data, distanceCallback);
+                     return 0;
+                 });
     // FCL's GJK distance is accurate to about 1e-6 m: near contact, the exact box test decides.
     if (data.best <= CONTACT_CHECK && collides(pose))
         return 0.0;

@@ -39,6 +39,17 @@ double terraplan::state_spaces::VehicleMotionValidator::sweep(const VehicleCurve
     for (const auto &piece : curve)
     {
         const double speed = 1.0 + std::abs(piece.yawRate()) * radius;  // body speed bound [m/m]
+        // A straight piece of a box footprint is decided exactly by its swept box.
+        const auto straight = collision_.straightCollides(piece);
+        if (straight && !*straight)
+        {
+            done += piece.length;
+            lastOk = done;
+            lastD = -1.0;
+            continue;
+        }
+        if (straight && !refine)
+            return std::max(0.0, lastOk);
         double s = 0.0;
         if (lastD >= 0.0)  // the previous piece's end, already checked
             s = std::min(piece.length, std::max(lastD / speed, FLOOR));
@@ -66,6 +77,8 @@ double terraplan::state_spaces::VehicleMotionValidator::sweep(const VehicleCurve
                 break;
             s = std::min(piece.length, s + std::max(d / speed, FLOOR));
         }
+        if (straight)  // the swept box touches a cell the sweep's floor stepped over
+            return done;
         done += piece.length;
     }
     return -1.0;

@@ -221,3 +221,49 @@ TEST(VehicleCollision, CollisionTextSaysWhatAndHowMuch)
     EXPECT_EQ(state_spaces::collisionText(r),
               "leaves the map by 1.20 m and overlaps 1 blocked cell (by less than 0.01 m)");
 }
+
+TEST(VehicleCollision, StraightSweptBoxEqualsADenseSweepOnRandomStraights)
+{
+    // 1,000 straights, forwards and backwards, up to 8 m, from valid poses over random maps; the
+    // brute force checks a pose every millimetre.
+    std::mt19937 rng(1401);
+    const auto car = state_spaces::carVehicle();
+    int hits = 0, misses = 0, disagree = 0;
+    for (int k = 0; k < 10; ++k)
+    {
+        auto m = vbf::randomMap(40, 30, 0.05, 3, k % 2 == 0 ? maps::CellSize{0.5, 0.7} : maps::CellSize{0.5}, 700 + k);
+        const VehicleCollision fc(std::make_shared<const BlockedGeometry>(m), car);
+        std::uniform_real_distribution<double> len(0.0, 8.0);
+        for (int i = 0; i < 100; ++i)
+        {
+            state_spaces::CurvePiece piece;
+            do  // from a valid pose, so that many straights stay clear
+                piece.start = randomPose(rng, *m);
+            while (vbf::collides(*m, car, piece.start));
+            piece.length = len(rng);
+            piece.reverse = i % 2 == 1;
+            const auto got = fc.straightCollides(piece);
+            ASSERT_TRUE(got.has_value());
+            bool brute = false;
+            const int n = static_cast<int>(std::ceil(piece.length / 1e-3));
+            for (int j = 0; j <= n && !brute; ++j)
+                brute = vbf::collides(*m, car, piece.at(piece.length * j / n));
+            disagree += *got != brute;
+            (brute ? hits : misses) += 1;
+        }
+    }
+    EXPECT_EQ(disagree, 0);
+    EXPECT_GT(hits, 100);
+    EXPECT_GT(misses, 100);
+    // Only boxes with a side along the body's axis have a swept box; arcs never do.
+    auto g = std::make_shared<const BlockedGeometry>(mapOf(20, 20, {{3, 3}}, {0.5}));
+    state_spaces::CurvePiece arc;
+    arc.length = 1.0;
+    arc.turn = 1;
+    arc.radius = 5.0;
+    EXPECT_FALSE(VehicleCollision(g, car).straightCollides(arc).has_value());
+    state_spaces::CurvePiece straight;
+    straight.length = 1.0;
+    EXPECT_FALSE(VehicleCollision(g, vbf::skewedBoxVehicle()).straightCollides(straight).has_value());
+    EXPECT_FALSE(VehicleCollision(g, vbf::pentagonVehicle()).straightCollides(straight).has_value());
+}
