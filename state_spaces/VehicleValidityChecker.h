@@ -44,6 +44,10 @@ namespace terraplan
             const VehicleSpace *space_;
             VehicleCollision collision_;
         };
+
+        /** \brief The VehicleValidityChecker of \e si (for its collisionReport), or nullptr when
+            its checker is another. */
+        const VehicleValidityChecker *vehicleValidityCheckerOf(const ompl::base::SpaceInformation &si);
     }  // namespace state_spaces
 }  // namespace terraplan
 

@@ -44,3 +44,9 @@ terraplan::state_spaces::CollisionReport terraplan::state_spaces::VehicleValidit
 {
     return collision_.report(space_->metricPose(state));
 }
+
+const terraplan::state_spaces::VehicleValidityChecker *terraplan::state_spaces::vehicleValidityCheckerOf(
+    const ompl::base::SpaceInformation &si)
+{
+    return dynamic_cast<const VehicleValidityChecker *>(si.getStateValidityChecker().get());
+}

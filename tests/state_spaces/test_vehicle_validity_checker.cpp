@@ -20,7 +20,9 @@ namespace
 {
     const VehicleValidityChecker &checkerOf(const ompl::base::SpaceInformationPtr &si)
     {
-        return *std::dynamic_pointer_cast<VehicleValidityChecker>(si->getStateValidityChecker());
+        const auto *checker = state_spaces::vehicleValidityCheckerOf(*si);
+        EXPECT_NE(checker, nullptr);
+        return *checker;
     }
 }  // namespace
 
@@ -91,4 +93,5 @@ TEST(VehicleValidityChecker, RefusesWhatIsNoVehicleProblem)
     auto road = state_spaces::makeRoadSpaceInformation(m);
     auto geometry = std::make_shared<const state_spaces::BlockedGeometry>(m);
     EXPECT_THROW(VehicleValidityChecker(road, geometry), ompl::Exception);
+    EXPECT_EQ(state_spaces::vehicleValidityCheckerOf(*road), nullptr);
 }
