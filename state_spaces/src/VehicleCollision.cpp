@@ -330,12 +330,15 @@ double terraplan::state_spaces::VehicleCollision::edgeMargin(const Pose &pose) c
         const double y = pose.y + s * v[0] + c * v[1];
         margin = std::min({margin, x, w - x, y + h, -y});
     }
-    return margin;
+    // std::min drops NaN: a pose of NaN (or infinite) coordinates is off the map.
+    return std::isfinite(pose.x) && std::isfinite(pose.y) && std::isfinite(pose.yaw)
+               ? margin
+               : -std::numeric_limits<double>::infinity();
 }
 
 bool terraplan::state_spaces::VehicleCollision::collides(const Pose &pose) const
 {
-    if (edgeMargin(pose) < 0.0)
+    if (!(edgeMargin(pose) >= 0.0))  // also a NaN pose
         return true;
     return shape_->with(pose,
                         [&](fcl::CollisionObjectd &object)
@@ -352,7 +355,7 @@ std::optional<bool> terraplan::state_spaces::VehicleCollision::straightCollides(
         return std::nullopt;
     // The region a box swept along its own axis covers is a box: the footprint stretched by the
     // piece's length. Convex, so it lies inside the map iff both end footprints do.
-    if (edgeMargin(piece.start) < 0.0 || edgeMargin(piece.end()) < 0.0)
+    if (!(edgeMargin(piece.start) >= 0.0) || !(edgeMargin(piece.end()) >= 0.0))
         return true;
     const double shift = (piece.reverse ? -0.5 : 0.5) * piece.length;
     const auto &p = piece.start;
@@ -367,7 +370,7 @@ std::optional<bool> terraplan::state_spaces::VehicleCollision::straightCollides(
 double terraplan::state_spaces::VehicleCollision::clearance(const Pose &pose) const
 {
     const double margin = edgeMargin(pose);
-    if (margin < 0.0)
+    if (!(margin >= 0.0))
         return 0.0;
     DistanceData data;
     shape_->with(pose,
@@ -386,8 +389,10 @@ terraplan::state_spaces::CollisionReport terraplan::state_spaces::VehicleCollisi
 {
     CollisionReport out;
     const double margin = edgeMargin(pose);
-    out.leavesMap = margin < 0.0;
+    out.leavesMap = !(margin >= 0.0);
     out.outside = std::max(0.0, -margin);
+    if (std::isinf(margin))  // not a pose
+        return out;
     const auto poly = footprintAt(vehicle_, pose);
     const auto &roads = *geometry_->roads();
     const double dx = geometry_->frame().cell.dx, dy = geometry_->frame().cell.dy;

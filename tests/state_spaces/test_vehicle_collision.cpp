@@ -83,6 +83,11 @@ TEST(VehicleCollision, TouchingAnEdgeOrCornerDoesNotCollide)
     EXPECT_TRUE(car.collides({atEdge.x - 1e-3, atEdge.y, 0.0}));
     EXPECT_TRUE(car.report({atEdge.x - 1e-3, atEdge.y, 0.0}).leavesMap);
     EXPECT_NEAR(car.report({atEdge.x - 1e-3, atEdge.y, 0.0}).outside, 1e-3, 1e-12);
+    // A pose of NaN is off the map.
+    const Pose nan{std::nan(""), -3.0, 0.0};
+    EXPECT_TRUE(car.collides(nan));
+    EXPECT_EQ(car.clearance(nan), 0.0);
+    EXPECT_TRUE(car.report(nan).leavesMap);
 }
 
 TEST(VehicleCollision, ValidityEqualsBruteForceOnTenThousandRandomPoses)
