@@ -91,10 +91,11 @@ namespace terraplan
         /** \brief A vehicle's footprint against a map's BlockedGeometry: an FCL Box when the
             footprint is a rectangle (any rectangle, placed by a transform in the body frame), an
             FCL Convex prism otherwise. Every query builds its own FCL objects on the stack, so the
-            queries are safe from several threads. Collision tests use FCL's own GJK
-            (GST_INDEP): with libccd, a Convex footprint was reported colliding with a box 7 cm
-            away (2 of the brute-force test's 10,000 poses); box-box pairs use FCL's exact
-            box-box test either way. */
+            queries are safe from several threads. Every query uses FCL's own GJK (GST_INDEP), not
+            libccd: with libccd, a Convex footprint was reported colliding with a box 7 cm away (2
+            of the brute-force test's 10,000 poses), a grid-aligned car's distance was wrong by
+            more than 1e-6 m (1 of 4,000 degenerate poses), and libfcl's libccd code asserts (it
+            aborts the process) on bad input; box-box collision is FCL's exact box-box test. */
         class VehicleCollision
         {
         public:

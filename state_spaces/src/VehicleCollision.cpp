@@ -127,6 +127,7 @@ namespace
     /** \brief Per-query distance data. */
     struct DistanceData
     {
+        DistanceData() { request.gjk_solver_type = fcl::GST_INDEP; }
         fcl::DistanceRequestd request;
         double best{std::numeric_limits<double>::infinity()};
     };

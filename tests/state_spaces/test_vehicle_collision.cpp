@@ -272,3 +272,30 @@ TEST(VehicleCollision, StraightSweptBoxEqualsADenseSweepOnRandomStraights)
     EXPECT_FALSE(VehicleCollision(g, vbf::skewedBoxVehicle()).straightCollides(straight).has_value());
     EXPECT_FALSE(VehicleCollision(g, vbf::pentagonVehicle()).straightCollides(straight).has_value());
 }
+
+TEST(VehicleCollision, DegeneratePosesOnTheGridAgreeWithTheBruteForce)
+{
+    // Headings at multiples of 90 degrees and reference points on a 0.1 m lattice: footprint
+    // edges exactly on cell edges (touching, allowed) and parallel to the boxes, the cases where
+    // GJK solvers are fragile. Cells 0.5 m; the car's sides are at multiples of 0.1 m.
+    std::mt19937 rng(1402);
+    auto m = vbf::randomMap(40, 30, 0.1, 4, {0.5}, 900);
+    const auto car = state_spaces::carVehicle();
+    const VehicleCollision fc(std::make_shared<const BlockedGeometry>(m), car);
+    std::uniform_int_distribution<int> x(0, 200), y(-150, 0), quarter(0, 3);
+    int valid = 0, mismatches = 0, far = 0;
+    for (int i = 0; i < 4000; ++i)
+    {
+        const Pose p{x(rng) * 0.1, y(rng) * 0.1, quarter(rng) * M_PI / 2};
+        const bool brute = vbf::collides(*m, car, p);
+        mismatches += fc.collides(p) != brute;
+        if (!brute)
+        {
+            ++valid;
+            far += std::abs(fc.clearance(p) - vbf::clearance(*m, car, p)) > 1e-6;
+        }
+    }
+    EXPECT_EQ(mismatches, 0);
+    EXPECT_EQ(far, 0);
+    EXPECT_GT(valid, 100);
+}
