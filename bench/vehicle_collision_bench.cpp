@@ -11,16 +11,15 @@
 #include <ompl/util/Console.h>
 
 #include <malloc.h>
+#include <time.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
 
 using namespace terraplan;
-using Clock = std::chrono::steady_clock;
 
 namespace
 {
@@ -56,6 +55,14 @@ namespace
                                                      m.cell(), "tiled");
     }
 
+    /** \brief This thread's CPU time [us]: less disturbed than wall time on a loaded machine. */
+    double cpuMicros()
+    {
+        timespec t{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+        return t.tv_sec * 1e6 + t.tv_nsec * 1e-3;
+    }
+
     double median(std::vector<double> v)
     {
         if (v.empty())
@@ -81,31 +88,33 @@ namespace
             if (si->isValid(s.get()))
                 valid.push_back(s);
         }
+        // Medians of batches of 100 calls (thread CPU time; one clock read per batch).
         auto timeChecks = [&](const std::vector<ompl::base::ScopedState<>> &states, int &validCount)
         {
             std::vector<double> t;
             validCount = 0;
-            for (const auto &s : states)
+            for (std::size_t i = 0; i + 100 <= states.size(); i += 100)
             {
-                const auto t0 = Clock::now();
-                const bool ok = si->isValid(s.get());
-                t.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
-                validCount += ok;
+                const double t0 = cpuMicros();
+                for (std::size_t j = i; j < i + 100; ++j)
+                    validCount += si->isValid(states[j].get());
+                t.push_back((cpuMicros() - t0) / 100.0);
             }
             return median(t);
         };
         int va = 0, vv = 0;
         const double ma = timeChecks(any, va), mv = timeChecks(valid, vv);
         std::vector<double> clearance;
-        for (int i = 0; i < 2000; ++i)
+        for (int i = 0; i + 100 <= 4000; i += 100)
         {
-            const auto t0 = Clock::now();
-            (void)si->getStateValidityChecker()->clearance(valid[i].get());
-            clearance.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+            const double t0 = cpuMicros();
+            for (int j = i; j < i + 100; ++j)
+                (void)si->getStateValidityChecker()->clearance(valid[j].get());
+            clearance.push_back((cpuMicros() - t0) / 100.0);
         }
         std::printf(
-            "isValid, car: median %.2f us over %d uniform poses (%d valid), %.2f us over %d valid poses; "
-            "clearance median %.2f us\n",
+            "isValid, car (thread CPU time, medians of batches of 100): %.2f us over %d uniform poses (%d valid), "
+            "%.2f us over %d valid poses; clearance %.2f us\n",
             ma, n, va, mv, n, median(clearance));
         // Motions between valid states, the goal 2 to 30 m from the start (RRT-like ranges).
         std::vector<double> ok, bad, all;
@@ -120,15 +129,16 @@ namespace
                 state_spaces::VehicleSpace::setPose(goal.get(), se2->getX() + off(rng), se2->getY() + off(rng),
                                                     yaw(rng));
             while (!si->isValid(goal.get()));
-            const auto t0 = Clock::now();
+            const double t0 = cpuMicros();
             const bool good = si->checkMotion(s.get(), goal.get());
-            const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+            const double us = cpuMicros() - t0;
             (good ? ok : bad).push_back(us);
             all.push_back(us);
         }
         (void)space;
         std::printf(
-            "checkMotion, car: median %.1f us over %zu motions (%zu valid: median %.1f us; %zu invalid: "
+            "checkMotion, car (thread CPU time): median %.1f us over %zu motions (%zu valid: median %.1f us; %zu "
+            "invalid: "
             "median %.1f us)\n",
             median(all), all.size(), ok.size(), median(ok), bad.size(), median(bad));
     }

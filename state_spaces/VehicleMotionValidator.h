@@ -40,8 +40,8 @@ namespace terraplan
             a blocked cell for less than FLOOR of travel (with less than about FLOOR (1 + |k| R)
             of penetration). No resolution is left to tune. Before sweeping, the plain checkMotion
             tests the footprint every half vehicle width along the curve (exact collision tests,
-            about 2 us each), which rejects most invalid motions sooner; it decides nothing that
-            the sweep would not.
+            about 2 us each), which rejects most invalid motions sooner: a pose found colliding
+            there is one the sweep would reach too (unless it grazes for less than FLOOR).
 
             Terrain (when a DEM is given): the curve is cut by forEachCurveStep (steps at most one
             cell along either axis); a step is invalid when its grade |z(b) - z(a)| / length
