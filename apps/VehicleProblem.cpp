@@ -1,18 +1,13 @@
 #include "apps/VehicleProblem.h"
 
 #include <terraplan/maps/TextEscape.h>
-#include <terraplan/state_spaces/RasterProblem.h>
-#include <terraplan/state_spaces/VehicleSpaceInformation.h>
-#include <terraplan/state_spaces/VehicleStateSpace.h>
-// The collision and cost parts of issue 14 (until both are merged, vehicles are refused).
-#if __has_include(<terraplan/objectives/VehicleRoadObjective.h>) && \
-    __has_include(<terraplan/state_spaces/VehicleValidityChecker.h>)
-#define TERRAPLAN_APPS_VEHICLES 1
 #include <terraplan/objectives/VehiclePathScore.h>
 #include <terraplan/objectives/VehicleRoadObjective.h>
 #include <terraplan/objectives/VehicleSlopeObjective.h>
+#include <terraplan/state_spaces/RasterProblem.h>
+#include <terraplan/state_spaces/VehicleSpaceInformation.h>
+#include <terraplan/state_spaces/VehicleStateSpace.h>
 #include <terraplan/state_spaces/VehicleValidityChecker.h>
-#endif
 
 #include <ompl/base/ScopedState.h>
 
@@ -20,16 +15,6 @@
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
-
-namespace
-{
-    [[maybe_unused]] void needVehicles()
-    {
-#ifndef TERRAPLAN_APPS_VEHICLES
-        throw std::invalid_argument("this build has no vehicle collision and cost yet (issue 14); use --vehicle point");
-#endif
-    }
-}  // namespace
 
 void terraplan::apps::wireVehicleProblem(Problem &p, const std::string &cost, const objectives::SlopeParams &slope)
 {
@@ -39,8 +24,6 @@ void terraplan::apps::wireVehicleProblem(Problem &p, const std::string &cost, co
     if (!p.dem && cost == "paper")
         throw std::invalid_argument("--cost paper is the paper's step model for a point robot; a vehicle (" +
                                     p.vehicle.name + ") is planned with the exact line integral (--cost exact)");
-    needVehicles();
-#ifdef TERRAPLAN_APPS_VEHICLES
     if (!p.dem)
     {
         p.si = state_spaces::makeVehicleSpaceInformation(p.roads, p.vehicle);
@@ -52,9 +35,6 @@ void terraplan::apps::wireVehicleProblem(Problem &p, const std::string &cost, co
     p.vehicle.maxGrade = params.maxGrade;
     p.si = state_spaces::makeVehicleSpaceInformation(p.roads, p.vehicle, p.dem);
     p.objective = objectives::makeVehicleSlopeObjective(p.si, p.roads, p.dem, params);
-#else
-    (void)slope;
-#endif
 }
 
 void terraplan::apps::checkQueryHeading(const state_spaces::VehicleModel &vehicle, const QueryPose &pose,
@@ -79,9 +59,7 @@ void terraplan::apps::checkQueryPose(const Problem &problem, const QueryPose &po
         checkPoint(problem, pose.point, what);
         return;
     }
-#ifdef TERRAPLAN_APPS_VEHICLES
-    const auto *checker =
-        dynamic_cast<const state_spaces::VehicleValidityChecker *>(problem.si->getStateValidityChecker().get());
+    const auto *checker = state_spaces::vehicleValidityCheckerOf(*problem.si);
     if (!checker)
         throw std::logic_error("checkQueryPose: the vehicle problem has no VehicleValidityChecker");
     ompl::base::ScopedState<> s(problem.si);
@@ -92,7 +70,6 @@ void terraplan::apps::checkQueryPose(const Problem &problem, const QueryPose &po
     throw std::invalid_argument(what + " '" + maps::escapeText(text) + "'" + ": the " + problem.vehicle.name +
                                 "'s footprint " + state_spaces::collisionText(report) + " on " +
                                 problem.roads->source());
-#endif
 }
 
 ompl::base::ProblemDefinitionPtr terraplan::apps::makeQueryProblem(const Problem &problem, const QueryPose &start,
@@ -137,12 +114,10 @@ terraplan::apps::VehicleScore terraplan::apps::scoreVehicle(const Problem &probl
     if (!space)
         throw std::logic_error("scoreVehicle: not a vehicle problem");
     VehicleScore v;
-#ifdef TERRAPLAN_APPS_VEHICLES
     const auto score = objectives::scoreVehiclePath(problem.si, problem.objective, path);
     v.cost = score.cost;
     v.lengthMetres = score.length;
     v.cusps = score.cusps;
-#endif
     v.states = vehiclePathStates(*space, path);
     v.track = vehicleTrack(*space, path);
     return v;

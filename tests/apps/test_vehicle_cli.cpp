@@ -89,14 +89,6 @@ namespace
             out.push_back(f);
         return out;
     }
-
-    /** Whether this build plans for vehicles (the collision and cost parts of issue 14). */
-    bool vehiclesBuilt()
-    {
-        const auto r = run("plan", planArgs({"--vehicle", "car", "--start", "10,30,0", "--goal", "12,30,0", "--planner",
-                                             "RRTConnect", "--time", "0.5"}));
-        return r.err.find("no vehicle collision and cost yet") == std::string::npos;
-    }
 }  // namespace
 
 TEST(VehicleCli, EachVehicleFileErrorIsOneLineExitTwoNothingWritten)
@@ -235,8 +227,6 @@ TEST(VehicleCli, BenchRefusesGridPlannersAndMixedVehiclesAtConfigReading)
 
 TEST(VehicleCli, StartWhoseFootprintCollidesSaysSoAndByHowMuch)
 {
-    if (!vehiclesBuilt())
-        GTEST_SKIP() << "this build has no vehicle collision and cost yet";
     const std::string dir = outDir();
     // The reference point (column 36) is on a free cell, 1.75 m before the block; the car's nose
     // reaches 3.5 m ahead, its rear 1 m behind.
@@ -259,8 +249,6 @@ TEST(VehicleCli, StartWhoseFootprintCollidesSaysSoAndByHowMuch)
 
 TEST(VehicleCli, CarPathHasHeadingsAndDirectionsConsistentWithTheStates)
 {
-    if (!vehiclesBuilt())
-        GTEST_SKIP() << "this build has no vehicle collision and cost yet";
     const std::string forward =
         writeTextFile("forward.ini", "[vehicle]\nlength = 4.5\nwidth = 1.8\nrear_overhang = 1\nturning_radius = 5\n");
     for (const std::string &vehicle : {std::string("car"), forward})
@@ -302,8 +290,6 @@ TEST(VehicleCli, CarPathHasHeadingsAndDirectionsConsistentWithTheStates)
 
 TEST(VehicleCli, BenchWithAVehicleSectionRecordsItsParameters)
 {
-    if (!vehiclesBuilt())
-        GTEST_SKIP() << "this build has no vehicle collision and cost yet";
     const std::string dir = outDir();
     const std::string cfg = writeTextFile(
         "vbench.cfg", "[problem]\nmap = " + openMap() +
@@ -337,8 +323,6 @@ TEST(VehicleCli, BenchWithAVehicleSectionRecordsItsParameters)
 
 TEST(VehicleCli, VectorPathIsTheDrivenCurveWithTheVehiclesAttributes)
 {
-    if (!vehiclesBuilt())
-        GTEST_SKIP() << "this build has no vehicle collision and cost yet";
     const std::string dir = outDir();
     const auto r = run("plan", planArgs({"--vehicle", "car", "--start", "10,30,0", "--goal", "60,30,180", "--seed", "1",
                                          "--iterations", "300", "--path", dir + "/p.gpkg"}));
@@ -391,8 +375,6 @@ TEST(VehicleCli, GoalFacingWestIsSampledByBidirectionalPlanners)
 {
     // 180 degrees is pi: the state must hold it as -pi, inside OMPL's SO2 bounds [-pi, pi), or a
     // planner that samples the goal (RRTConnect, PRM, BIT*) finds no valid goal state.
-    if (!vehiclesBuilt())
-        GTEST_SKIP() << "this build has no vehicle collision and cost yet";
     for (const char *planner : {"RRTConnect", "PRMstar"})
     {
         const auto r = run("plan", planArgs({"--vehicle", "car", "--start", "10,30,0", "--goal", "60,30,180",
@@ -404,8 +386,6 @@ TEST(VehicleCli, GoalFacingWestIsSampledByBidirectionalPlanners)
 
 TEST(VehicleCli, OnTerrainTheSmallerGradeLimitWins)
 {
-    if (!vehiclesBuilt())
-        GTEST_SKIP() << "this build has no vehicle collision and cost yet";
     // A plane rising 0.05 m per metre eastwards under the open map (0.5 m cells, UTM 33N).
     std::vector<float> z;
     for (int y = 0; y < 40; ++y)
@@ -445,8 +425,6 @@ TEST(VehicleCli, OmplAppThetaIsAVehiclesHeadingInRadians)
               std::string::npos)
         << r.err;
     const std::string car = writeTextFile("theta_car.cfg", problem + "vehicle = car\n" + bench);
-    if (!vehiclesBuilt())
-        GTEST_SKIP() << "this build has no vehicle collision and cost yet";
     r = run("bench", {car, "--output", dir + "/car", "--no-plots"});
     ASSERT_EQ(r.code, 0) << describe(r);
     // 3.14159265358979 rad = 179.99999999999983 degrees, 15 significant digits in the query text.
