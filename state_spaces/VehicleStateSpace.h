@@ -67,7 +67,9 @@ namespace terraplan
 
         /** \brief Forward-only vehicles: OMPL's Dubins space over the raster (bounds [0, width] x
             [0, height] pixels), curves in metres with the vehicle's turning radius. Distance is
-            the Dubins length [m] / min(dx, dy). */
+            the Dubins length [m] / min(dx, dy). Dubins curves are directed: a planner that
+            grows a tree from the goal must check its motions towards the goal (as RRTConnect
+            does); plan and bench check every returned path. */
         class DubinsVehicleSpace : public ompl::base::DubinsStateSpace, public VehicleSpace
         {
         public:
@@ -86,7 +88,10 @@ namespace terraplan
         };
 
         /** \brief Vehicles that may reverse: OMPL's Reeds-Shepp space over the raster, as
-            DubinsVehicleSpace. */
+            DubinsVehicleSpace. The curve from b to a is the curve from a to b driven backwards
+            (computed from the lexicographically smaller state), so a motion checked in one
+            direction by a bidirectional planner (RRTConnect, BKPIECE1, ...) is the motion the
+            path drives; its cost still depends on the direction (reversing pieces swap). */
         class ReedsSheppVehicleSpace : public ompl::base::ReedsSheppStateSpace, public VehicleSpace
         {
         public:

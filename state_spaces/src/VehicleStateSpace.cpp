@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace ob = ompl::base;
 namespace tss = terraplan::state_spaces;
@@ -203,17 +204,27 @@ tss::ReedsSheppVehicleSpace::ReedsSheppVehicleSpace(const VehicleModel &vehicle,
 
 tss::VehicleCurve tss::ReedsSheppVehicleSpace::curve(const ob::State *from, const ob::State *to) const
 {
+    // One curve for both directions: OMPL's reedsShepp(a, b) and reedsShepp(b, a) may pick
+    // different curves of the same length, and a bidirectional planner (BKPIECE1, ...) that
+    // checked b -> a would hand over a path whose a -> b curve was never checked. So the curve
+    // is always computed from the lexicographically smaller state and, from the other one,
+    // driven backwards: the same pieces in the opposite order, each with its sign flipped (a
+    // left arc driven the other way is still a left arc). Same set swept, same length.
     const Pose a = metricPose(from);
-    const MetricState m1(a), m2(metricPose(to));
+    const Pose b = metricPose(to);
+    const bool flip = std::tie(b.x, b.y, b.yaw) < std::tie(a.x, a.y, a.yaw);
+    const MetricState m1(flip ? b : a), m2(flip ? a : b);
     const ReedsSheppPath path = reedsShepp(&m1.state, &m2.state);
+    int count = 0;
+    while (count < 5 && path.type_[count] != RS_NOP)
+        ++count;
     VehicleCurve pieces;
     Pose at = a;
-    for (int i = 0; i < 5; ++i)
+    for (int k = 0; k < count; ++k)
     {
-        if (path.type_[i] == RS_NOP)
-            break;
+        const int i = flip ? count - 1 - k : k;
         const int turn = path.type_[i] == RS_LEFT ? 1 : path.type_[i] == RS_RIGHT ? -1 : 0;
-        appendPiece(pieces, at, turn, path.length_[i], rho_);
+        appendPiece(pieces, at, turn, flip ? -path.length_[i] : path.length_[i], rho_);
     }
     return pieces;
 }

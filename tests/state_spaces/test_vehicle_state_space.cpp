@@ -177,3 +177,35 @@ TEST(VehicleStateSpace, FootprintChecksOfTheModel)
     v.reverseFactor = 0.5;
     EXPECT_NE(state_spaces::vehicleProblem(v), "");
 }
+
+TEST(VehicleStateSpace, ReedsSheppCurveBackIsTheCurveThereDrivenBackwards)
+{
+    auto space = state_spaces::makeVehicleStateSpace(state_spaces::carVehicle(), 300, 200, {0.59, 0.55});
+    const auto *vs = state_spaces::vehicleSpaceOf(space.get());
+    ompl::base::ScopedState<> a(space), b(space);
+    auto sampler = space->allocStateSampler();
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int i = 0; i < 500; ++i)
+    {
+        sampler->sampleUniform(a.get());
+        sampler->sampleUniform(b.get());
+        const auto there = vs->curve(a.get(), b.get());
+        const auto back = vs->curve(b.get(), a.get());
+        const double length = state_spaces::curveLength(there);
+        ASSERT_NEAR(state_spaces::curveLength(back), length, 1e-9);
+        for (int k = 0; k < 5; ++k)
+        {
+            const double s = u(rng) * length;
+            const auto p = state_spaces::poseAlong(there, s);
+            const auto q = state_spaces::poseAlong(back, length - s);
+            EXPECT_NEAR(p.x, q.x, 1e-6);
+            EXPECT_NEAR(p.y, q.y, 1e-6);
+            EXPECT_NEAR(std::remainder(p.yaw - q.yaw, 2 * M_PI), 0.0, 1e-6);
+        }
+        // Forward pieces one way are reversing pieces the other way.
+        ASSERT_EQ(there.size(), back.size());
+        for (std::size_t k = 0; k < there.size(); ++k)
+            EXPECT_NE(there[k].reverse, back[there.size() - 1 - k].reverse);
+    }
+}
