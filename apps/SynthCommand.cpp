@@ -159,6 +159,72 @@ namespace
         std::remove((path + ".aux.xml").c_str());
     }
 
+    /** The vehicle demo's weight raster: demo_vehicle.tif [m] geometry at 0.5 m cells. */
+    constexpr int VEHICLE_W = 300, VEHICLE_H = 200;  // [cells]
+    constexpr double VEHICLE_CELL = 0.5;             // [m]
+    constexpr std::uint8_t VEHICLE_PAVED = 1, VEHICLE_GRAVEL = 3;
+
+    /** Fills the cells [x0, x1) x [y0, y1) with \e weight. */
+    void fillCells(cv::Mat &m, int x0, int y0, int x1, int y1, std::uint8_t weight)
+    {
+        m(cv::Rect(x0, y0, x1 - x0, y1 - y0)).setTo(weight);
+    }
+
+    /** The vehicle demo map (300 x 200 cells of 0.5 m; 0 = blocked), one query through three
+        places where a car (4.5 x 1.8 m, radius 5 m) and a point answer differently:
+        - a dead-end spur, 4 m wide (rows 20-27, x 10-59), where the query starts facing the dead
+          end (west): no car can turn round in it, so it backs out into the north stub of the main
+          road (Reeds-Shepp) or is stuck (forward only);
+        - the main road, 4.5 m wide (x 60-68, rows 4-153), turning east at a right-angle corner
+          into the bottom road (rows 145-153, x 60-149): the point hugs the inner corner (69, 145),
+          the car swings wide;
+        - from there to the goal's road (rows 145-153, x 250-291), a narrow paved alley 1.5 m
+          wide (rows 148-150, x 150-249) that the point takes and the 1.8 m car cannot, and a
+          gravel loop 6 m wide round the block (x 138-149 and 250-261, rows 84-153; rows 84-95
+          between them) that the car must take.
+        The bottom 40 rows stay blocked (the pictures' legend goes there). Fixed geometry: no
+        part depends on the seed. */
+    cv::Mat vehicleDemoMap()
+    {
+        cv::Mat m(VEHICLE_H, VEHICLE_W, CV_8UC1, cv::Scalar(0));
+        const int bottom = 145;                                         // first row of the bottom roads
+        fillCells(m, 138, 84, 150, bottom + 9, VEHICLE_GRAVEL);         // the loop: up,
+        fillCells(m, 138, 84, 262, 96, VEHICLE_GRAVEL);                 // across,
+        fillCells(m, 250, 84, 262, bottom + 9, VEHICLE_GRAVEL);         // and down
+        fillCells(m, 10, 20, 60, 28, VEHICLE_PAVED);                    // the dead-end spur
+        fillCells(m, 60, 4, 69, bottom + 9, VEHICLE_PAVED);             // the main road with its north stub
+        fillCells(m, 60, bottom, 150, bottom + 9, VEHICLE_PAVED);       // after the corner
+        fillCells(m, 150, bottom + 3, 250, bottom + 6, VEHICLE_PAVED);  // the alley
+        fillCells(m, 250, bottom, 292, bottom + 9, VEHICLE_PAVED);      // the goal's road
+        return m;
+    }
+
+    /** A byte weight GeoTIFF (UTM 33N, north up, \e cell [m], nodata 0 = blocked). */
+    void writeWeights(const std::string &path, const cv::Mat &weights, double cell)
+    {
+        GDALAllRegister();
+        GDALDriver *tiff = GetGDALDriverManager()->GetDriverByName("GTiff");
+        char **options = nullptr;
+        options = CSLSetNameValue(options, "COMPRESS", "DEFLATE");
+        GDALDataset *ds = tiff->Create(path.c_str(), weights.cols, weights.rows, 1, GDT_Byte, options);
+        CSLDestroy(options);
+        if (!ds)
+            throw std::runtime_error(path + ": cannot write");
+        double gt[6] = {510000.0, cell, 0.0, 5000000.0, 0.0, -cell};
+        ds->SetGeoTransform(gt);
+        OGRSpatialReference srs;
+        srs.importFromEPSG(32633);
+        ds->SetSpatialRef(&srs);
+        ds->GetRasterBand(1)->SetNoDataValue(0.0);
+        cv::Mat copy = weights.clone();
+        const CPLErr err = ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, weights.cols, weights.rows, copy.data,
+                                                          weights.cols, weights.rows, GDT_Byte, 0, 0);
+        GDALClose(ds);
+        if (err != CE_None)
+            throw std::runtime_error(path + ": cannot write");
+        std::remove((path + ".aux.xml").c_str());
+    }
+
     /** What `synth` was asked for. */
     struct SynthOptions
     {
@@ -253,7 +319,7 @@ namespace
         return mask;
     }
 
-    /** Writes the four files into o.out, all or none. */
+    /** Writes the five files into o.out, all or none. */
     void writeMaps(const SynthOptions &o, const cv::Mat &roads, const std::vector<float> &dem, const cv::Mat &mask)
     {
         terraplan::apps::OutputSet outputs;
@@ -267,6 +333,7 @@ namespace
                                    "0-9     0-9     150-255 blocked  # blue: river\n");
         writeDem(outputs.add(o.out + "/demo_dem.tif"), dem, o.width, o.height, o.cell);
         writePng(outputs.add(o.out + "/demo_terrain_roads.png"), mask);
+        writeWeights(outputs.add(o.out + "/demo_vehicle.tif"), vehicleDemoMap(), VEHICLE_CELL);
         outputs.commit();
     }
 }  // namespace
@@ -286,7 +353,8 @@ int terraplan::apps::synthCommand(const std::vector<std::string> &args)
     // The terrain: fractal, cropped from the smallest (2^k + 1) square that covers the map.
     const auto field = diamondSquare(rng, k, o.relief, 0.55);
     writeMaps(o, roads, cropDem(field, n, o), terrainRoadMask(roads));
-    std::cout << "wrote " << o.out << "/demo_roads.png, demo_roads.legend, demo_dem.tif, demo_terrain_roads.png (seed "
+    std::cout << "wrote " << o.out
+              << "/demo_roads.png, demo_roads.legend, demo_dem.tif, demo_terrain_roads.png, demo_vehicle.tif (seed "
               << o.seed << ")\n";
     return 0;
 }

@@ -191,7 +191,8 @@ TEST(SynthCli, SameSeedSameBytes)
     ASSERT_EQ(runCli(TERRAPLAN_BINARY, {"synth", "--seed", "5", "--out", a}).code, 0);
     ASSERT_EQ(runCli(TERRAPLAN_BINARY, {"synth", "--seed", "5", "--out", b}).code, 0);
     ASSERT_EQ(runCli(TERRAPLAN_BINARY, {"synth", "--seed", "6", "--out", c}).code, 0);
-    for (const char *f : {"demo_roads.png", "demo_roads.legend", "demo_dem.tif", "demo_terrain_roads.png"})
+    for (const char *f :
+         {"demo_roads.png", "demo_roads.legend", "demo_dem.tif", "demo_terrain_roads.png", "demo_vehicle.tif"})
     {
         const auto x = readFile(a + "/" + f);
         ASSERT_FALSE(x.empty()) << f;
@@ -203,7 +204,8 @@ TEST(SynthCli, SameSeedSameBytes)
     const std::string d = tempDir() + "/synth_d";
     fs::create_directories(d);
     ASSERT_EQ(runCli(TERRAPLAN_BINARY, {"synth", "--seed", "1", "--out", d}).code, 0);
-    for (const char *f : {"demo_roads.png", "demo_roads.legend", "demo_dem.tif", "demo_terrain_roads.png"})
+    for (const char *f :
+         {"demo_roads.png", "demo_roads.legend", "demo_dem.tif", "demo_terrain_roads.png", "demo_vehicle.tif"})
         EXPECT_EQ(readFile(d + "/" + f), readFile(std::string(TERRAPLAN_SOURCE_DIR) + "/maps/data/" + f)) << f;
 }
 
