@@ -1,5 +1,6 @@
 # terraplan: the two commands of the README, from a fresh Debian 12 machine.
-#   make demo   installs what is missing, builds, benchmarks every planner on the bundled demo map
+#   make demo   installs what is missing, builds, benchmarks every planner on the bundled demo maps
+#               (roads, terrain, and the car on the vehicle map, with a point and a car picture)
 #   make test   installs what is missing, builds, runs the tests (plain and ASan+UBSan builds)
 #   make fuzz   builds the libFuzzer targets with clang and runs each for FUZZ_TIME seconds
 #   make format applies .clang-format to the tracked C++ files; make format-check only checks
@@ -22,6 +23,12 @@ build: setup
 demo: build
 	$(BUILD)/apps/terraplan bench maps/demo.cfg --output $(DEMO_OUT)/roads --overwrite
 	$(BUILD)/apps/terraplan bench maps/demo_terrain.cfg --output $(DEMO_OUT)/terrain --overwrite
+	$(BUILD)/apps/terraplan bench maps/demo_vehicle.cfg --output $(DEMO_OUT)/vehicle --overwrite
+	$(BUILD)/apps/terraplan plan --map maps/data/demo_vehicle.tif --start 40,24 --goal 280,149.5 \
+	  --image $(DEMO_OUT)/vehicle/point.png --path $(DEMO_OUT)/vehicle/point.csv
+	$(BUILD)/apps/terraplan plan --map maps/data/demo_vehicle.tif --vehicle car --start 40,24,180 \
+	  --goal 280,149.5,0 --planner RRTstar --time 10 --seed 1 \
+	  --image $(DEMO_OUT)/vehicle/car.png --path $(DEMO_OUT)/vehicle/car.csv
 
 test: test-plain test-asan
 

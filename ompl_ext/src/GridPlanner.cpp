@@ -79,6 +79,13 @@ void terraplan::ompl_ext::GridPlanner::setup()
 {
     ompl::base::Planner::setup();
     lattice_.reset();
+    const std::string refusal = detail::latticeRefusal(si_, getName());
+    if (!refusal.empty())
+    {
+        OMPL_ERROR("%s", refusal.c_str());
+        setup_ = false;
+        return;
+    }
     if (!detail::latticeCellsOf(si_, getName(), *cells_))
     {
         setup_ = false;
@@ -106,10 +113,17 @@ void terraplan::ompl_ext::GridPlanner::clear()
 ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
 {
     reason_.clear();
-    checkValidity();
     freeTreeStates();
     searched_ = false;
     const std::string &name = getName();
+    // Refused before checkValidity(), which would set up (and log the refusal) again.
+    reason_ = detail::latticeRefusal(si_, name);
+    if (!reason_.empty())
+    {
+        OMPL_ERROR("%s", reason_.c_str());
+        return ompl::base::PlannerStatus::INVALID_START;
+    }
+    checkValidity();
     if (!pdef_->hasOptimizationObjective())
     {
         OMPL_INFORM("%s: no optimization objective given; optimizing path length", name.c_str());

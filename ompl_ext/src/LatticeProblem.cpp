@@ -1,7 +1,35 @@
 #include <terraplan/ompl_ext/src/LatticeProblem.h>
 
+#include <terraplan/state_spaces/VehicleStateSpace.h>
+
 #include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Console.h>
+
+#include <sstream>
+
+std::string terraplan::ompl_ext::detail::latticeRefusal(const ompl::base::SpaceInformationPtr &si,
+                                                        const std::string &planner)
+{
+    const ompl::base::StateSpace *space = si ? si->getStateSpace().get() : nullptr;
+    if (space && space->getType() == ompl::base::STATE_SPACE_REAL_VECTOR &&
+        space->as<ompl::base::RealVectorStateSpace>()->getDimension() == 2)
+        return {};
+    std::ostringstream msg;
+    msg << planner << " plans for a point robot on the 2D lattice; ";
+    if (!space)
+        msg << "it was given no state space";
+    else if (const auto *vehicle = state_spaces::vehicleSpaceOf(space))
+    {
+        const auto &v = vehicle->vehicle();
+        msg << "this problem is for the vehicle '" << v.name << "' (" << v.length << " x " << v.width
+            << " m, turning radius " << v.turningRadius << " m) in the SE(2) space " << space->getName()
+            << ": use a sampling planner such as RRTstar, BITstar or RRTConnect";
+    }
+    else
+        msg << "the space " << space->getName() << " is not a 2D RealVectorStateSpace (such as RasterStateSpace)";
+    return msg.str();
+}
 
 terraplan::ompl_ext::detail::LatticeFit terraplan::ompl_ext::detail::matchLatticeView(
     const ompl::base::ProblemDefinitionPtr &pdef, const LatticeCells &cells, objectives::LatticeViewPtr &view)

@@ -2,7 +2,8 @@
 #define TERRAPLAN_OMPL_EXT_SRC_LATTICE_PROBLEM_H
 
 // The OMPL side that GridPlanner and NIACO share around their searches: in setup(), whether the
-// objective's lattice view fits the space's cells; after a search, adding the cell path to the
+// space is the 2D lattice they search (a vehicle's SE(2) space is not) and whether the objective's
+// lattice view fits the space's cells; after a search, adding the cell path to the
 // problem definition as a solution (once).
 
 #include <terraplan/ompl_ext/src/LatticeQuery.h>
@@ -27,6 +28,12 @@ namespace terraplan
                 MISMATCH,  ///< a LatticeObjective without a view, or one of another size or origin
                 MATCH      ///< a view of exactly the cells (origin 0, 0)
             };
+
+            /** Empty when \e si's space is one the lattice planners search (a 2D
+                RealVectorStateSpace, such as RasterStateSpace); else why \e planner refuses it, one
+                line: "GridDijkstra plans for a point robot on the 2D lattice; ..." naming the space
+                (for a vehicle's SE(2) space: the vehicle, and the planners to use instead). */
+            std::string latticeRefusal(const ompl::base::SpaceInformationPtr &si, const std::string &planner);
 
             /** The lattice view of \e pdef's objective when it fits \e cells (else \e view is reset). */
             LatticeFit matchLatticeView(const ompl::base::ProblemDefinitionPtr &pdef, const LatticeCells &cells,

@@ -167,6 +167,13 @@ void terraplan::ompl_ext::NIACO::setup()
     ompl::base::Planner::setup();
     lattice_.reset();
     ws_->colony.valid = false;  // a new objective or space: the colony's pheromone means nothing
+    const std::string refusal = detail::latticeRefusal(si_, getName());
+    if (!refusal.empty())
+    {
+        OMPL_ERROR("%s", refusal.c_str());
+        setup_ = false;
+        return;
+    }
     detail::LatticeCells cells;
     if (!detail::latticeCellsOf(si_, getName(), cells))
     {
@@ -232,9 +239,15 @@ terraplan::ompl_ext::detail::niaco::Settings terraplan::ompl_ext::NIACO::setting
 
 ompl::base::PlannerStatus terraplan::ompl_ext::NIACO::solve(const ompl::base::PlannerTerminationCondition &ptc)
 {
-    reason_.clear();
-    checkValidity();
     const std::string &name = getName();
+    // Refused before checkValidity(), which would set up (and log the refusal) again.
+    reason_ = detail::latticeRefusal(si_, name);
+    if (!reason_.empty())
+    {
+        OMPL_ERROR("%s", reason_.c_str());
+        return ompl::base::PlannerStatus::INVALID_START;
+    }
+    checkValidity();
     if (!lattice_)
     {
         OMPL_ERROR("%s: not set up (the objective needs a lattice view)", name.c_str());
