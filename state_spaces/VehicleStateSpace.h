@@ -47,7 +47,7 @@ namespace terraplan
             /** \brief The metric pose of a state. */
             Pose metricPose(const ompl::base::State *state) const;
             /** \brief Set a state from pixel coordinates and a heading [rad] (normalised into
-                (-pi, pi]). */
+                [-pi, pi), OMPL's SO2 bounds: west is -pi). */
             static void setPose(ompl::base::State *state, double x, double y, double yaw);
             /** \brief Set a state from a metric pose. */
             void setMetricPose(ompl::base::State *state, const Pose &pose) const;

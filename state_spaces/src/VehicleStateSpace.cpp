@@ -115,8 +115,8 @@ void tss::VehicleSpace::setPose(ob::State *state, double x, double y, double yaw
     auto *s = state->as<ob::SE2StateSpace::StateType>();
     s->setXY(x, y);
     double a = std::remainder(yaw, 2.0 * M_PI);  // [-pi, pi]
-    if (a <= -M_PI)
-        a += 2.0 * M_PI;
+    if (a >= M_PI)
+        a -= 2.0 * M_PI;  // OMPL's SO2 bounds are [-pi, pi): pi (west) would fail satisfiesBounds
     s->setYaw(a);
 }
 
