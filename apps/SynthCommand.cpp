@@ -173,14 +173,15 @@ namespace
     /** The vehicle demo map (300 x 200 cells of 0.5 m; 0 = blocked), one query through three
         places where a car (4.5 x 1.8 m, radius 5 m) and a point answer differently:
         - a dead-end spur, 4 m wide (rows 22-29, x 10-59), where the query starts facing the dead
-          end (west): no car can turn round in it, so it backs out into the north stub of the main
-          road (Reeds-Shepp) or is stuck (forward only);
-        - the main road, 5 m wide (x 60-69, rows 2-149), turning east at a right-angle corner
-          into the bottom road (rows 140-149, x 60-149): the point hugs the inner corner (70, 140),
-          the car swings wide;
+          end (west): no car can turn round in it, so it backs out into the yard north of the
+          junction (x 60-83, rows 2-21) and drives off forwards (Reeds-Shepp), or is stuck
+          (forward only);
+        - the main road, 5 m wide (x 60-69, down to row 149), turning east at a right-angle
+          corner into the bottom road (rows 140-149, x 60-149): the point hugs the inner corner
+          (70, 140), the car swings wide;
         - from there to the goal's road (rows 140-149, x 250-291), a narrow paved alley 1.5 m
           wide (rows 144-146, x 150-249) that the point takes and the 1.8 m car cannot, and a
-          gravel loop 7 m wide round the block (x 136-149 and 250-263, rows 80-149; rows 80-93
+          gravel loop 8 m wide round the block (x 134-149 and 250-265, rows 78-149; rows 78-93
           between them) that the car must take.
         The bottom 50 rows stay blocked (the pictures' legend goes there). Fixed geometry: no
         part depends on the seed. */
@@ -188,11 +189,12 @@ namespace
     {
         cv::Mat m(VEHICLE_H, VEHICLE_W, CV_8UC1, cv::Scalar(0));
         const int bottom = 140;                                         // first row of the bottom roads
-        fillCells(m, 136, 80, 150, bottom + 10, VEHICLE_GRAVEL);        // the loop: up,
-        fillCells(m, 136, 80, 264, 94, VEHICLE_GRAVEL);                 // across,
-        fillCells(m, 250, 80, 264, bottom + 10, VEHICLE_GRAVEL);        // and down
+        fillCells(m, 134, 78, 150, bottom + 10, VEHICLE_GRAVEL);        // the loop: up,
+        fillCells(m, 134, 78, 266, 94, VEHICLE_GRAVEL);                 // across,
+        fillCells(m, 250, 78, 266, bottom + 10, VEHICLE_GRAVEL);        // and down
         fillCells(m, 10, 22, 60, 30, VEHICLE_PAVED);                    // the dead-end spur
-        fillCells(m, 60, 2, 70, bottom + 10, VEHICLE_PAVED);            // the main road, north stub
+        fillCells(m, 60, 2, 84, 22, VEHICLE_PAVED);                     // the yard
+        fillCells(m, 60, 2, 70, bottom + 10, VEHICLE_PAVED);            // the main road
         fillCells(m, 60, bottom, 150, bottom + 10, VEHICLE_PAVED);      // after the corner
         fillCells(m, 150, bottom + 4, 250, bottom + 7, VEHICLE_PAVED);  // the alley
         fillCells(m, 250, bottom, 292, bottom + 10, VEHICLE_PAVED);     // the goal's road
