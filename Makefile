@@ -24,11 +24,12 @@ demo: build
 	$(BUILD)/apps/terraplan bench maps/demo.cfg --output $(DEMO_OUT)/roads --overwrite
 	$(BUILD)/apps/terraplan bench maps/demo_terrain.cfg --output $(DEMO_OUT)/terrain --overwrite
 	$(BUILD)/apps/terraplan bench maps/demo_vehicle.cfg --output $(DEMO_OUT)/vehicle --overwrite
+	mkdir -p $(DEMO_OUT)/plans  # not in a bench's results folder: bench --overwrite refuses files it did not write
 	$(BUILD)/apps/terraplan plan --map maps/data/demo_vehicle.tif --start 40,26 --goal 280,145 \
-	  --image $(DEMO_OUT)/vehicle/point.png --path $(DEMO_OUT)/vehicle/point.csv
+	  --image $(DEMO_OUT)/plans/point.png --path $(DEMO_OUT)/plans/point.csv
 	$(BUILD)/apps/terraplan plan --map maps/data/demo_vehicle.tif --vehicle car --start 40,26,180 \
 	  --goal 280,145,0 --planner BITstar --time 10 --seed 1 \
-	  --image $(DEMO_OUT)/vehicle/car.png --path $(DEMO_OUT)/vehicle/car.csv
+	  --image $(DEMO_OUT)/plans/car.png --path $(DEMO_OUT)/plans/car.csv
 
 test: test-plain test-asan
 
