@@ -81,8 +81,8 @@ namespace
         ompl::msg::LogLevel level_;
     };
 
-    /** A car's SE(2) problem on an open 40 x 20 field of 0.5 m cells (every state valid): from
-        (5, 10) east to (35, 10) east. */
+    /** A car's SE(2) problem on an open 40 x 20 field of 0.5 m cells (the real vehicle
+        SpaceInformation): from (5, 10) east to (35, 10) east. */
     struct OpenFieldProblem
     {
         ob::SpaceInformationPtr si;
@@ -90,10 +90,10 @@ namespace
 
         OpenFieldProblem()
         {
-            si = std::make_shared<ob::SpaceInformation>(
-                ss::makeVehicleStateSpace(ss::carVehicle(), 40, 20, terraplan::maps::CellSize{0.5, 0.5}));
-            si->setStateValidityChecker([](const ob::State *) { return true; });
-            si->setup();
+            si = ss::makeVehicleSpaceInformation(
+                std::make_shared<terraplan::maps::RoadMap>(40, 20, std::vector<float>(40 * 20, 1.f),
+                                                           terraplan::maps::CellSize{0.5, 0.5}, "open"),
+                ss::carVehicle());
             pdef = std::make_shared<ob::ProblemDefinition>(si);
             ob::State *start = si->allocState(), *goal = si->allocState();
             ss::VehicleSpace::setPose(start, 5.0, 10.0, 0.0);
