@@ -3,10 +3,15 @@
 #include "apps/AtomicFile.h"
 #include "apps/PathFile.h"
 #include "apps/PathImage.h"
+#include "apps/VehicleProblem.h"
 #include <terraplan/maps/ElevationMapIO.h>
+#include <terraplan/state_spaces/VehicleStateSpace.h>
+
+#include <ompl/base/spaces/SE2StateSpace.h>
 
 #include <filesystem>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -17,12 +22,17 @@ namespace
     void writeSavedPaths(const terraplan::apps::BenchConfig &config, const std::string &stem, const std::string &dir,
                          const std::vector<terraplan::apps::SavedPath> &saved)
     {
-        for (const auto &[index, run, points] : saved)
+        for (const auto &[index, run, points, yaws] : saved)
         {
             std::ostringstream text;
             text << std::setprecision(17);
-            for (const auto &p : points)
-                text << p[0] << " " << p[1] << "\n";
+            for (std::size_t i = 0; i < points.size(); ++i)
+            {
+                text << points[i][0] << " " << points[i][1];
+                if (i < yaws.size())
+                    text << " " << yaws[i];  // OMPL.app's SE(2): x y yaw
+                text << "\n";
+            }
             fs::create_directories(dir + "/paths");
             terraplan::apps::writeFileBytes(dir + "/paths/" + stem + "_geometric_" + config.planners[index].name + "_" +
                                                 std::to_string(run) + ".path",
@@ -30,6 +40,16 @@ namespace
         }
     }
 }  // namespace
+
+std::vector<double> terraplan::apps::pathYaws(const ompl::geometric::PathGeometric &path)
+{
+    std::vector<double> yaws;
+    if (!state_spaces::vehicleSpaceOf(path.getSpaceInformation()->getStateSpace().get()))
+        return yaws;
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        yaws.push_back(path.getState(i)->as<ompl::base::SE2StateSpace::StateType>()->getYaw());
+    return yaws;
+}
 
 std::string terraplan::apps::benchPathsFile(const std::string &suffix)
 {
@@ -50,10 +70,28 @@ void terraplan::apps::writeQueryPaths(const BenchConfig &config, const Problem &
         if (it == best.end())
             continue;
         const auto &points = it->second.points;
+        if (it->second.path)
+        {
+            const auto v = scoreVehicle(problem, *it->second.path);
+            records.emplace_back();
+            auto &record = records.back();
+            record.points = points;
+            record.attributes.planner = config.planners[index].name;
+            record.attributes.status = "Exact solution";
+            record.attributes.cost = v.cost;
+            record.attributes.paperCost = std::numeric_limits<double>::quiet_NaN();
+            record.attributes.lengthMetres = v.lengthMetres;
+            record.attributes.vehicle = &problem.vehicle;
+            record.geometry = trackPoints(v.track);
+            continue;
+        }
         const auto score = problem.score(points);
         records.push_back({points,
                            {config.planners[index].name, "Exact solution", score.exact, score.paper,
-                            pathLengthMetres(problem.roads->cell(), points)}});
+                            pathLengthMetres(problem.roads->cell(), points)},
+                           {},
+                           {},
+                           {}});
     }
     addPathLayer(dir + "/" + benchPathsFile(suffix), query.name, grid, records);
 }
@@ -89,16 +127,24 @@ std::vector<std::string> terraplan::apps::writeQueryPicture(const BenchConfig &c
         const auto it = best.find(index);
         if (it == best.end())
             continue;
-        drawn.push_back({it->second.points, plannerColour(pc.type, index), pc.name});
+        if (it->second.path)
+            drawn.push_back(vehicleDrawnPath(problem, scoreVehicle(problem, *it->second.path),
+                                             plannerColour(pc.type, index), pc.name));
+        else
+            drawn.push_back({it->second.points, plannerColour(pc.type, index), pc.name, {}, {}});
         legend.push_back(pc.name);
         if (config.savePaths == "shortest")
-            saved.push_back({index, it->second.run, it->second.points});
+            saved.push_back({index, it->second.run, it->second.points,
+                             it->second.path ? pathYaws(*it->second.path) : std::vector<double>()});
     }
     writeSavedPaths(config, query.name + suffix, dir, saved);
     writeQueryPaths(config, problem, query, suffix, dir, best);
     const auto shade = problem.dem ? maps::hillshadeMap(*problem.dem) : std::vector<std::uint8_t>();
     const std::string picture = dir + "/" + query.name + suffix + ".png";
+    QueryHeadings headings;
+    if (query.startHeading && query.goalHeading)
+        headings = {headingRadians(*query.startHeading), headingRadians(*query.goalHeading)};
     writeFileBytes(picture, encodePathImage(picture, *problem.roads, drawn, query.start, query.goal,
-                                            problem.dem ? &shade : nullptr));
+                                            problem.dem ? &shade : nullptr, headings));
     return legend;
 }

@@ -2,6 +2,10 @@
 #define TERRAPLAN_APPS_BENCH_PICTURE_H
 
 #include "apps/BenchConfig.h"
+
+#include <ompl/geometric/PathGeometric.h>
+
+#include <memory>
 #include "apps/Problem.h"
 
 #include <array>
@@ -23,6 +27,9 @@ namespace terraplan
             double cost;
             BenchPoints points;
             std::size_t run;
+            /** \brief A vehicle's path (its states with headings: the pictures and paths.gpkg draw
+                its driven curve); null for the point robot. */
+            std::shared_ptr<const ompl::geometric::PathGeometric> path;
         };
 
         /** \brief A solution path to save (save_paths): configuration index, run, states. */
@@ -30,7 +37,12 @@ namespace terraplan
         {
             std::size_t planner, run;
             BenchPoints points;
+            std::vector<double> yaws{};  ///< a vehicle's headings [rad], one per point (empty: the point robot)
         };
+
+        /** \brief The headings [rad] of a vehicle path's states (empty when \e path is not a
+            vehicle's), as OMPL.app's SE(2) path files write them after x and y. */
+        std::vector<double> pathYaws(const ompl::geometric::PathGeometric &path);
 
         /** \brief The paper's colours for its planners (B, G, R), distinct others for the rest
             (by the configuration's \e index). */

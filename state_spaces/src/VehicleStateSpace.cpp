@@ -116,7 +116,7 @@ void tss::VehicleSpace::setPose(ob::State *state, double x, double y, double yaw
     s->setXY(x, y);
     double a = std::remainder(yaw, 2.0 * M_PI);  // [-pi, pi]
     if (a >= M_PI)
-        a -= 2.0 * M_PI;  // OMPL's SO2 bounds are [-pi, pi): pi (west) would fail satisfiesBounds
+        a -= 2.0 * M_PI;  // [-pi, pi): OMPL's SO2 bounds (a goal at pi is out of bounds for goal sampling)
     s->setYaw(a);
 }
 
