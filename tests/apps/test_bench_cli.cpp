@@ -211,7 +211,7 @@ TEST(SynthCli, SameSeedSameBytes)
 
 TEST(SynthCli, TheDemoConfigsRun)
 {
-    for (const char *cfg : {"/maps/demo.cfg", "/maps/demo_terrain.cfg"})
+    for (const char *cfg : {"/maps/demo.cfg", "/maps/demo_terrain.cfg", "/maps/demo_vehicle.cfg"})
     {
         const std::string out = tempDir() + "/demo_" + std::to_string(std::hash<std::string>()(cfg));
         const auto r =
