@@ -14,6 +14,9 @@ add_library(terraplan_fuzz_entries STATIC
   ${PROJECT_SOURCE_DIR}/apps/Problem.cpp
   ${PROJECT_SOURCE_DIR}/apps/PointText.cpp
   ${PROJECT_SOURCE_DIR}/apps/ProblemKeys.cpp
+  ${PROJECT_SOURCE_DIR}/apps/VehicleFile.cpp
+  ${PROJECT_SOURCE_DIR}/apps/VehicleProblem.cpp
+  ${PROJECT_SOURCE_DIR}/apps/VehicleTrack.cpp
   ${PROJECT_SOURCE_DIR}/apps/WarpInput.cpp)
 target_include_directories(terraplan_fuzz_entries PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(terraplan_fuzz_entries PUBLIC terraplan PRIVATE GDAL::GDAL)
