@@ -1,5 +1,6 @@
 # terraplan: the two commands of the README, from a fresh Debian 12 machine.
-#   make demo   installs what is missing, builds, benchmarks every planner on the bundled demo map
+#   make demo   installs what is missing, builds, benchmarks every planner on the bundled demo maps
+#               (roads, terrain, and the car on the vehicle map, with a point and a car picture)
 #   make test   installs what is missing, builds, runs the tests (plain and ASan+UBSan builds)
 #   make fuzz   builds the libFuzzer targets with clang and runs each for FUZZ_TIME seconds
 #   make format applies .clang-format to the tracked C++ files; make format-check only checks
@@ -22,6 +23,13 @@ build: setup
 demo: build
 	$(BUILD)/apps/terraplan bench maps/demo.cfg --output $(DEMO_OUT)/roads --overwrite
 	$(BUILD)/apps/terraplan bench maps/demo_terrain.cfg --output $(DEMO_OUT)/terrain --overwrite
+	$(BUILD)/apps/terraplan bench maps/demo_vehicle.cfg --output $(DEMO_OUT)/vehicle --overwrite
+	mkdir -p $(DEMO_OUT)/plans  # not in a bench's results folder: bench --overwrite refuses files it did not write
+	$(BUILD)/apps/terraplan plan --map maps/data/demo_vehicle.tif --start 40,26 --goal 280,145 \
+	  --image $(DEMO_OUT)/plans/point.png --path $(DEMO_OUT)/plans/point.csv
+	$(BUILD)/apps/terraplan plan --map maps/data/demo_vehicle.tif --vehicle car --start 40,26,180 \
+	  --goal 280,145,0 --planner BITstar --time 10 --seed 1 \
+	  --image $(DEMO_OUT)/plans/car.png --path $(DEMO_OUT)/plans/car.csv
 
 test: test-plain test-asan
 
