@@ -60,10 +60,20 @@ namespace
         curve.push_back(piece);
     }
 
-    /** The pose of a state a fraction t along \e curve, written into \e state (pixels). */
-    void interpolateAlong(const tss::VehicleSpace &space, const tss::VehicleCurve &curve, double t, ob::State *state)
+    /** OMPL's interpolate() for both vehicle spaces: the state a fraction t along the curve from
+        \e from to \e to (the ends copied exactly). */
+    void interpolateAlongCurve(const ob::StateSpace &space, const tss::VehicleSpace &vehicle, const ob::State *from,
+                               const ob::State *to, double t, ob::State *state)
     {
-        space.setMetricPose(state, tss::poseAlong(curve, t * tss::curveLength(curve)));
+        if (t >= 1.0)
+            space.copyState(state, to);
+        else if (t <= 0.0)
+            space.copyState(state, from);
+        else
+        {
+            const tss::VehicleCurve curve = vehicle.curve(from, to);
+            vehicle.setMetricPose(state, tss::poseAlong(curve, t * tss::curveLength(curve)));
+        }
     }
 
     ob::RealVectorBounds rasterBounds(int width, int height)
@@ -163,12 +173,7 @@ double tss::DubinsVehicleSpace::distance(const ob::State *state1, const ob::Stat
 
 void tss::DubinsVehicleSpace::interpolate(const ob::State *from, const ob::State *to, double t, ob::State *state) const
 {
-    if (t >= 1.0)
-        copyState(state, to);
-    else if (t <= 0.0)
-        copyState(state, from);
-    else
-        interpolateAlong(*this, curve(from, to), t, state);
+    interpolateAlongCurve(*this, *this, from, to, t, state);
 }
 
 void tss::DubinsVehicleSpace::interpolate(const ob::State *from, const ob::State *to, double t, bool & /*firstTime*/,
@@ -243,12 +248,7 @@ double tss::ReedsSheppVehicleSpace::distance(const ob::State *state1, const ob::
 void tss::ReedsSheppVehicleSpace::interpolate(const ob::State *from, const ob::State *to, double t,
                                               ob::State *state) const
 {
-    if (t >= 1.0)
-        copyState(state, to);
-    else if (t <= 0.0)
-        copyState(state, from);
-    else
-        interpolateAlong(*this, curve(from, to), t, state);
+    interpolateAlongCurve(*this, *this, from, to, t, state);
 }
 
 void tss::ReedsSheppVehicleSpace::interpolate(const ob::State *from, const ob::State *to, double t,
