@@ -1,6 +1,7 @@
 # terraplan::state_spaces — where the vehicle may be: raster space, validity, exact motions.
 terraplan_library(state_spaces
   SOURCES
+    src/DubinsWords.cpp
     src/RasterMotionValidator.cpp
     src/RasterProblem.cpp
     src/RasterProjection.cpp

@@ -78,7 +78,8 @@ namespace terraplan
             return total;
         }
 
-        /** \brief The pose after travelling \e s [m] along the curve (clamped to its ends). */
+        /** \brief The pose after travelling \e s [m] along the curve (clamped to its ends); a
+            default Pose for an empty curve (which has no start: callers handle it). */
         Pose poseAlong(const VehicleCurve &curve, double s);
 
         /** \brief Cuts every piece of \e curve into steps spanning at most one cell along either

@@ -2,6 +2,8 @@
 
 #include <terraplan/state_spaces/RasterProjection.h>
 
+#include "DubinsWords.h"
+
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/util/Exception.h>
 
@@ -72,7 +74,10 @@ namespace
         else
         {
             const tss::VehicleCurve curve = vehicle.curve(from, to);
-            vehicle.setMetricPose(state, tss::poseAlong(curve, t * tss::curveLength(curve)));
+            if (curve.empty())  // from and to are one pose: no piece to walk along
+                space.copyState(state, from);
+            else
+                vehicle.setMetricPose(state, tss::poseAlong(curve, t * tss::curveLength(curve)));
         }
     }
 
@@ -148,22 +153,17 @@ tss::DubinsVehicleSpace::DubinsVehicleSpace(const VehicleModel &vehicle, int wid
 tss::VehicleCurve tss::DubinsVehicleSpace::curve(const ob::State *from, const ob::State *to) const
 {
     const Pose a = metricPose(from);
-    const MetricState m1(a), m2(metricPose(to));
-    const DubinsPath path = dubins(&m1.state, &m2.state);
+    const detail::DubinsWord word = detail::shortestDubinsWord(a, metricPose(to), rho_);
     VehicleCurve pieces;
     Pose at = a;
     for (int i = 0; i < 3; ++i)
-    {
-        const int turn = path.type_[i] == DUBINS_LEFT ? 1 : path.type_[i] == DUBINS_RIGHT ? -1 : 0;
-        appendPiece(pieces, at, turn, path.length_[i], rho_);
-    }
+        appendPiece(pieces, at, word.turn[i], word.length[i], rho_);
     return pieces;
 }
 
 double tss::DubinsVehicleSpace::curveLengthBetween(const ob::State *from, const ob::State *to) const
 {
-    const MetricState m1(metricPose(from)), m2(metricPose(to));
-    return rho_ * dubins(&m1.state, &m2.state).length();
+    return rho_ * detail::shortestDubinsWord(metricPose(from), metricPose(to), rho_).total();
 }
 
 double tss::DubinsVehicleSpace::distance(const ob::State *state1, const ob::State *state2) const

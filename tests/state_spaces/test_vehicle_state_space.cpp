@@ -209,3 +209,56 @@ TEST(VehicleStateSpace, ReedsSheppCurveBackIsTheCurveThereDrivenBackwards)
             EXPECT_NE(there[k].reverse, back[there.size() - 1 - k].reverse);
     }
 }
+
+TEST(VehicleStateSpace, DubinsWordsAreOmplsShortestWhereOmplDoesNotAbort)
+{
+    // OMPL 1.5.2's DubinsStateSpace::dubins() asserts on some ordinary inputs (this one aborted
+    // the process, state_spaces/src/DubinsWords.h); ours drives it and reaches the goal.
+    auto space = state_spaces::makeVehicleStateSpace(forwardCar(), 200, 200, {1.0});
+    const auto *vs = state_spaces::vehicleSpaceOf(space.get());
+    ompl::base::ScopedState<> a(space), b(space);
+    state_spaces::VehicleSpace::setPose(a.get(), 11.638962135677184, 11.464457771173166, 0.30328624935941662);
+    state_spaces::VehicleSpace::setPose(b.get(), 35.25, 7.75, M_PI / 2);
+    expectEndsAt(*vs, vs->curve(a.get(), b.get()), b.get(), 1e-9);
+
+    // Elsewhere the same lengths as OMPL's own Dubins space (metric states, radius 5).
+    auto ompl = std::make_shared<ompl::base::DubinsStateSpace>(5.0);
+    ompl::base::RealVectorBounds bounds(2);
+    bounds.setLow(-300);
+    bounds.setHigh(300);
+    ompl->setBounds(bounds);
+    ompl::base::ScopedState<ompl::base::DubinsStateSpace> ma(ompl), mb(ompl);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> xy(0.0, 200.0), yaw(-M_PI, M_PI);
+    int compared = 0;
+    for (int i = 0; i < 2000; ++i)
+    {
+        state_spaces::VehicleSpace::setPose(a.get(), xy(rng), xy(rng), yaw(rng));
+        state_spaces::VehicleSpace::setPose(b.get(), xy(rng), xy(rng), yaw(rng));
+        const auto pa = vs->metricPose(a.get()), pb = vs->metricPose(b.get());
+        ma->setXY(pa.x, pa.y);
+        ma->setYaw(pa.yaw);
+        mb->setXY(pb.x, pb.y);
+        mb->setYaw(pb.yaw);
+        const double theirs = 5.0 * ompl->dubins(ma.get(), mb.get()).length();
+        const double ours = vs->curveLengthBetween(a.get(), b.get());
+        EXPECT_LE(ours, theirs + 1e-7);
+        EXPECT_NEAR(ours, theirs, 1e-6 * (1.0 + theirs));
+        expectEndsAt(*vs, vs->curve(a.get(), b.get()), b.get(), 1e-6);
+        ++compared;
+    }
+    EXPECT_EQ(compared, 2000);
+}
+
+TEST(VehicleStateSpace, InterpolatingBetweenOnePoseStaysThere)
+{
+    for (const bool reverse : {false, true})
+    {
+        auto vehicle = reverse ? state_spaces::carVehicle() : forwardCar();
+        auto space = state_spaces::makeVehicleStateSpace(vehicle, 100, 100, {0.5});
+        ompl::base::ScopedState<> a(space), s(space);
+        setPose(a.get(), 20.5, 30.5, 45);
+        space->interpolate(a.get(), a.get(), 0.5, s.get());
+        EXPECT_TRUE(space->equalStates(a.get(), s.get()));
+    }
+}
