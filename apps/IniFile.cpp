@@ -66,7 +66,9 @@ namespace
 std::vector<terraplan::apps::IniSection> terraplan::apps::parseIni(const std::string &text, const std::string &path,
                                                                    const std::set<std::string> &repeatable)
 {
-    std::istringstream in(text);
+    // A UTF-8 byte-order mark (an editor's, on Windows) is not part of the first line.
+    static const std::string BOM = "\xEF\xBB\xBF";
+    std::istringstream in(text.compare(0, BOM.size(), BOM) == 0 ? text.substr(BOM.size()) : text);
     std::vector<IniSection> sections;
     std::string line;
     for (int lineNo = 1; std::getline(in, line); ++lineNo)

@@ -148,7 +148,16 @@ terraplan::apps::ProblemValue terraplan::apps::iniProblemValue(const ProblemKey 
                 throw std::invalid_argument(echoedText(text) + " is not utm or none");
             return text;
         case Kind::VEHICLE:
-            return terraplan::state_spaces::builtinVehicle(text) ? text : resolve(base, text);
+        {
+            if (terraplan::state_spaces::builtinVehicle(text))
+                return text;
+            // Refused here, at the config's line: what the file's own reader says names --vehicle.
+            const std::string path = resolve(base, text);
+            const std::string problem = terraplan::apps::vehicleFileProblem(path);
+            if (!problem.empty())
+                throw std::invalid_argument(problem);
+            return path;
+        }
         case Kind::NUMBER:
         case Kind::FLOAT:
         {

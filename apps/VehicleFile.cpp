@@ -38,6 +38,11 @@ namespace
         return *v;
     }
 
+    /** The largest vehicle dimension accepted [m]: a bigger one is a typo (and would print as 1e300). */
+    constexpr double MAX_SIZE = 1000.0;
+    /** The largest vehicle file read [bytes]: a vehicle is a dozen lines. */
+    constexpr std::size_t MAX_VEHICLE_FILE_BYTES = std::size_t(1) << 20;
+
     double positive(const IniPlace &place, const IniKey &key, const char *unit)
     {
         const double v = number(place, key);
@@ -51,6 +56,14 @@ namespace
         const double v = number(place, key);
         if (!(v >= 0.0))
             place.at(key).fail(key.name, echoedText(key.value) + " must be a number >= 0 " + unit);
+        return v;
+    }
+
+    /** A length [m] of the body: at most MAX_SIZE. */
+    double sized(const IniPlace &place, const IniKey &key, double v)
+    {
+        if (v > MAX_SIZE)
+            place.at(key).fail(key.name, echoedText(key.value) + " must be at most 1000 m");
         return v;
     }
 
@@ -80,6 +93,8 @@ namespace
                 place.at(key).fail(key.name, echoedText(word) +
                                                  " is not a vertex x,y [m] (the footprint is \"x,y x,y ...\", "
                                                  "body frame: x forward, y left)");
+            if (std::abs(*x) > MAX_SIZE || std::abs(*y) > MAX_SIZE)
+                place.at(key).fail(key.name, echoedText(word) + ": a vertex coordinate must be at most 1000 m");
             points.push_back({*x, *y});
         }
         return points;
@@ -152,12 +167,13 @@ terraplan::state_spaces::VehicleModel terraplan::apps::vehicleFromSection(const 
     else
     {
         const IniKey &length = require("length", "the vehicle's length, a number > 0 [m], or a footprint");
-        v.length = positive(place, length, "[m]");
-        v.width = positive(place, require("width", "the vehicle's width, a number > 0 [m], or a footprint"), "[m]");
+        v.length = sized(place, length, positive(place, length, "[m]"));
+        const IniKey &width = require("width", "the vehicle's width, a number > 0 [m], or a footprint");
+        v.width = sized(place, width, positive(place, width, "[m]"));
         double rearOverhang = v.length / 4.0;
         if (const IniKey *r = find("rear_overhang"))
         {
-            rearOverhang = nonNegative(place, *r, "[m]");
+            rearOverhang = sized(place, *r, nonNegative(place, *r, "[m]"));
             if (rearOverhang > v.length)
                 place.at(*r).fail(r->name, echoedText(r->value) +
                                                " puts the rear axle in front of the vehicle (at most length = " +
@@ -165,24 +181,41 @@ terraplan::state_spaces::VehicleModel terraplan::apps::vehicleFromSection(const 
         }
         v.footprint = state_spaces::rectangleFootprint(v.length, v.width, rearOverhang);
     }
-    v.turningRadius = positive(place, require("turning_radius", "the minimum turning radius, a number > 0 [m]"), "[m]");
+    const IniKey &radius = require("turning_radius", "the minimum turning radius, 0.01 to 1e6 [m]");
+    v.turningRadius = number(place, radius);
+    if (!(v.turningRadius >= 0.01 && v.turningRadius <= 1e6))
+        place.at(radius).fail(radius.name, echoedText(radius.value) + " must be between 0.01 and 1e6 m");
     if (const IniKey *k = find("reverse"))
         v.reverse = boolean(place, *k);
     v.reverseFactor = 2.0;
     if (const IniKey *k = find("reverse_factor"))
     {
         v.reverseFactor = number(place, *k);
-        if (!(v.reverseFactor >= 1.0))
-            place.at(*k).fail(k->name, echoedText(k->value) + " must be a number >= 1 (the cost factor of reversing)");
+        if (!(v.reverseFactor >= 1.0 && v.reverseFactor <= 1000.0))
+            place.at(*k).fail(k->name,
+                              echoedText(k->value) + " must be a number from 1 to 1000 (the cost factor of reversing)");
     }
     if (const IniKey *k = find("max_grade"))
-        v.maxGrade = nonNegative(place, *k, "(rise/run)");
+        v.maxGrade = positive(place, *k, "(rise/run)");
     if (const IniKey *k = find("max_roll"))
-        v.maxRoll = nonNegative(place, *k, "(rise/run)");
+        v.maxRoll = positive(place, *k, "(rise/run)");
     const std::string problem = state_spaces::vehicleProblem(v);  // what the checks above may have missed
     if (!problem.empty())
         throw std::invalid_argument(file + ": [" + section.name + "]: " + problem);
     return v;
+}
+
+std::string terraplan::apps::vehicleFileProblem(const std::string &path)
+{
+    if (path.empty())
+        return "empty (give car, point or a vehicle file)";
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        return echoedText(path) + " is a folder, not a vehicle file";
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        return "cannot read the vehicle file " + echoedText(path) + " (give car, point or a vehicle file)";
+    return {};
 }
 
 terraplan::state_spaces::VehicleModel terraplan::apps::readVehicleFile(const std::string &path)
@@ -195,9 +228,16 @@ terraplan::state_spaces::VehicleModel terraplan::apps::readVehicleFile(const std
         throw std::invalid_argument(path +
                                     ": cannot read the vehicle file (--vehicle takes car, point or a "
                                     "vehicle file)");
-    std::ostringstream text;
-    text << in.rdbuf();
-    const auto sections = parseIni(text.str(), path);
+    // Bounded: /dev/zero or a raster given by mistake is not read to the end of memory.
+    std::string text;
+    char chunk[1 << 16];
+    while (in.read(chunk, sizeof chunk) || in.gcount() > 0)
+    {
+        text.append(chunk, static_cast<std::size_t>(in.gcount()));
+        if (text.size() > MAX_VEHICLE_FILE_BYTES)
+            throw std::invalid_argument(path + ": is over 1 MiB: not a vehicle file");
+    }
+    const auto sections = parseIni(text, path);
     const IniSection *vehicle = nullptr;
     for (const auto &s : sections)
     {
@@ -228,9 +268,9 @@ const char *terraplan::apps::vehicleFileFormat()
   rear_overhang = 1.1      ; [m] rear axle centre (reference point) in front of the rear edge (default length / 4)
   footprint = 0,-1 4,-1 4,1 0,1   ; instead of length, width, rear_overhang: convex CCW polygon, body frame [m]
                            ;   (x forward, y left, origin at the rear axle centre)
-  turning_radius = 6       ; [m] > 0, of the rear axle centre
+  turning_radius = 6       ; [m] 0.01 to 1e6, of the rear axle centre
   reverse = true           ; true | false (default false: forward only, Dubins curves; true: Reeds-Shepp)
-  reverse_factor = 2       ; >= 1, cost factor of reversing pieces (default 2)
+  reverse_factor = 2       ; 1 to 1000, cost factor of reversing pieces (default 2)
   max_grade = 0.25         ; optional, along the path [rise/run] (with --dem; the smaller of it and --max-grade)
   max_roll = 0.15          ; optional, across the path [rise/run] (with --dem)
 Built-ins: car (4.5 x 1.8 m, rear axle 1.0 m from the rear edge, radius 5 m, reverse at factor 2), point.

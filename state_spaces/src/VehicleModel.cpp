@@ -51,20 +51,21 @@ std::optional<terraplan::state_spaces::VehicleModel> terraplan::state_spaces::bu
 
 namespace
 {
-    bool positiveFinite(double v)
-    {
-        return v > 0.0 && std::isfinite(v);
-    }
+    constexpr double MIN_TURNING_RADIUS = 0.01;  // [m]
+    constexpr double MAX_TURNING_RADIUS = 1e6;   // [m]
+    constexpr double MAX_REVERSE_FACTOR = 1000.0;
 }  // namespace
 
 std::string terraplan::state_spaces::vehicleProblem(const VehicleModel &vehicle)
 {
     if (vehicle.isPoint())
         return {};
-    if (!positiveFinite(vehicle.turningRadius))
-        return "the turning radius must be a finite number > 0 [m]";
-    if (!(vehicle.reverseFactor >= 1.0 && std::isfinite(vehicle.reverseFactor)))
-        return "the reverse cost factor must be a finite number >= 1";
+    // OMPL's Dubins and Reeds-Shepp curves assert on a radius near 0 (and lose all precision at
+    // a huge one); a reverse factor beyond 1000 only makes costs overflow.
+    if (!(vehicle.turningRadius >= MIN_TURNING_RADIUS && vehicle.turningRadius <= MAX_TURNING_RADIUS))
+        return "the turning radius must be between 0.01 and 1e6 m";
+    if (!(vehicle.reverseFactor >= 1.0 && vehicle.reverseFactor <= MAX_REVERSE_FACTOR))
+        return "the reverse cost factor must be between 1 and 1000";
     if (!(vehicle.maxGrade >= 0.0) || !(vehicle.maxRoll >= 0.0))
         return "grade and roll limits must be >= 0 (rise/run)";
     const auto &f = vehicle.footprint;

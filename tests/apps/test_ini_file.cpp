@@ -83,6 +83,18 @@ TEST(IniFile, CrlfLineEndsReadAsLf)
     EXPECT_EQ(s[0].keys[1].line, 3);
 }
 
+TEST(IniFile, ALeadingByteOrderMarkIsSkipped)
+{
+    const auto s = parseIni("\xEF\xBB\xBF[problem]\nmap = a.png\n", "x.cfg");
+    ASSERT_EQ(s.size(), 1u);
+    EXPECT_EQ(s[0].name, "problem");
+    ASSERT_EQ(s[0].keys.size(), 1u);
+    EXPECT_EQ(s[0].keys[0].line, 2);
+    // Only at the start of the text: elsewhere it is part of a line.
+    EXPECT_EQ(parseIni("[problem]\n\xEF\xBB\xBFmap = a.png\n", "x.cfg").at(0).keys.at(0).name, "\xEF\xBB\xBFmap");
+    EXPECT_EQ(errorOf("\xEF\xBB\xBFmap = a.png\n").rfind("x.cfg:1: ", 0), 0u);
+}
+
 TEST(IniFile, AValueKeepsEverythingAfterTheFirstEquals)
 {
     const auto s = parseIni("[planner.X]\na = b = c\n", "x.cfg");

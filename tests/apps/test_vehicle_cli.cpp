@@ -104,14 +104,21 @@ TEST(VehicleCli, EachVehicleFileErrorIsOneLineExitTwoNothingWritten)
          "zerowidth.ini:3: [vehicle] width: '0' must be a number > 0"},
         {"noradius.ini", "[vehicle]\nlength = 4\nwidth = 2\n", "noradius.ini: [vehicle] turning_radius: missing"},
         {"negradius.ini", "[vehicle]\nlength = 4\nwidth = 2\nturning_radius = -1\n",
-         "negradius.ini:4: [vehicle] turning_radius: '-1' must be a number > 0"},
+         "negradius.ini:4: [vehicle] turning_radius: '-1' must be between 0.01 and 1e6 m"},
+        {"tinyradius.ini", "[vehicle]\nlength = 4\nwidth = 2\nturning_radius = 1e-300\n",
+         "tinyradius.ini:4: [vehicle] turning_radius: '1e-300' must be between 0.01 and 1e6 m"},
+        {"hugefactor.ini", base + "reverse = true\nreverse_factor = 1e308\n",
+         "hugefactor.ini:6: [vehicle] reverse_factor: '1e308' must be a number from 1 to 1000"},
+        {"hugelength.ini", "[vehicle]\nlength = 1e300\nwidth = 2\nturning_radius = 5\n",
+         "hugelength.ini:2: [vehicle] length: '1e300' must be at most 1000 m"},
+        {"zerograde.ini", base + "max_grade = 0\n", "zerograde.ini:5: [vehicle] max_grade: '0' must be a number > 0"},
         {"unknown.ini", base + "wheels = 4\n", "unknown.ini:5: [vehicle] wheels: unknown key"},
         {"badnumber.ini", "[vehicle]\nlength = 4m\nwidth = 2\nturning_radius = 5\n",
          "badnumber.ini:2: [vehicle] length: '4m' is not a number"},
         {"concave.ini", "[vehicle]\nfootprint = 0,0 4,0 2,1 4,2 0,2\nturning_radius = 5\n",
          "concave.ini:2: [vehicle] footprint:"},
         {"factor.ini", base + "reverse = true\nreverse_factor = 0.9\n",
-         "factor.ini:6: [vehicle] reverse_factor: '0.9' must be a number >= 1"},
+         "factor.ini:6: [vehicle] reverse_factor: '0.9' must be a number from 1 to 1000"},
     };
     for (const auto &c : cases)
     {
@@ -223,6 +230,55 @@ TEST(VehicleCli, BenchRefusesGridPlannersAndMixedVehiclesAtConfigReading)
     r = run("bench", {badSection, "--output", dir + "/badsec", "--no-plots"});
     EXPECT_EQ(r.code, 2) << describe(r);
     EXPECT_NE(r.err.find("vbadsec.cfg: [vehicle] turning_radius: missing"), std::string::npos) << r.err;
+}
+
+// bench's vehicle = names the config's line and key, never --vehicle; a file over 1 MiB is not
+// read to the end (of /dev/zero, of memory); a byte-order mark is skipped.
+TEST(VehicleCli, BenchVehicleFileProblemsNameTheConfigLine)
+{
+    const std::string dir = outDir();
+    fs::create_directories(tempDir() + "/vsub");
+    const std::string head = "[problem]\nmap = " + openMap() + "\nlegend = paper\ncell_size = 0.5\n";
+    const std::string rest =
+        "[query.q]\nstart = 10,30,0\ngoal = 70,30,0\n[benchmark]\ntime_limit = 0.2\nrun_count = 1\n"
+        "[planner.RRTstar]\n";
+    struct Case
+    {
+        std::string name, value, expected;
+    };
+    const Case cases[] = {
+        {"vempty.cfg", "", "vempty.cfg:5: [problem] vehicle: empty (give car, point or a vehicle file)"},
+        {"vfolder.cfg", "vsub",
+         "vfolder.cfg:5: [problem] vehicle: '" + tempDir() + "/vsub' is a folder, not a vehicle file"},
+        {"vmissing.cfg", "vmissing.ini", "vmissing.cfg:5: [problem] vehicle: cannot read the vehicle file '"},
+        {"vzero.cfg", "/dev/zero", "/dev/zero: is over 1 MiB: not a vehicle file"},
+    };
+    for (const auto &c : cases)
+    {
+        const std::string cfg = writeTextFile(c.name, head + "vehicle = " + c.value + "\n" + rest);
+        const auto r = run("bench", {cfg, "--output", dir + "/out", "--no-plots"});
+        EXPECT_EQ(r.code, 2) << describe(r);
+        const auto err = lines(r.err);
+        ASSERT_EQ(err.size(), 1u) << describe(r);
+        EXPECT_NE(err[0].find(c.expected), std::string::npos) << c.name << ": " << err[0];
+        EXPECT_EQ(err[0].find("--vehicle"), std::string::npos) << err[0];
+        EXPECT_FALSE(fs::exists(dir + "/out")) << c.name;
+    }
+
+    const auto zero =
+        run("plan",
+            planArgs({"--vehicle", "/dev/zero", "--start", "10,30,0", "--goal", "70,30,0", "--path", dir + "/p.csv"}));
+    EXPECT_EQ(zero.code, 2) << describe(zero);
+    ASSERT_EQ(lines(zero.err).size(), 1u) << describe(zero);
+    EXPECT_NE(zero.err.find("/dev/zero: is over 1 MiB: not a vehicle file"), std::string::npos) << zero.err;
+    EXPECT_FALSE(fs::exists(dir + "/p.csv"));
+
+    const std::string bom =
+        writeTextFile("vbom.ini", "\xEF\xBB\xBF[vehicle]\nlength = 4\nwidth = 2\nturning_radius = 5\n");
+    const auto ok = run("plan", planArgs({"--vehicle", bom, "--start", "10,30,0", "--goal", "70,30,0", "--planner",
+                                          "RRTConnect", "--seed", "1", "--time", "1"}));
+    EXPECT_EQ(ok.err.find("is not key = value"), std::string::npos) << describe(ok);
+    EXPECT_NE(ok.code, 2) << describe(ok);
 }
 
 TEST(VehicleCli, StartWhoseFootprintCollidesSaysSoAndByHowMuch)

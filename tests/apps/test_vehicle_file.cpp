@@ -105,7 +105,7 @@ TEST(VehicleFile, EachBadInputIsOneErrorNamingTheLineAndTheKey)
         {"[vehicle]\nlength = 4\nwidth = -2\nturning_radius = 5\n",
          "van.ini:3: [vehicle] width: '-2' must be a number > 0"},
         {"[vehicle]\nlength = 4\nwidth = 2\nturning_radius = -5\n",
-         "van.ini:4: [vehicle] turning_radius: '-5' must be a number > 0"},
+         "van.ini:4: [vehicle] turning_radius: '-5' must be between 0.01 and 1e6 m"},
         {base + "colour = red\n", "van.ini:5: [vehicle] colour: unknown key"},
         {"[vehicle]\nlength = four\nwidth = 2\nturning_radius = 5\n",
          "van.ini:2: [vehicle] length: 'four' is not a number"},
@@ -117,9 +117,9 @@ TEST(VehicleFile, EachBadInputIsOneErrorNamingTheLineAndTheKey)
          "van.ini:2: [vehicle] footprint: '0,0 0,2 2,2 2,0': the footprint must be a convex polygon"},
         {"[vehicle]\nfootprint = 0,0 2:0 2,2\nturning_radius = 5\n",
          "van.ini:2: [vehicle] footprint: '2:0' is not a vertex"},
-        {base + "reverse_factor = 0.5\n", "van.ini:5: [vehicle] reverse_factor: '0.5' must be a number >= 1"},
+        {base + "reverse_factor = 0.5\n", "van.ini:5: [vehicle] reverse_factor: '0.5' must be a number from 1 to 1000"},
         {base + "reverse = maybe\n", "van.ini:5: [vehicle] reverse: 'maybe' is not true or false"},
-        {base + "max_grade = -0.1\n", "van.ini:5: [vehicle] max_grade: '-0.1' must be a number >= 0"},
+        {base + "max_grade = -0.1\n", "van.ini:5: [vehicle] max_grade: '-0.1' must be a number > 0"},
         {base + "rear_overhang = 5\n", "van.ini:5: [vehicle] rear_overhang: '5' puts the rear axle in front"},
         {"[vehicle]\nlength = 4\nwidth = 2\nfootprint = 0,0 2,0 2,2\nturning_radius = 5\n",
          "van.ini:2: [vehicle] length: give footprint or length, width and rear_overhang, not both"},
@@ -130,6 +130,108 @@ TEST(VehicleFile, EachBadInputIsOneErrorNamingTheLineAndTheKey)
         EXPECT_EQ(e.rfind(c.expected, 0), 0u) << c.text << "\n -> " << e;
         EXPECT_EQ(e.find('\n'), std::string::npos) << e;
     }
+}
+
+// OMPL's Dubins and Reeds-Shepp curves abort on a tiny radius: refused at the file's line, and by
+// vehicleProblem for a library user who fills a VehicleModel in.
+TEST(VehicleFile, TheTurningRadiusIsFrom1cmTo1000km)
+{
+    for (const char *r : {"1e-5", "1e-300", "0.0099", "1e7", "2e6"})
+    {
+        const std::string e = errorOf(std::string("[vehicle]\nlength = 4\nwidth = 2\nturning_radius = ") + r + "\n");
+        EXPECT_EQ(e, std::string("van.ini:4: [vehicle] turning_radius: '") + r + "' must be between 0.01 and 1e6 m");
+    }
+    for (const char *r : {"0.01", "1e6"})
+        EXPECT_NO_THROW(vehicleOf(std::string("[vehicle]\nlength = 4\nwidth = 2\nturning_radius = ") + r + "\n")) << r;
+    auto v = terraplan::state_spaces::carVehicle();
+    for (const double r : {1e-5, 1e-300, 0.0, 2e6})
+    {
+        v.turningRadius = r;
+        EXPECT_EQ(terraplan::state_spaces::vehicleProblem(v), "the turning radius must be between 0.01 and 1e6 m") << r;
+    }
+    v.turningRadius = 0.01;
+    EXPECT_EQ(terraplan::state_spaces::vehicleProblem(v), "");
+}
+
+// Sizes beyond 1000 m and reverse factors beyond 1000 are typos: refused, the message never
+// printing a 1e300 back as a size.
+TEST(VehicleFile, SizesAreAtMost1000mAndTheReverseFactorAtMost1000)
+{
+    const std::string base = "[vehicle]\nlength = 4\nwidth = 2\nturning_radius = 5\n";
+    struct Case
+    {
+        std::string text, expected;
+    };
+    const Case cases[] = {
+        {base + "reverse_factor = 1e308\n",
+         "van.ini:5: [vehicle] reverse_factor: '1e308' must be a number from 1 to 1000 (the cost factor of reversing)"},
+        {"[vehicle]\nlength = 1e300\nwidth = 2\nturning_radius = 5\n",
+         "van.ini:2: [vehicle] length: '1e300' must be at most 1000 m"},
+        {"[vehicle]\nlength = 4\nwidth = 1001\nturning_radius = 5\n",
+         "van.ini:3: [vehicle] width: '1001' must be at most 1000 m"},
+        {"[vehicle]\nlength = 1000\nwidth = 2\nrear_overhang = 1e300\nturning_radius = 5\n",
+         "van.ini:4: [vehicle] rear_overhang: '1e300' must be at most 1000 m"},
+        {"[vehicle]\nfootprint = 0,0 1e300,0 0,2\nturning_radius = 5\n",
+         "van.ini:2: [vehicle] footprint: '1e300,0': a vertex coordinate must be at most 1000 m"},
+        {"[vehicle]\nfootprint = 0,-1e300 2,0 0,2\nturning_radius = 5\n",
+         "van.ini:2: [vehicle] footprint: '0,-1e300': a vertex coordinate must be at most 1000 m"},
+    };
+    for (const auto &c : cases)
+        EXPECT_EQ(errorOf(c.text), c.expected) << c.text;
+    EXPECT_NO_THROW(vehicleOf(base + "reverse_factor = 1000\n"));
+    EXPECT_NO_THROW(vehicleOf("[vehicle]\nlength = 1000\nwidth = 1000\nrear_overhang = 1000\nturning_radius = 5\n"));
+    auto v = terraplan::state_spaces::carVehicle();
+    v.reverseFactor = 1e308;
+    EXPECT_EQ(terraplan::state_spaces::vehicleProblem(v), "the reverse cost factor must be between 1 and 1000");
+}
+
+// A grade or roll limit of 0 would refuse every move later, naming no file: refused here.
+TEST(VehicleFile, GradeAndRollLimitsArePositive)
+{
+    const std::string base = "[vehicle]\nlength = 4\nwidth = 2\nturning_radius = 5\n";
+    EXPECT_EQ(errorOf(base + "max_grade = 0\n"), "van.ini:5: [vehicle] max_grade: '0' must be a number > 0 (rise/run)");
+    EXPECT_EQ(errorOf(base + "max_roll = 0\n"), "van.ini:5: [vehicle] max_roll: '0' must be a number > 0 (rise/run)");
+    EXPECT_EQ(errorOf(base + "max_roll = -1\n"), "van.ini:5: [vehicle] max_roll: '-1' must be a number > 0 (rise/run)");
+    EXPECT_DOUBLE_EQ(vehicleOf(base + "max_grade = 0.01\n").maxGrade, 0.01);
+}
+
+// A byte-order mark (Windows editors) is not part of the first line.
+TEST(VehicleFile, ALeadingByteOrderMarkIsSkipped)
+{
+    const std::string path =
+        terraplan::test::writeTextFile("bom.ini", "\xEF\xBB\xBF[vehicle]\nlength = 4\nwidth = 2\nturning_radius = 5\n");
+    EXPECT_DOUBLE_EQ(terraplan::apps::readVehicleFile(path).length, 4.0);
+}
+
+// /dev/zero or a raster given by mistake is not read to the end of memory.
+TEST(VehicleFile, AFileOver1MiBIsRefusedUnread)
+{
+    try
+    {
+        terraplan::apps::readVehicleFile("/dev/zero");
+        ADD_FAILURE() << "no error";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_EQ(std::string(e.what()), "/dev/zero: is over 1 MiB: not a vehicle file");
+    }
+    const std::string big =
+        terraplan::test::writeTextFile("big.ini", "[vehicle]\n" + std::string(std::size_t(1) << 20, ';') + "\n");
+    EXPECT_THROW(terraplan::apps::readVehicleFile(big), std::invalid_argument);
+}
+
+// What bench reports at its own vehicle = line: no option, no file name of the reader's own.
+TEST(VehicleFile, AccessProblemsNameNoOption)
+{
+    EXPECT_EQ(terraplan::apps::vehicleFileProblem(""), "empty (give car, point or a vehicle file)");
+    EXPECT_EQ(terraplan::apps::vehicleFileProblem(terraplan::test::tempDir()),
+              "'" + terraplan::test::tempDir() + "' is a folder, not a vehicle file");
+    const std::string missing = terraplan::apps::vehicleFileProblem(terraplan::test::tempDir() + "/missing.ini");
+    EXPECT_EQ(missing.rfind("cannot read the vehicle file '", 0), 0u) << missing;
+    EXPECT_EQ(missing.find("--vehicle"), std::string::npos) << missing;
+    const std::string ok =
+        terraplan::test::writeTextFile("ok.ini", "[vehicle]\nlength = 4\nwidth = 2\nturning_radius = 5\n");
+    EXPECT_EQ(terraplan::apps::vehicleFileProblem(ok), "");
 }
 
 TEST(VehicleFile, ReadsAFileAndTheBuiltInsComeFirst)
