@@ -249,10 +249,13 @@ namespace
             if (vehicle.isPoint())
                 return;
             for (const auto &p : c_.planners)
-                if (plansForPointOnly(p.type))
+            {
+                const std::string refusal = vehiclePlannerRefusal(p.type, vehicle);
+                if (!refusal.empty())
                     throw std::invalid_argument(c_.file + (p.line > 0 ? ":" + std::to_string(p.line) : "") + ": [" +
                                                 escapeText(p.section.empty() ? "planner." + p.name : p.section) +
-                                                "]: " + pointPlannerRefusal(p.type, vehicle.name));
+                                                "]: " + refusal);
+            }
         }
 
         /** [problem]: the problem keys (apps/ProblemKeys.h) and OMPL.app's (apps/OmplAppConfig.h). */

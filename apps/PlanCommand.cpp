@@ -179,8 +179,9 @@ namespace
         {
             if (!vm.count("planner"))
                 o.planner = "RRTstar";  // the grid planners plan for points
-            if (plansForPointOnly(o.planner))
-                throw std::invalid_argument(pointPlannerRefusal(o.planner, vehicle.name));
+            const std::string refusal = vehiclePlannerRefusal(o.planner, vehicle);
+            if (!refusal.empty())
+                throw std::invalid_argument(refusal);
             if (o.simplify)
                 throw std::invalid_argument("--simplify is for the point robot's paths (not for the " + vehicle.name +
                                             "'s curves)");

@@ -102,6 +102,30 @@ std::string terraplan::apps::pointPlannerRefusal(const std::string &type, const 
            vehicle;
 }
 
+std::string terraplan::apps::vehiclePlannerRefusal(const std::string &type, const state_spaces::VehicleModel &vehicle)
+{
+    if (vehicle.isPoint())
+        return {};
+    if (plansForPointOnly(type))
+        return pointPlannerRefusal(type, vehicle.name);
+    // OMPL 1.5.2's planners that never return on the vehicle spaces (measured: no crash guard
+    // can stop a planner that ignores its termination condition, Ctrl-C included).
+    if (type == "AITstar")
+        return "OMPL 1.5.2's AITstar does not stop at its time limit on a vehicle's SE(2) space (it ran minutes "
+               "past a 0.3 s limit and ignored Ctrl-C); use BITstar, InformedRRTstar or RRTstar for the " +
+               vehicle.name;
+    if (!vehicle.reverse && (type == "BITstar" || type == "ABITstar"))
+        return "OMPL 1.5.2's " + type +
+               " does not stop at its time limit on a forward-only vehicle's Dubins space (it ran 10 minutes past "
+               "a 0.5 s limit); use RRTstar or InformedRRTstar for the " +
+               vehicle.name + ", or let it reverse";
+    if (!vehicle.reverse && type == "LBTRRT")
+        return "OMPL 1.5.2's LBTRRT aborts the process on a forward-only vehicle's Dubins space (an assertion of "
+               "its graph: it needs a symmetric distance); use RRTstar or InformedRRTstar for the " +
+               vehicle.name + ", or let it reverse";
+    return {};
+}
+
 std::string terraplan::apps::defaultPlanner(const Problem &problem)
 {
     return problem.forVehicle() ? "RRTstar" : "GridAStar";

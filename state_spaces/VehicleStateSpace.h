@@ -52,6 +52,9 @@ namespace terraplan
             /** \brief Set a state from a metric pose. */
             void setMetricPose(ompl::base::State *state, const Pose &pose) const;
 
+            /** \brief getMaximumExtent() of both spaces [distance units]. */
+            double maximumCurveExtent() const;
+
         protected:
             /** \brief Distance units of the OMPL space: metres / min(dx, dy), i.e. about pixels, so
                 planner ranges derived from the bounds (pixels) keep their meaning. */
@@ -81,6 +84,9 @@ namespace terraplan
             void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t, bool &firstTime,
                              DubinsPath &path, ompl::base::State *state) const override;
             void registerProjections() override;
+            /** \brief An upper bound of distance(): the map's diagonal plus 4 pi turning radii
+                (every shortest curve is shorter), in distance units. */
+            double getMaximumExtent() const override;
             void sanityChecks() const override;
 
             VehicleCurve curve(const ompl::base::State *from, const ompl::base::State *to) const override;
@@ -103,6 +109,9 @@ namespace terraplan
             void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t, bool &firstTime,
                              ReedsSheppPath &path, ompl::base::State *state) const override;
             void registerProjections() override;
+            /** \brief An upper bound of distance(): the map's diagonal plus 4 pi turning radii
+                (every shortest curve is shorter), in distance units. */
+            double getMaximumExtent() const override;
             void sanityChecks() const override;
 
             VehicleCurve curve(const ompl::base::State *from, const ompl::base::State *to) const override;

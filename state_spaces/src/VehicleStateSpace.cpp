@@ -141,6 +141,16 @@ void tss::VehicleSpace::setMetricPose(ob::State *state, const Pose &pose) const
     setPose(state, frame_.pixelX(pose), frame_.pixelY(pose), pose.yaw);
 }
 
+double tss::VehicleSpace::maximumCurveExtent() const
+{
+    // Every shortest Dubins curve is shorter than the straight distance plus 4 pi radii (go
+    // round at most once at each end), and a Reeds-Shepp curve is never longer than the Dubins
+    // one: OMPL checks distance() against this bound ("should not report values larger than the
+    // maximum extent").
+    const double diagonal = std::hypot(width_ * frame_.cell.dx, height_ * frame_.cell.dy);
+    return (diagonal + 4.0 * M_PI * vehicle_.turningRadius) / distanceUnit_;
+}
+
 // --- Dubins ------------------------------------------------------------------------------------
 
 tss::DubinsVehicleSpace::DubinsVehicleSpace(const VehicleModel &vehicle, int width, int height, maps::CellSize cell)
@@ -180,6 +190,11 @@ void tss::DubinsVehicleSpace::interpolate(const ob::State *from, const ob::State
                                           DubinsPath & /*path*/, ob::State *state) const
 {
     interpolate(from, to, t, state);
+}
+
+double tss::DubinsVehicleSpace::getMaximumExtent() const
+{
+    return maximumCurveExtent();
 }
 
 void tss::DubinsVehicleSpace::registerProjections()
@@ -255,6 +270,11 @@ void tss::ReedsSheppVehicleSpace::interpolate(const ob::State *from, const ob::S
                                               bool & /*firstTime*/, ReedsSheppPath & /*path*/, ob::State *state) const
 {
     interpolate(from, to, t, state);
+}
+
+double tss::ReedsSheppVehicleSpace::getMaximumExtent() const
+{
+    return maximumCurveExtent();
 }
 
 void tss::ReedsSheppVehicleSpace::registerProjections()

@@ -173,6 +173,29 @@ TEST(VehicleCli, PointVehicleWritesTheSameBytesAsNoVehicle)
     EXPECT_EQ(plain.out.substr(0, plain.out.find("time_s")), point.out.substr(0, point.out.find("time_s")));
 }
 
+TEST(VehicleCli, PlannersThatNeverStopOnTheVehicleSpacesAreRefused)
+{
+    // OMPL 1.5.2: AITstar ignores its time limit (and Ctrl-C) on the vehicle spaces; BITstar and
+    // ABITstar do on a forward-only (Dubins) vehicle, and LBTRRT aborts there.
+    const std::string forward = writeTextFile("forward.ini", "[vehicle]\nlength = 4\nwidth = 2\nturning_radius = 5\n");
+    const std::vector<std::pair<std::string, std::string>> refused = {
+        {"AITstar", "car"}, {"AITstar", forward}, {"BITstar", forward}, {"ABITstar", forward}, {"LBTRRT", forward}};
+    for (const auto &[planner, vehicle] : refused)
+    {
+        const std::string dir = outDir();
+        const auto r = run("plan", planArgs({"--vehicle", vehicle, "--planner", planner, "--start", "10,30,0", "--goal",
+                                             "70,30,0", "--path", dir + "/p.csv"}));
+        EXPECT_EQ(r.code, 2) << planner << " " << describe(r);
+        ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
+        EXPECT_NE(r.err.find("OMPL 1.5.2's " + planner), std::string::npos) << r.err;
+        EXPECT_TRUE(filesIn(dir).empty());
+    }
+    // BIT* plans for the car, which may reverse (Reeds-Shepp).
+    const auto car = run("plan", planArgs({"--vehicle", "car", "--planner", "BITstar", "--start", "10,30,0", "--goal",
+                                           "70,30,0", "--time", "0.5", "--seed", "1"}));
+    EXPECT_NE(car.code, 2) << describe(car);
+}
+
 TEST(VehicleCli, GridPlannersRefuseAVehicle)
 {
     for (const char *planner : {"GridDijkstra", "GridAStar", "NIACO"})
