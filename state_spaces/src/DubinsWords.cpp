@@ -107,8 +107,11 @@ tss::detail::DubinsWord tss::detail::shortestDubinsWord(const Pose &a, const Pos
             candidates[n++] = word(1, -1, 1, t, p, mod2pi(be - al - t + p));
         }
     }
-    std::sort(candidates.begin(), candidates.begin() + n,
-              [](const DubinsWord &x, const DubinsWord &y) { return x.total() < y.total(); });
+    // Insertion sort of at most 8 words, shortest first (std::sort's unreachable n > 16 branch trips
+    // g++ 12's -Warray-bounds under -O1 sanitizer builds).
+    for (int i = 1; i < n; ++i)
+        for (int j = i; j > 0 && candidates[j].total() < candidates[j - 1].total(); --j)
+            std::swap(candidates[j], candidates[j - 1]);
     const double tolerance = 1e-6 * radius * (1.0 + d);
     for (int i = 0; i < n; ++i)
     {
