@@ -4,6 +4,7 @@
 #include <terraplan/maps/RoadMap.h>
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
