@@ -21,13 +21,17 @@ add_executable(terraplan_app
   Phase.cpp
   PlanCommand.cpp
   PlanProblemOptions.cpp
+  PlanRun.cpp
   PlotSummary.cpp
   PointText.cpp
   ProgressLine.cpp
+  QueriesCommand.cpp
+  QueryFile.cpp
   Problem.cpp
   ProblemKeys.cpp
   ResultsFolder.cpp
   RunLimits.cpp
+  SharedGoals.cpp
   ShellCommand.cpp
   Simplify.cpp
   SlurmShard.cpp

@@ -1,5 +1,8 @@
 #include "apps/PlanCommand.h"
 
+#include "apps/PlanRun.h"
+#include "apps/QueriesCommand.h"
+
 #include "apps/AtomicFile.h"
 #include "apps/CommandLine.h"
 #include "apps/Interrupt.h"
@@ -45,21 +48,7 @@ namespace po = boost::program_options;
 
 namespace
 {
-    struct PlanOptions
-    {
-        terraplan::apps::ProblemSpec problem;
-        std::string start, goal;
-        std::string planner{"GridAStar"};
-        std::vector<std::string> settings;
-        double time{1.0};
-        std::optional<std::uint32_t> seed;
-        std::uint64_t iterations{0};  // 0: no iteration limit
-        bool simplify{false};
-        std::string pathOut, imageOut;
-        bool pathCells{false};  // --path-cells: every crossed cell instead of the corners
-        bool json{false};
-        bool timings{false};
-    };
+    using terraplan::apps::PlanOptions;
 
     std::string usage(const po::options_description &desc)
     {
@@ -69,6 +58,9 @@ namespace
           << "       terraplan plan --roads MASK --dem DEM [--z-scale M] [--k-up K] [--k-down K] [--max-grade G] ...\n"
           << "       terraplan plan ... --vehicle car|FILE --start X,Y,HEADING --goal X,Y,HEADING [--planner RRTstar]\n"
           << "         (HEADING [deg]: 0 = east, counter-clockwise as the map is seen, 90 = north; --help-vehicle)\n"
+          << "       terraplan plan ... --queries FILE.csv [--json] [--path DIR] [--image DIR] [--force]\n"
+          << "         (many queries on one map: a CSV with a header row, " << terraplan::apps::queryFileFormat(false)
+          << "; with --vehicle also start_heading,goal_heading)\n"
           << desc;
         return s.str();
     }
@@ -81,38 +73,6 @@ namespace
             throw std::invalid_argument("--image " + path + ": no image writer for this file extension (use .png)");
     }
 
-    /** A number for the text output: finite values with 10 significant digits, others as null. */
-    std::string num(double v)
-    {
-        if (!std::isfinite(v))
-            return "null";
-        std::ostringstream s;
-        s << std::setprecision(10) << v;
-        return s.str();
-    }
-
-    /** A number as JSON: finite values in the shortest text that reads back as the same double
-        (at most 17 significant digits), others as null. */
-    std::string jsonNumber(double v)
-    {
-        if (!std::isfinite(v))
-            return "null";
-        char text[32];
-        const auto end = std::to_chars(text, text + sizeof(text), v).ptr;
-        return std::string(text, end);
-    }
-
-    std::string jsonString(const std::string &v)
-    {
-        std::string out = "\"";
-        for (char c : v)
-        {
-            if (c == '"' || c == '\\')
-                out += '\\';
-            out += c;
-        }
-        return out + "\"";
-    }
     /** The options of \e args, or nothing when --help or --list-planners printed what they ask. */
     std::optional<PlanOptions> readPlanOptions(const std::vector<std::string> &args)
     {
@@ -120,10 +80,21 @@ namespace
         PlanOptions o;
         po::options_description desc("options");
         addProblemOptions(desc);
-        desc.add_options()("start", po::value(&o.start)->required(),
+        desc.add_options()("start", po::value(&o.start),
                            "start X,Y (pixel column,row; integers mean the cell centre); with --vehicle X,Y,HEADING "
                            "(degrees, 0 = east, 90 = north, counter-clockwise as the map is seen)")(
-            "goal", po::value(&o.goal)->required(), "goal X,Y (with --vehicle X,Y,HEADING)")(
+            "goal", po::value(&o.goal), "goal X,Y (with --vehicle X,Y,HEADING)")(
+            "queries", po::value(&o.queries),
+            "plan every query of a CSV file on the one map (instead of --start/--goal): header row "
+            "start_x,start_y,goal_x,goal_y[,name] (with --vehicle also start_heading,goal_heading [deg]); one JSON "
+            "line per query with --json, else a table; --path and --image name folders (one file per query)")(
+            "path-format", po::value<std::string>()->default_value("csv"),
+            "with --queries: the --path files' format, csv, geojson, gpkg or shp")(
+            "force", po::bool_switch(&o.force),
+            "with --queries: replace files of --path DIR and --image DIR that exist")(
+            "no-shared-goals",
+            "with --queries: solve every query by itself, also queries that share a goal (by "
+            "default GridDijkstra and GridAStar answer those from one backward search)")(
             "planner", po::value(&o.planner),
             "planner name (default GridAStar; RRTstar with a --vehicle; see --list-planners)")(
             "set", po::value(&o.settings)->composing(), "planner setting name.param=value (repeatable)")(
@@ -166,6 +137,27 @@ namespace
             return std::nullopt;
         }
         po::notify(vm);
+        if (!o.queries.empty())
+        {
+            for (const char *single : {"start", "goal"})
+                if (vm.count(single))
+                    throw std::invalid_argument(std::string("--") + single +
+                                                " is for one query; --queries FILE gives every query's start and goal");
+            o.sharedGoals = !vm.count("no-shared-goals");
+            readQueriesOptions(vm["path-format"].as<std::string>(), o);
+        }
+        else
+        {
+            for (const char *single : {"start", "goal"})
+                if (!vm.count(single))
+                    throw std::invalid_argument(std::string("the option '--") + single +
+                                                "' is required but missing (or give --queries FILE)");
+            for (const char *many : {"force", "no-shared-goals"})
+                if (vm.count(many) && (std::string(many) != "force" || o.force))
+                    throw std::invalid_argument(std::string("--") + many + " is for --queries FILE");
+            if (!vm["path-format"].defaulted())
+                throw std::invalid_argument("--path-format is for --queries FILE (--path FILE goes by its extension)");
+        }
         if (o.pathCells && o.pathOut.empty())
             throw std::invalid_argument("--path-cells needs --path FILE");
         if (vm.count("mask") && vm.count("roads"))
@@ -257,215 +249,6 @@ namespace
         checkQueryPose(in.problem, in.goal, "goal", o.goal);
         return in;
     }
-    /** What one solve() gave: its status, its time and the planner's own figures. */
-    struct SolveRun
-    {
-        ompl::base::PlannerStatus status;
-        double seconds{0.0};
-        terraplan::ompl_ext::PlannerFigures figures;
-    };
-
-    /** Solves with the time, iteration and interrupt limits of \e o, timing solve() alone. */
-    SolveRun timedSolve(const PlanOptions &o, ompl::base::Planner &planner)
-    {
-        using namespace terraplan;
-        const std::size_t heapBefore = ompl_ext::heapInUse();
-        const auto t0 = std::chrono::steady_clock::now();
-        // A time-checking termination condition (solve(double) adds a watchdog thread whose sleep
-        // steps would be timed too).
-        const auto iterations = std::make_shared<apps::IterationLimit>(o.iterations);
-        const ompl::base::PlannerTerminationCondition timeUp = apps::timeLimitCondition(o.time);
-        SolveRun run{planner.solve(ompl::base::plannerOrTerminationCondition(
-                         ompl::base::plannerOrTerminationCondition(timeUp, apps::interruptCondition()),
-                         apps::iterationCondition(iterations))),
-                     0.0,
-                     {}};
-        run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if (o.iterations != 0 && !iterations->reached() && timeUp() && !apps::interruptSignal())
-            std::cerr << "terraplan: warning: the time limit ended the search before " << o.iterations
-                      << " iterations: the path depends on this machine's speed (raise --time, or leave it out)"
-                      << std::endl;
-        // The planner's own memory: what it reports, else its heap growth during solve().
-        run.figures = ompl_ext::plannerFigures(planner, heapBefore, ompl_ext::heapInUse());
-        return run;
-    }
-
-    /** The path plan reports: the planner's, or its simplification with --simplify. */
-    struct ReportedPath
-    {
-        std::vector<std::array<double, 2>> points;
-        std::optional<terraplan::apps::SimplifiedPath> simplified;
-        std::optional<terraplan::apps::VehicleScore> vehicle;  ///< a vehicle's path: its score and curve
-    };
-
-    ReportedPath reportedPath(const PlanOptions &o, const terraplan::apps::Problem &problem,
-                              const ompl::base::ProblemDefinition &pdef)
-    {
-        ReportedPath r;
-        const auto *path = pdef.getSolutionPath()->as<ompl::geometric::PathGeometric>();
-        if (problem.forVehicle())
-        {
-            r.vehicle = terraplan::apps::scoreVehicle(problem, *path);
-            // The path as driven, state to state, through the vehicle's motion validator and the
-            // cost: a bidirectional planner may have validated a motion the other way round.
-            const bool valid = path->check();
-            if (!valid || !std::isfinite(r.vehicle->cost))
-                std::cerr << "terraplan: warning: the " << o.planner << " path "
-                          << (valid ? std::string("passes the motion check between its states, but its cost is ")
-                                    : "fails the " + problem.vehicle.name + "'s motion check between its states (cost ")
-                          << num(r.vehicle->cost) << (valid ? "" : ")") << ": do not drive it" << std::endl;
-            for (const auto &s : r.vehicle->states)
-                r.points.push_back({s.x, s.y});
-        }
-        else if (o.simplify)
-        {
-            r.simplified = terraplan::apps::simplifyForProblem(problem, *path, pdef.getGoal());
-            r.points = r.simplified->points;
-        }
-        else
-            r.points = terraplan::apps::pathPoints(*path);
-        return r;
-    }
-
-    /** The figures plan prints (NaN and absent where there is no solution). */
-    struct PlanReport
-    {
-        std::string status;
-        double cost, paper, paperPrinted, seconds, unsimplified;
-        double lengthMetres;  ///< the path's length [m] (a vehicle's: its curve's)
-        std::size_t memory;
-        std::optional<std::uint64_t> expansions, cells;
-    };
-
-    PlanReport planReport(const terraplan::apps::Problem &problem, ompl::base::Planner &planner, const SolveRun &run,
-                          const ReportedPath &path)
-    {
-        const bool solved = run.status == ompl::base::PlannerStatus::EXACT_SOLUTION;
-        const double nan = std::numeric_limits<double>::quiet_NaN();
-        const auto score = problem.forVehicle() ? terraplan::objectives::PathScore{} : problem.score(path.points);
-        PlanReport r;
-        // "Aborted: goal unreachable", "Crashed: <exception>" (OMPL 1.5.2 prints ABORT as "Unknown status").
-        r.status = terraplan::ompl_ext::statusText(planner, run.status);
-        r.cost = solved ? score.exact : nan;
-        r.paper = solved ? score.paper : nan;
-        r.paperPrinted = solved ? score.paper + score.startWeight : nan;
-        r.lengthMetres = solved ? terraplan::apps::pathLengthMetres(problem.roads->cell(), path.points) : nan;
-        if (path.vehicle)
-        {
-            r.cost = path.vehicle->cost;
-            r.paper = r.paperPrinted = nan;  // the step model is the point's
-            r.lengthMetres = path.vehicle->lengthMetres;
-        }
-        r.seconds = run.seconds;
-        r.unsimplified = path.simplified ? path.simplified->before.exact : nan;
-        r.memory = run.figures.memoryBytes;
-        r.expansions = run.figures.expansions;
-        if (solved && !problem.forVehicle())
-            r.cells = score.cells;
-        return r;
-    }
-
-    /** --path and --image, written together or not at all. */
-    void writeOutputs(const PlanOptions &o, const PlanInput &in, const ReportedPath &path, const PlanReport &report)
-    {
-        using namespace terraplan;
-        const apps::Problem &problem = in.problem;
-        const auto &points = path.points;
-        apps::OutputSet outputs;
-        if (!o.pathOut.empty())
-        {
-            const apps::PathGrid grid{problem.roads.get(), problem.dem.get(),
-                                      apps::gridGeoReference(*problem.roads, problem.dem.get())};
-            // length_m is the planned path's, also when the vertices are the crossed cells' centres.
-            apps::PathAttributes attributes{o.planner, report.status, report.cost, report.paper, report.lengthMetres};
-            apps::PathRecord record{o.pathCells ? apps::crossedCellCentres(points) : points, attributes, {}, {}, {}};
-            if (path.vehicle)
-            {
-                record.attributes.vehicle = &problem.vehicle;
-                for (const auto &s : path.vehicle->states)
-                {
-                    record.headingsDegrees.push_back(s.headingDegrees);
-                    record.reverse.push_back(s.reverse);
-                }
-                record.geometry = apps::trackPoints(path.vehicle->track);
-            }
-            apps::writePathFile(outputs, o.pathOut, grid, record);
-        }
-        if (!o.imageOut.empty())
-        {
-            const auto shade = problem.dem ? maps::hillshadeMap(*problem.dem) : std::vector<std::uint8_t>();
-            apps::DrawnPath drawn{points, {{0, 0, 230}}, o.planner, {}, {}};
-            apps::QueryHeadings headings;
-            if (path.vehicle)
-            {
-                drawn = apps::vehicleDrawnPath(problem, *path.vehicle, {0, 0, 230}, o.planner);
-                headings = {apps::headingRadians(*in.start.headingDegrees),
-                            apps::headingRadians(*in.goal.headingDegrees)};
-            }
-            outputs.write(o.imageOut, apps::encodePathImage(o.imageOut, *problem.roads, {drawn}, in.start.point,
-                                                            in.goal.point, problem.dem ? &shade : nullptr, headings));
-        }
-        outputs.commit();
-    }
-
-    std::string optionalText(const std::optional<std::uint64_t> &v, const char *none)
-    {
-        return v ? std::to_string(*v) : none;
-    }
-
-    /** The vehicle as a JSON object. */
-    std::string vehicleJson(const terraplan::state_spaces::VehicleModel &v)
-    {
-        std::ostringstream s;
-        s << "{\"name\": " << jsonString(v.name) << ", \"length_m\": " << jsonNumber(v.length)
-          << ", \"width_m\": " << jsonNumber(v.width) << ", \"turning_radius_m\": " << jsonNumber(v.turningRadius)
-          << ", \"reverse\": " << (v.reverse ? "true" : "false")
-          << ", \"reverse_factor\": " << jsonNumber(v.reverseFactor) << ", \"max_grade\": " << jsonNumber(v.maxGrade)
-          << ", \"max_roll\": " << jsonNumber(v.maxRoll) << ", \"footprint\": [";
-        for (std::size_t i = 0; i < v.footprint.size(); ++i)
-            s << (i ? ", " : "") << "[" << jsonNumber(v.footprint[i][0]) << ", " << jsonNumber(v.footprint[i][1])
-              << "]";
-        s << "]}";
-        return s.str();
-    }
-
-    void printJson(const PlanOptions &o, const terraplan::apps::Problem &problem, const PlanReport &r)
-    {
-        std::cout << "{\"planner\": " << jsonString(o.planner) << ", \"status\": " << jsonString(r.status)
-                  << ", \"cost\": " << jsonNumber(r.cost) << ", \"paper_cost\": " << jsonNumber(r.paper)
-                  << ", \"time_s\": " << jsonNumber(r.seconds) << ", \"memory_bytes\": " << r.memory
-                  << ", \"expansions\": " << optionalText(r.expansions, "null")
-                  << ", \"path_cells\": " << optionalText(r.cells, "null");
-        if (o.simplify)
-            std::cout << ", \"unsimplified_cost\": " << jsonNumber(r.unsimplified);
-        if (problem.forVehicle())
-            std::cout << ", \"vehicle\": " << vehicleJson(problem.vehicle)
-                      << ", \"length_m\": " << jsonNumber(r.lengthMetres);
-        std::cout << "}" << std::endl;
-    }
-
-    void printText(const PlanOptions &o, const terraplan::apps::Problem &problem, const PlanReport &r)
-    {
-        if (problem.forVehicle())
-            std::cout << "vehicle       " << terraplan::apps::vehicleText(problem.vehicle) << "\n";
-        std::cout << std::setprecision(10) << "planner       " << o.planner << "\n"
-                  << "status        " << r.status << "\n"
-                  << "cost          " << num(r.cost) << "  (" << problem.costDescription() << ")\n"
-                  << "paper_cost    "
-                  << (problem.forVehicle() ? std::string("-  (the paper's step model is for a point robot)")
-                                           : num(r.paper) + "  (paper step model; the paper prints it + w(start) = " +
-                                                 num(r.paperPrinted) + ")")
-                  << "\n"
-                  << "time_s        " << num(r.seconds) << "\n"
-                  << "memory_bytes  " << r.memory << "\n"
-                  << "expansions    " << optionalText(r.expansions, "-") << "\n"
-                  << "path_cells    " << optionalText(r.cells, "-") << std::endl;
-        if (problem.forVehicle())
-            std::cout << "length_m      " << num(r.lengthMetres) << "  (the reference point's curve)" << std::endl;
-        if (o.simplify)
-            std::cout << "unsimplified  " << num(r.unsimplified)
-                      << "  (the planner's cost; cost above is the simplified path's)" << std::endl;
-    }
 }  // namespace
 
 namespace
@@ -510,6 +293,8 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     if (!options)
         return 0;
     const PlanOptions &o = *options;
+    if (!o.queries.empty())
+        return queriesCommand(o);
     const PlanInput input = checkedInput(o);
     const Problem &problem = input.problem;
     clock.lap(loadS);
@@ -540,11 +325,15 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     const ReportedPath path = solved ? reportedPath(o, problem, *pdef) : ReportedPath{};
     const PlanReport report = planReport(problem, *planner, run, path);
     if (solved)
-        writeOutputs(o, input, path, report);
+    {
+        OutputSet outputs;  // --path and --image, written together or not at all
+        addPathOutputs(outputs, o, o.pathOut, o.imageOut, problem, input.start, input.goal, path, report);
+        outputs.commit();
+    }
     if (o.json)
-        printJson(o, problem, report);
+        std::cout << "{" << planJsonFields(o, problem, report) << "}" << std::endl;
     else
-        printText(o, problem, report);
+        printPlanText(o, problem, report);
     clock.lap(writeS);
     if (o.timings)
         printTimings(loadS, prepareS, searchS, writeS, clock.total());

@@ -3,6 +3,7 @@ terraplan_library(ompl_ext
   SOURCES
     src/BenchmarkGlue.cpp
     src/BenchmarkLog.cpp
+    src/CostToGoField.cpp
     src/GridAStar.cpp
     src/GridDijkstra.cpp
     src/GridPlanner.cpp
@@ -21,6 +22,7 @@ terraplan_library(ompl_ext
   HEADERS
     BenchmarkGlue.h
     BenchmarkLog.h
+    CostToGoField.h
     GridAStar.h
     GridDijkstra.h
     GridPlanner.h
