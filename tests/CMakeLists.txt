@@ -77,6 +77,7 @@ terraplan_test(test_ompl_ext
   ompl_ext/search/test_astar_queue.cpp
   ompl_ext/search/test_bucket_queue.cpp
   ompl_ext/search/test_binary_heap_queue.cpp
+  ompl_ext/search/test_cost_field.cpp
   ompl_ext/test_path_simplification.cpp
   ompl_ext/test_life_cycle.cpp
   ompl_ext/test_planner_figures.cpp)
