@@ -33,7 +33,6 @@ terraplan::apps::SharedGoals::SharedGoals(const Problem &problem, const PlanOpti
 {
     const bool gridPlanner = o.planner == "GridDijkstra" || o.planner == "GridAStar";
     enabled_ = o.sharedGoals && gridPlanner && o.settings.empty() && !o.simplify && !problem.forVehicle() &&
-               problem.objective->isSymmetric() &&
                dynamic_cast<const objectives::LatticeObjective *>(problem.objective.get()) != nullptr;
     if (!enabled_)
         return;
@@ -82,7 +81,8 @@ bool terraplan::apps::SharedGoals::solve(const Query &q, const ompl::base::Probl
         const auto &opt = problem_.objective;
         ompl::base::PlannerSolution solution(path);
         solution.setPlannerName(options_.planner);
-        const ompl::base::Cost cost = path->cost(opt);
+        // The field's lattice cost (plan scores the path itself): no second pass over the path.
+        const ompl::base::Cost cost(field->cost(start));
         solution.setOptimized(opt, cost, opt->isSatisfied(cost));
         pdef->addSolutionPath(solution);
         run.status = ompl::base::PlannerStatus::EXACT_SOLUTION;

@@ -32,10 +32,10 @@ namespace terraplan
             cost (the same lattice optimum; the sum may differ from a forward search's in the last
             bits, the edges being added in the other order).
 
-            The search runs from the goal over the lattice's edges; a field to the goal needs the
-            cost of every edge to equal that of its reverse: the objective must be symmetric
-            (isSymmetric(): the exact road cost, the weighted slope with k_up = k_down); others are
-            refused (the paper's step model charges the cell entered).
+            The search (search/CostField.h, FieldDirection::TO_SOURCES) runs from the goal over
+            the lattice's edges taken backwards, each costing what the forward edge costs, so
+            asymmetric objectives (the paper's step model, which charges the cell entered; the
+            weighted slope with k_up != k_down) get their true cost-to-go.
 
             Memory: 9 bytes per cell (the exact double cost and the flag byte with the next-step
             direction), kept as long as the field. */
@@ -44,7 +44,7 @@ namespace terraplan
         public:
             /** \brief The field to the cell of \e goal (a state of \e si's 2D space). Throws
                 ompl::Exception when the space is not the lattice's, the objective has no lattice
-                view of the space's cells or is not symmetric, or the goal is outside the cells or
+                view of the space's cells, or the goal is outside the cells or
                 on a blocked cell. Stopped by \e ptc, the field is incomplete (complete() false):
                 cells not reached keep a lower bound (the cost at which the search stopped). */
             CostToGoField(
@@ -111,9 +111,9 @@ namespace terraplan
             objectives::LatticeViewPtr view_;
             std::unique_ptr<detail::LatticeCells> cells_;
             objectives::CellIndex goal_{0};
-            std::vector<double> cost_;               ///< per cell [objective's cost]
-            std::unique_ptr<std::uint8_t[]> flags_;  ///< per cell: closed, next-step direction (search/CellFlags.h)
-            double radius_{0.0};                     ///< the cost of the last cell closed
+            std::vector<double> cost_;              ///< per cell [objective's cost]
+            std::unique_ptr<std::uint8_t[]> next_;  ///< per cell: the direction of its next step (0xFF: none)
+            double radius_{0.0};                    ///< the cost of the last cell closed
             bool complete_{false};
             std::uint64_t expansions_{0};
         };

@@ -3,7 +3,7 @@
 #include <terraplan/ompl_ext/src/LatticeGeometry.h>
 #include <terraplan/ompl_ext/src/LatticeProblem.h>
 #include <terraplan/ompl_ext/src/LatticeQuery.h>
-#include <terraplan/ompl_ext/src/search/GridSearch.h>
+#include <terraplan/ompl_ext/src/search/CostField.h>
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/util/Exception.h>
@@ -16,6 +16,8 @@ namespace
 {
     using terraplan::objectives::CellIndex;
     constexpr double INF = std::numeric_limits<double>::infinity();
+    /** next_ of a cell the search did not close (CostField writes 0xFF there and at the goal). */
+    constexpr std::uint8_t NOT_EXACT = 0xFF;
 }  // namespace
 
 terraplan::ompl_ext::CostToGoField::CostToGoField(const ompl::base::SpaceInformationPtr &si,
@@ -76,63 +78,30 @@ void terraplan::ompl_ext::CostToGoField::compute(CellIndex goalCell, const ompl:
                               std::to_string(goalCell / cells_->width) + ") is blocked");
     goal_ = goalCell;
 
-    // 1. Dijkstra from the goal over the whole lattice (no goal cell: it runs until the queue is
-    //    dry). With a symmetric objective a cell's cost from the goal is its cost to the goal.
-    detail::Workspace ws;
-    ws.reserve(n);
-    detail::SearchRequest q;
-    q.width = cells_->width;
-    q.height = cells_->height;
-    q.starts = {goalCell};
-    const detail::SearchResult r =
-        std::visit([&](const auto &k) { return detail::search(k, q, ws, ptc); }, view_->kernel());
-    complete_ = r.outcome == detail::Outcome::EXHAUSTED;
-    expansions_ = r.expansions;
-    flags_ = std::move(ws.flags);
-    ws.release();
-
-    // 2. The exact costs: each closed cell's cost is its parent's plus the edge, the very sum
-    //    the search made (g = g(parent) + edge(parent, cell)); parents before children by a walk
-    //    up to a known cost.
-    cost_.assign(n, std::numeric_limits<double>::quiet_NaN());
-    cost_[goalCell] = 0.0;
-    const detail::LatticeDeltas delta(cells_->width);
-    std::vector<CellIndex> chain;
-    std::visit(
+    // 1. Dijkstra from the goal over the reversed lattice edges, to exhaustion (search/CostField.h):
+    //    cost_[c] the least cost of a path from c to the goal, next_[c] its first step.
+    cost_.assign(n, INF);
+    next_.reset(new std::uint8_t[n]);
+    complete_ = std::visit(
         [&](const auto &k)
         {
-            for (CellIndex c = 0; c < n; ++c)
-            {
-                if (!(flags_[c] & detail::CLOSED))
-                {
-                    cost_[c] = INF;
-                    continue;
-                }
-                CellIndex u = c;
-                while (std::isnan(cost_[u]))
-                {
-                    chain.push_back(u);
-                    u = static_cast<CellIndex>(static_cast<long>(u) - delta.d[flags_[u] & detail::DIR_MASK]);
-                }
-                while (!chain.empty())
-                {
-                    const CellIndex v = chain.back();
-                    chain.pop_back();
-                    const int d = flags_[v] & detail::DIR_MASK;
-                    const CellIndex p = static_cast<CellIndex>(static_cast<long>(v) - delta.d[d]);
-                    cost_[v] = cost_[p] + k.edge(p, v, d);
-                }
-                radius_ = std::max(radius_, cost_[c]);
-            }
+            return detail::costField(k, cells_->width, cells_->height, std::vector<CellIndex>{goalCell},
+                                     detail::FieldDirection::TO_SOURCES, cost_.data(), next_.get(), ptc, &expansions_);
         },
         view_->kernel());
     if (complete_)
         return;
-    // Stopped: a cell not closed costs at least what the last closed one did (Dijkstra closes in
-    // order of cost); blocked cells and cells cut off from the goal stay unknown, so bounded too.
+    // 2. Stopped: a cell not reached costs at least what the last closed one did (Dijkstra closes
+    //    in order of cost), so the field stays a lower bound; only finite costs are exact.
+    for (double c : cost_)
+        if (std::isfinite(c))
+            radius_ = std::max(radius_, c);
     for (CellIndex c = 0; c < n; ++c)
-        if (!(flags_[c] & detail::CLOSED))
+        if (!std::isfinite(cost_[c]))
+        {
             cost_[c] = radius_;
+            next_[c] = NOT_EXACT;
+        }
 }
 
 double terraplan::ompl_ext::CostToGoField::cost(CellIndex c) const
@@ -148,7 +117,7 @@ double terraplan::ompl_ext::CostToGoField::cost(const ompl::base::State *s) cons
 
 bool terraplan::ompl_ext::CostToGoField::exact(CellIndex c) const
 {
-    return c < cost_.size() && (flags_[c] & detail::CLOSED);
+    return c < cost_.size() && (c == goal_ || next_[c] < 8);
 }
 
 std::vector<CellIndex> terraplan::ompl_ext::CostToGoField::cellPath(CellIndex start) const
@@ -156,11 +125,10 @@ std::vector<CellIndex> terraplan::ompl_ext::CostToGoField::cellPath(CellIndex st
     std::vector<CellIndex> cells;
     if (!exact(start) || !std::isfinite(cost_[start]))
         return cells;
-    const detail::LatticeDeltas delta(cells_->width);
-    for (CellIndex c = start;; c = static_cast<CellIndex>(static_cast<long>(c) - delta.d[flags_[c] & detail::DIR_MASK]))
+    for (CellIndex c = start;; c = detail::latticeStep(c, next_[c], cells_->width))
     {
         cells.push_back(c);
-        if (flags_[c] & detail::START)
+        if (c == goal_)
             return cells;
     }
 }
@@ -187,7 +155,7 @@ ompl::base::Cost terraplan::ompl_ext::CostToGoField::costToGo(const ompl::base::
 
 std::size_t terraplan::ompl_ext::CostToGoField::memoryBytes() const
 {
-    return cost_.capacity() * sizeof(double) + (flags_ ? cost_.size() : 0);
+    return cost_.capacity() * sizeof(double) + (next_ ? cost_.size() : 0);
 }
 
 std::function<ompl::base::Cost(const ompl::base::State *, const ompl::base::Goal *)>
