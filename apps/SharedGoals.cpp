@@ -32,7 +32,8 @@ terraplan::apps::SharedGoals::SharedGoals(const Problem &problem, const PlanOpti
     : problem_(problem), options_(o)
 {
     const bool gridPlanner = o.planner == "GridDijkstra" || o.planner == "GridAStar";
-    enabled_ = o.sharedGoals && gridPlanner && o.settings.empty() && !o.simplify && !problem.forVehicle() &&
+    enabled_ = o.sharedGoals && gridPlanner && o.settings.empty() && !o.simplify && o.iterations == 0 &&
+               !problem.forVehicle() &&
                dynamic_cast<const objectives::LatticeObjective *>(problem.objective.get()) != nullptr;
     if (!enabled_)
         return;

@@ -17,7 +17,7 @@ namespace terraplan
         /** \brief `plan --queries`' answer to queries that share a goal cell: one backward
             search (ompl_ext::CostToGoField) per goal cell that two or more queries name, each
             start's path read from the field. Used when the planner is GridDijkstra or GridAStar
-            (optimal, no --set, no --simplify), the problem a point's with a lattice objective (any
+            (optimal, no --set, no --simplify, no --iterations), the problem a point's with a lattice objective (any
             --cost: the field runs over the reversed edges) and
             --no-shared-goals is not given; otherwise solve() declines every query. */
         class SharedGoals

@@ -46,7 +46,7 @@ namespace terraplan
                 ompl::Exception when the space is not the lattice's, the objective has no lattice
                 view of the space's cells, or the goal is outside the cells or
                 on a blocked cell. Stopped by \e ptc, the field is incomplete (complete() false):
-                cells not reached keep a lower bound (the cost at which the search stopped). */
+                cells not reached keep a lower bound (the greatest closed cost minus the least edge cost). */
             CostToGoField(
                 const ompl::base::SpaceInformationPtr &si, const ompl::base::OptimizationObjectivePtr &objective,
                 const ompl::base::State *goal,
@@ -113,7 +113,7 @@ namespace terraplan
             objectives::CellIndex goal_{0};
             std::vector<double> cost_;              ///< per cell [objective's cost]
             std::unique_ptr<std::uint8_t[]> next_;  ///< per cell: the direction of its next step (0xFF: none)
-            double radius_{0.0};                    ///< the cost of the last cell closed
+            double radius_{0.0};                    ///< incomplete: the lower bound of the cells not closed
             bool complete_{false};
             std::uint64_t expansions_{0};
         };

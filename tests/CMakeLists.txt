@@ -80,7 +80,8 @@ terraplan_test(test_ompl_ext
   ompl_ext/search/test_cost_field.cpp
   ompl_ext/test_path_simplification.cpp
   ompl_ext/test_life_cycle.cpp
-  ompl_ext/test_planner_figures.cpp)
+  ompl_ext/test_planner_figures.cpp
+  ompl_ext/test_cost_to_go_field.cpp)
 
 # The command line, run as a user runs it.
 terraplan_test(test_apps apps/test_plan_cli.cpp apps/test_bench_cli.cpp apps/test_limits_cli.cpp
@@ -94,11 +95,14 @@ terraplan_test(test_apps apps/test_plan_cli.cpp apps/test_bench_cli.cpp apps/tes
                apps/test_path_file.cpp
                apps/test_vehicle_file.cpp
                apps/test_vehicle_cli.cpp
+               apps/test_queries_cli.cpp
+               apps/test_query_file.cpp
                ${PROJECT_SOURCE_DIR}/apps/AtomicFile.cpp
                ${PROJECT_SOURCE_DIR}/apps/PathFile.cpp
                ${PROJECT_SOURCE_DIR}/apps/CommandLine.cpp
                ${PROJECT_SOURCE_DIR}/apps/IniFile.cpp
                ${PROJECT_SOURCE_DIR}/apps/PointText.cpp
+               ${PROJECT_SOURCE_DIR}/apps/QueryFile.cpp
                ${PROJECT_SOURCE_DIR}/apps/ProblemKeys.cpp
                ${PROJECT_SOURCE_DIR}/apps/RunLimits.cpp
                ${PROJECT_SOURCE_DIR}/apps/VehicleFile.cpp

@@ -61,10 +61,6 @@ void terraplan::ompl_ext::CostToGoField::compute(CellIndex goalCell, const ompl:
 {
     if (!objective_)
         throw ompl::Exception("CostToGoField: no objective");
-    if (!objective_->isSymmetric())
-        throw ompl::Exception(
-            "CostToGoField: the objective is not symmetric (a field searched from the goal "
-            "needs every edge to cost what its reverse costs)");
     auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si_);
     pdef->setOptimizationObjective(objective_);
     if (detail::matchLatticeView(pdef, *cells_, view_) != detail::LatticeFit::MATCH)
@@ -91,11 +87,14 @@ void terraplan::ompl_ext::CostToGoField::compute(CellIndex goalCell, const ompl:
         view_->kernel());
     if (complete_)
         return;
-    // 2. Stopped: a cell not reached costs at least what the last closed one did (Dijkstra closes
-    //    in order of cost), so the field stays a lower bound; only finite costs are exact.
+    // 2. Stopped: a cell not reached costs at least the last closed cost minus the least edge
+    //    cost (the buckets serve costs in order up to their width, which is below the least edge
+    //    cost; a heap in exact order), so the field stays a lower bound; only finite costs are exact.
     for (double c : cost_)
         if (std::isfinite(c))
             radius_ = std::max(radius_, c);
+    const double slack = std::visit([](const auto &k) { return k.minEdgeCost(); }, view_->kernel());
+    radius_ = std::max(0.0, radius_ - (std::isfinite(slack) ? slack : radius_));
     for (CellIndex c = 0; c < n; ++c)
         if (!std::isfinite(cost_[c]))
         {
