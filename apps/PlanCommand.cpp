@@ -108,11 +108,13 @@ namespace
             "simplify the path with the cost objective (kept only if its cost does not rise)")(
             "seed", po::value<std::string>(), "random seed for sampling planners (0 to 4294967295)")(
             "path", po::value(&o.pathOut),
-            "write the path, format by extension: .csv, .geojson, .gpkg or .shp (a LineString in the map's CRS)")(
+            "write the path, format by extension: .csv, .geojson, .gpkg or .shp (a LineString in the map's CRS); with "
+            "--queries a folder: one file per query")(
             "path-cells", po::bool_switch(&o.pathCells),
             "--path with every cell the path crosses (their centres) instead of only the polyline's corners")(
-            "image", po::value(&o.imageOut), "write a PNG of the path over the map (over a hillshade with --dem)")(
-            "json", po::bool_switch(&o.json), "print one JSON object instead of text")(
+            "image", po::value(&o.imageOut),
+            "write a PNG of the path over the map (over a hillshade with --dem); with --queries a folder: one "
+            "PNG per query")("json", po::bool_switch(&o.json), "print one JSON object instead of text")(
             "timings", po::bool_switch(&o.timings),
             "print the phases' wall times [s] on stderr: load (maps), prepare (planner setup, lattice), search "
             "(solve, time_s), write (path, outputs, report), total")("list-planners",

@@ -241,10 +241,12 @@ int terraplan::apps::queriesCommand(const PlanOptions &o)
             const bool fromField = shared.solve(q, pdef, run);
             if (!fromField)
             {
-                // OMPL's life cycle: a new problem definition on a cleared planner (a grid planner
-                // keeps its working memory; a sampling planner starts a new tree).
+                // OMPL's life cycle for a new query: clearQuery(), then the new problem
+                // definition. Multi-query planners keep what serves every query (PRM, PRMstar,
+                // LazyPRM, SPARS keep their roadmap); for the others clearQuery() is clear() (a
+                // grid planner keeps its working memory; a sampling planner starts a new tree).
                 if (setUp)
-                    planner->clear();
+                    planner->clearQuery();
                 planner->setProblemDefinition(pdef);
                 if (!setUp)
                     planner->setup();

@@ -15,8 +15,8 @@ namespace terraplan
         void readQueriesOptions(const std::string &format, PlanOptions &o);
 
         /** \brief `terraplan plan --queries FILE.csv`: the map loaded once, one planner object
-            solving every query of the file in order (a fresh problem definition each, the
-            planner clear()ed in between, so a grid planner's working memory is reused), one JSON
+            solving every query of the file in order (clearQuery() and a fresh problem definition each: a grid
+            planner's working memory is reused, PRM's roadmap kept), one JSON
             line (--json) or table row per query on stdout as it is answered. Queries that share
             a goal cell are answered from one backward search when the planner is GridDijkstra
             or GridAStar on a point problem (unless o.sharedGoals is false). --path DIR and

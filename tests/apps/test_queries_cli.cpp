@@ -40,8 +40,8 @@ namespace
             std::vector<char> b(W * H, 0);
             for (int i = 0; i < W * H; ++i)
                 b[i] = std::uniform_real_distribution<double>(0, 1)(rng) < 0.1;
-            for (int y = 0; y < H; ++y)
-                b[y * W + 20] = !(y >= 3 && y <= 5);
+            for (int row = 0; row < H; ++row)
+                b[row * W + 20] = !(row >= 3 && row <= 5);
             return b;
         }();
         return cells[y * W + x];
@@ -196,7 +196,9 @@ TEST(QueriesCli, JsonLinePerQueryWithTheCostsOfSeparateRuns)
                     << g.at("cost");
                 EXPECT_TRUE(sameCost(f.at("paper_cost"), g.at("paper_cost"))) << qs[i].name;
                 if (!shared)  // solved by the planner itself: its very path
+                {
                     EXPECT_EQ(f.at("path_cells"), g.at("path_cells")) << qs[i].name;
+                }
                 allSolved = allSolved && g.at("status") == "Exact solution";
             }
             EXPECT_EQ(r.code, allSolved ? 0 : 1) << describe(r);
@@ -367,7 +369,7 @@ TEST(QueriesCli, VehicleQueryFileWithHeadings)
     const std::string file = write(dir, "v.csv",
                                    "name,start_x,start_y,start_heading,goal_x,goal_y,goal_heading\n"
                                    "east,10,20,0,70,20,0\n"
-                                   "north,40,35,90,40,5,90\n");
+                                   "north,40,32,90,40,15,90\n");
     const std::vector<std::string> base{"plan", "--map",     open,  "--legend",  "paper",   "--cell-size",
                                         "0.5",  "--vehicle", "car", "--planner", "RRTstar", "--time",
                                         "0.5",  "--seed",    "3",   "--json"};
@@ -379,7 +381,7 @@ TEST(QueriesCli, VehicleQueryFileWithHeadings)
     ASSERT_EQ(out.size(), 2u) << describe(r);
     EXPECT_NE(out[0].find("\"name\": \"east\""), std::string::npos) << out[0];
     EXPECT_NE(out[0].find("\"start\": \"10,20,0\""), std::string::npos) << out[0];
-    EXPECT_NE(out[1].find("\"goal\": \"40,5,90\""), std::string::npos) << out[1];
+    EXPECT_NE(out[1].find("\"goal\": \"40,15,90\""), std::string::npos) << out[1];
     EXPECT_NE(out[1].find("\"vehicle\": {\"name\": \"car\""), std::string::npos) << out[1];
     EXPECT_NE(readFile(dir + "/paths/north.csv").find("heading_deg"), std::string::npos);
     // The car's file needs the heading columns.
