@@ -391,3 +391,26 @@ TEST(QueriesCli, VehicleQueryFileWithHeadings)
     EXPECT_EQ(m.code, 2) << describe(m);
     EXPECT_NE(m.err.find("p.csv:1: the header has no column start_heading"), std::string::npos) << m.err;
 }
+
+TEST(QueriesCli, InterruptedRunWritesNothing)
+{
+    // Shell lines that wait (up to 10 s) until process $p catches SIGINT (test_plan_cli's way).
+    const std::string waitUntilCatching =
+        "for i in $(seq 1 200); do grep -qE '^SigCgt:[[:space:]]*[0-9a-f]*[2367abef]$' /proc/$p/status && break; "
+        "sleep 0.05; done; ";
+    const std::string dir = testDir();
+    const std::string file = write(dir, "q.csv", csv(someQueries()));
+    const std::string paths = dir + "/paths";
+    // RRT* 0.4 s per query: the signal comes while the second or a later query is solved, after
+    // the first one's path was queued for writing.
+    const auto r = terraplan::test::runCli(
+        "sh", {"-c", terraplan::test::shellQuoted(TERRAPLAN_BINARY) + " plan --map " +
+                         terraplan::test::shellQuoted(mapFile()) + " --legend paper --planner RRTstar --time 0.4 " +
+                         "--json --queries " + terraplan::test::shellQuoted(file) + " --path " +
+                         terraplan::test::shellQuoted(paths) + " & p=$!; " + waitUntilCatching +
+                         "sleep 1.5; kill -INT $p; wait $p; echo rc=$?"});
+    EXPECT_NE(r.out.find("rc=130"), std::string::npos) << describe(r);
+    EXPECT_NE(r.err.find(" of 8 queries; nothing written"), std::string::npos) << r.err;
+    EXPECT_NE(r.out.find("\"index\": 0"), std::string::npos) << r.out;  // the answered queries' lines
+    EXPECT_FALSE(fs::exists(paths)) << "the folder it made is removed again";
+}
