@@ -414,3 +414,30 @@ TEST(QueriesCli, InterruptedRunWritesNothing)
     EXPECT_NE(r.out.find("\"index\": 0"), std::string::npos) << r.out;  // the answered queries' lines
     EXPECT_FALSE(fs::exists(paths)) << "the folder it made is removed again";
 }
+
+TEST(QueriesCli, SharedGoalsOnThePaperStepModelCostWhatSeparateSolvesCost)
+{
+    // The paper's step model charges the cell entered (not symmetric): the field runs over the
+    // reversed edges and must still give each start the forward optimum.
+    const std::string dir = testDir();
+    const auto qs = someQueries();
+    const std::string file = write(dir, "q.csv", csv(qs));
+    const auto shared = plan({"--cost", "paper", "--json", "--timings", "--queries", file});
+    const auto separate = plan({"--cost", "paper", "--json", "--no-shared-goals", "--queries", file});
+    EXPECT_NE(shared.err.find(" shared_searches 1 "), std::string::npos) << describe(shared);
+    const auto a = lines(shared.out), b = lines(separate.out);
+    ASSERT_EQ(a.size(), qs.size()) << describe(shared);
+    ASSERT_EQ(b.size(), qs.size()) << describe(separate);
+    int solved = 0;
+    for (std::size_t i = 0; i < qs.size(); ++i)
+    {
+        const auto f = parseJsonObject(a[i]), g = parseJsonObject(b[i]);
+        EXPECT_EQ(f.at("status"), g.at("status")) << qs[i].name;
+        // paper_cost is the model optimised here (cost, the line integral of the path, may differ
+        // between paths of equal paper cost).
+        EXPECT_TRUE(sameCost(f.at("paper_cost"), g.at("paper_cost")))
+            << qs[i].name << ": " << f.at("paper_cost") << " vs " << g.at("paper_cost");
+        solved += f.at("status") == "Exact solution";
+    }
+    EXPECT_GE(solved, 4);
+}
