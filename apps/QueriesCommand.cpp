@@ -173,10 +173,12 @@ int terraplan::apps::queriesCommand(const PlanOptions &o)
         checkFolder(f, queries, o);
     if (o.seed)
         ompl::RNG::setSeed(*o.seed);  // before any planner makes its RNG
+    // The file's columns already agree with the vehicle (readQueryFile); kept as a guard.
     for (const auto &q : queries)
     {
-        checkQueryHeading(o.problem.vehicle, q.start, "line " + std::to_string(q.line) + ": start", q.startText);
-        checkQueryHeading(o.problem.vehicle, q.goal, "line " + std::to_string(q.line) + ": goal", q.goalText);
+        const std::string where = o.queries + ":" + std::to_string(q.line) + ": ";
+        checkQueryHeading(o.problem.vehicle, q.start, where + "start", q.startText);
+        checkQueryHeading(o.problem.vehicle, q.goal, where + "goal", q.goalText);
     }
 
     // 2. The map, once; the planner, once.
