@@ -34,3 +34,8 @@ terraplan_warnings(vehicle_collision_bench)
 add_executable(fcl_ccd_probe fcl_ccd_probe.cpp)
 target_link_libraries(fcl_ccd_probe PRIVATE fcl)
 terraplan_warnings(fcl_ccd_probe)
+
+add_executable(anyangle_bench anyangle_bench.cpp)
+target_link_libraries(anyangle_bench PRIVATE terraplan)
+target_include_directories(anyangle_bench PRIVATE ${PROJECT_SOURCE_DIR})
+terraplan_warnings(anyangle_bench)

@@ -4,6 +4,7 @@ terraplan_library(ompl_ext
     src/BenchmarkGlue.cpp
     src/BenchmarkLog.cpp
     src/GridAStar.cpp
+    src/GridAnyAngle.cpp
     src/GridDijkstra.cpp
     src/GridPlanner.cpp
     src/GuardedPlanner.cpp
@@ -15,6 +16,7 @@ terraplan_library(ompl_ext
     src/PlannerRegistry.cpp
     src/SolutionPlannerData.cpp
     src/StatusReason.cpp
+    src/anyangle/PathRefinement.cpp
     src/niaco/HopFlood.cpp
     src/niaco/Pheromone.cpp
     src/niaco/Workspace.cpp
@@ -22,6 +24,7 @@ terraplan_library(ompl_ext
     BenchmarkGlue.h
     BenchmarkLog.h
     GridAStar.h
+    GridAnyAngle.h
     GridDijkstra.h
     GridPlanner.h
     GuardedPlanner.h

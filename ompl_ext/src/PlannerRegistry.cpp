@@ -1,6 +1,7 @@
 #include <terraplan/ompl_ext/PlannerRegistry.h>
 
 #include <terraplan/ompl_ext/GridAStar.h>
+#include <terraplan/ompl_ext/GridAnyAngle.h>
 #include <terraplan/ompl_ext/GridDijkstra.h>
 #include <terraplan/ompl_ext/GuardedPlanner.h>
 #include <terraplan/ompl_ext/NIACO.h>
@@ -63,6 +64,7 @@ terraplan::ompl_ext::PlannerRegistry::PlannerRegistry()
     namespace og = ompl::geometric;
     add("GridDijkstra", alloc<GridDijkstra>());
     add("GridAStar", alloc<GridAStar>());
+    add("GridAnyAngle", alloc<GridAnyAngle>());
     add("NIACO", alloc<NIACO>());
     add("RRT", alloc<og::RRT>());
     add("RRTConnect", alloc<og::RRTConnect>());
