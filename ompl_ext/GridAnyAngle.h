@@ -35,7 +35,7 @@ namespace terraplan
             solution, not added twice. Properties: expansions (the lattice search's), segment
             evaluations (the refinement's cost calls), working memory bytes (the search's arrays and
             the refinement's polyline). Parameters: check_interval (as GridPlanner's), span,
-            segment_length, step_levels, passes, rounds (see the setters). */
+            segment_length, first_step, step_levels, passes, rounds (see the setters). */
         class GridAnyAngle : public ompl::base::Planner, public StatusReason
         {
         public:
@@ -62,7 +62,12 @@ namespace terraplan
             void setSegmentLength(double cells);
             /** \brief Relaxation: the longest segment a vertex moves on [cells]. */
             double getSegmentLength() const { return segmentLength_; }
-            /** \brief Relaxation: move steps 0.5, 0.25, ... cells, this many (0: no relaxation, <= 30). */
+            /** \brief Relaxation: the first move step (> 0, <= 64) [cells]. */
+            void setFirstStep(double cells);
+            /** \brief Relaxation: the first move step [cells]. */
+            double getFirstStep() const { return firstStep_; }
+            /** \brief Relaxation: move steps first_step, half that, ..., this many (0: no
+                relaxation, <= 30). */
             void setStepLevels(unsigned n);
             /** \brief Relaxation: the number of move steps. */
             unsigned getStepLevels() const { return stepLevels_; }
@@ -98,9 +103,10 @@ namespace terraplan
             unsigned mirroredStarts_{0};                              ///< its start states copied so far
             unsigned span_{64};
             double segmentLength_{4.0};
+            double firstStep_{2.0};
             unsigned stepLevels_{7};
-            unsigned passes_{4};
-            unsigned rounds_{2};
+            unsigned passes_{8};
+            unsigned rounds_{1};
             std::atomic<std::uint64_t> expansions_{0};
             std::atomic<std::uint64_t> evaluations_{0};
             std::atomic<std::size_t> memoryBytes_{0};

@@ -63,6 +63,7 @@ terraplan_test(test_ompl_ext
   ompl_ext/test_paper_queries.cpp
   ompl_ext/test_planner_contract.cpp
   ompl_ext/test_grid_planner.cpp
+  ompl_ext/test_grid_any_angle.cpp
   ompl_ext/test_lattice_problem.cpp
   ompl_ext/test_niaco_parts.cpp
   ompl_ext/test_niaco.cpp

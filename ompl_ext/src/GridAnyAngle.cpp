@@ -106,6 +106,8 @@ terraplan::ompl_ext::GridAnyAngle::GridAnyAngle(const ompl::base::SpaceInformati
                                           "2:1:4096");
     detail::declareCheckedParam<double>(params_, "segment_length", this, &GridAnyAngle::setSegmentLength,
                                         &GridAnyAngle::getSegmentLength, "0.5:0.5:1000");
+    detail::declareCheckedParam<double>(params_, "first_step", this, &GridAnyAngle::setFirstStep,
+                                        &GridAnyAngle::getFirstStep, "0.125:0.125:64");
     detail::declareCheckedParam<unsigned>(params_, "step_levels", this, &GridAnyAngle::setStepLevels,
                                           &GridAnyAngle::getStepLevels, "0:1:30");
     detail::declareCheckedParam<unsigned>(params_, "passes", this, &GridAnyAngle::setPasses, &GridAnyAngle::getPasses,
@@ -143,6 +145,13 @@ void terraplan::ompl_ext::GridAnyAngle::setSegmentLength(double cells)
     if (!(cells > 0.0) || !(cells <= 1000.0))
         throw ompl::Exception(getName() + ": segment_length must be in (0, 1000] cells");
     segmentLength_ = cells;
+}
+
+void terraplan::ompl_ext::GridAnyAngle::setFirstStep(double cells)
+{
+    if (!(cells > 0.0) || !(cells <= 64.0))
+        throw ompl::Exception(getName() + ": first_step must be in (0, 64] cells");
+    firstStep_ = cells;
 }
 
 void terraplan::ompl_ext::GridAnyAngle::setStepLevels(unsigned n)
@@ -250,7 +259,7 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridAnyAngle::solve(const ompl::b
     // 2. Any-angle refinement around it, with exact segment costs and checks.
     ompl::geometric::PathGeometricPtr path = latticePath;
     ob::Cost cost = latticeCost;
-    if (rounds_ > 0 && latticePath->getStateCount() > 2 && !paperStepModel(*opt))
+    if (rounds_ > 0 && !paperStepModel(*opt))
     {
         std::vector<detail::anyangle::Point> poly;
         for (const ob::State *s : latticePath->getStates())
@@ -258,6 +267,7 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridAnyAngle::solve(const ompl::b
         detail::anyangle::RefineParams rp;
         rp.span = span_;
         rp.segmentLength = segmentLength_;
+        rp.firstStep = firstStep_;
         rp.stepLevels = stepLevels_;
         rp.passes = passes_;
         rp.rounds = rounds_;
@@ -284,11 +294,19 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridAnyAngle::solve(const ompl::b
         }
         // 3. The cheaper of the two, and only a valid path: never dearer than the lattice optimum.
         const ob::Cost candidateCost = candidate->cost(opt);
-        if (opt->isCostBetterThan(candidateCost, latticeCost) && candidate->check())
+        if (opt->isCostBetterThan(candidateCost, latticeCost))
         {
-            path = candidate;
-            cost = candidateCost;
+            if (candidate->check())
+            {
+                path = candidate;
+                cost = candidateCost;
+            }
+            else  // every change was checked: this would be a bug, and the lattice path is kept
+                OMPL_WARN("%s: the refined path fails its check; keeping the lattice optimum", name.c_str());
         }
+        else
+            OMPL_DEBUG("%s: refinement found nothing cheaper than the lattice optimum (%g >= %g)", name.c_str(),
+                       candidateCost.value(), latticeCost.value());
     }
 
     // The same answer as the last solve(), still held by the problem definition: not added twice.

@@ -43,7 +43,7 @@ namespace
 
     /** Planners that always solve these small problems exactly in the time: ours (they finish in
         well under a millisecond, so this holds under ASan too). */
-    const std::set<std::string> EXACT = {"GridDijkstra", "GridAStar", "NIACO"};
+    const std::set<std::string> EXACT = {"GridDijkstra", "GridAStar", "GridAnyAngle", "NIACO"};
 
     constexpr double TIME = 0.2;  // [s] per planner and problem
 
@@ -197,7 +197,7 @@ TEST(EveryPlanner, UnreachableGoalIsAbortedGoalUnreachable)
     const auto map = mapFromArt({"....#....", "....#....", "....#...."});
     const auto si = terraplan::state_spaces::makeRoadSpaceInformation(map);
     const auto opt = std::make_shared<to::RoadCostObjective>(si, map, to::CostModel::EXACT);
-    for (const std::string name : {"GridDijkstra", "GridAStar", "NIACO"})
+    for (const std::string name : {"GridDijkstra", "GridAStar", "GridAnyAngle", "NIACO"})
     {
         std::string text;
         const auto status =

@@ -1,6 +1,7 @@
 // One contract suite for every planner (STYLE.md): solve, clear, solve again; termination
 // honoured; returned path passes check(); parameters round-trip through the ParamSet.
 #include <terraplan/ompl_ext/GridAStar.h>
+#include <terraplan/ompl_ext/GridAnyAngle.h>
 #include <terraplan/ompl_ext/GridDijkstra.h>
 #include <terraplan/ompl_ext/NIACO.h>
 #include "tests/support/PlanningProblem.h"
@@ -61,8 +62,9 @@ protected:
     }
 };
 
-using PlannerTypes = ::testing::Types<terraplan::ompl_ext::GridDijkstra, terraplan::ompl_ext::GridAStar,
-                                      terraplan::ompl_ext::NIACO, ompl::geometric::RRTstar>;
+using PlannerTypes =
+    ::testing::Types<terraplan::ompl_ext::GridDijkstra, terraplan::ompl_ext::GridAStar,
+                     terraplan::ompl_ext::GridAnyAngle, terraplan::ompl_ext::NIACO, ompl::geometric::RRTstar>;
 TYPED_TEST_SUITE(PlannerContract, PlannerTypes);
 
 TYPED_TEST(PlannerContract, SolveClearSolveAgain)
@@ -151,7 +153,8 @@ namespace
     constexpr bool isGrid()
     {
         return std::is_same<P, terraplan::ompl_ext::GridDijkstra>::value ||
-               std::is_same<P, terraplan::ompl_ext::GridAStar>::value;
+               std::is_same<P, terraplan::ompl_ext::GridAStar>::value ||
+               std::is_same<P, terraplan::ompl_ext::GridAnyAngle>::value;
     }
     constexpr double COST_TOLERANCE = 1e-9;
 }  // namespace
@@ -290,6 +293,9 @@ TYPED_TEST(PlannerContract, BadParameterRejected)
     std::vector<std::pair<std::string, std::string>> bad;
     if (std::is_same<TypeParam, ompl::geometric::RRTstar>::value)
         bad = {{"range", "abc"}};
+    else if (std::is_same<TypeParam, terraplan::ompl_ext::GridAnyAngle>::value)
+        bad = {{"check_interval", "0"}, {"check_interval", "abc"}, {"span", "1"},   {"segment_length", "0"},
+               {"first_step", "nan"},   {"step_levels", "31"},     {"passes", "0"}, {"rounds", "-1"}};
     else if (isGrid<TypeParam>())
         bad = {{"check_interval", "0"},
                {"check_interval", "abc"},

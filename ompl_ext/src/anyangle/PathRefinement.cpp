@@ -33,7 +33,8 @@ namespace
 
     double distance(const Point &a, const Point &b)
     {
-        return std::hypot(b.x - a.x, b.y - a.y);
+        const double dx = b.x - a.x, dy = b.y - a.y;
+        return std::sqrt(dx * dx + dy * dy);  // not std::hypot: glibc's is slow, no overflow here
     }
 
     /** The exact cost of each segment of \e p. */
@@ -85,37 +86,58 @@ namespace
     }
 
     /** Every segment split into equal pieces of at most \e length (the same cells crossed, the
-        same cost up to rounding: the line integral is additive). */
-    std::vector<Point> split(const std::vector<Point> &p, double length)
+        same cost up to rounding: the line integral is additive). A segment whose pieces would not
+        all be valid (a split point on a corner the whole segment passes, a cell side of a blocked
+        cell) is kept whole. */
+    std::vector<Point> split(const std::vector<Point> &p, double length, SegmentOracle &oracle, bool chebyshev = false)
     {
         if (p.size() < 2 || !(length > 0.0))
             return p;
-        std::vector<Point> out{p.front()};
+        std::vector<Point> out{p.front()}, pieces;
         for (std::size_t k = 0; k + 1 < p.size(); ++k)
         {
             const Point a = p[k], b = p[k + 1];
-            const int pieces = std::max(1, static_cast<int>(std::ceil(distance(a, b) / length - 1e-9)));
-            for (int j = 1; j < pieces; ++j)
+            const double span = chebyshev ? std::max(std::abs(b.x - a.x), std::abs(b.y - a.y)) : distance(a, b);
+            const int n = std::max(1, static_cast<int>(std::ceil(span / length - 1e-9)));
+            pieces.clear();
+            bool ok = true;
+            Point prev = a;
+            for (int j = 1; j < n && ok; ++j)
             {
-                const double t = double(j) / pieces;
-                out.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
+                const double t = double(j) / n;
+                const Point q{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+                ok = oracle.validPoint(q) && oracle.valid(prev, q);
+                pieces.push_back(q);
+                prev = q;
             }
+            if (ok && n > 1)
+                ok = oracle.valid(prev, b);
+            if (ok)
+                out.insert(out.end(), pieces.begin(), pieces.end());
             out.push_back(b);
         }
         return out;
     }
 
-    /** One pass of relaxation with step \e h over the inner vertices of \e p (segment costs
-        \e seg kept in step). Returns the cost it saved. */
-    double relaxPass(std::vector<Point> &p, std::vector<double> &seg, double h, double maxJoin, Counted &c)
+    /** One pass of relaxation with step \e h over the inner vertices of \e p that are \e dirty
+        (not yet tried at this step since they or a neighbour last changed); segment costs \e seg
+        and the flags kept in step with \e p. Returns the cost it saved. */
+    double relaxPass(std::vector<Point> &p, std::vector<double> &seg, std::vector<char> &dirty, double h,
+                     double maxJoin, Counted &c)
     {
         static const double DIRS[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
         double saved = 0.0;
         std::size_t i = 1;
         while (i + 1 < p.size())
         {
+            if (!dirty[i])
+            {
+                ++i;
+                continue;
+            }
             if (c.halt())
                 return saved;
+            dirty[i] = 0;
             const Point a = p[i - 1], v = p[i], b = p[i + 1];
             const double cur = seg[i - 1] + seg[i];
             // Removal: when not dearer (short joins only, so that later steps can still bend them).
@@ -126,7 +148,9 @@ namespace
                 {
                     p.erase(p.begin() + static_cast<long>(i));
                     seg.erase(seg.begin() + static_cast<long>(i));
+                    dirty.erase(dirty.begin() + static_cast<long>(i));
                     seg[i - 1] = d;
+                    dirty[i - 1] = dirty[i] = 1;
                     saved += cur - d;
                     continue;
                 }
@@ -156,6 +180,7 @@ namespace
                 seg[i - 1] = best1;
                 seg[i] = best2;
                 saved += cur - best;
+                dirty[i - 1] = dirty[i] = dirty[i + 1] = 1;
             }
             ++i;
         }
@@ -171,44 +196,27 @@ namespace
     }
 }  // namespace
 
-std::vector<Point> terraplan::ompl_ext::detail::anyangle::densify(const std::vector<Point> &poly)
-{
-    std::vector<Point> out;
-    if (poly.empty())
-        return out;
-    out.push_back(poly.front());
-    for (std::size_t k = 0; k + 1 < poly.size(); ++k)
-    {
-        const Point a = poly[k], b = poly[k + 1];
-        const double steps = std::max(std::abs(b.x - a.x), std::abs(b.y - a.y));
-        const int pieces = std::max(1, static_cast<int>(std::ceil(steps - 1e-9)));
-        for (int j = 1; j < pieces; ++j)
-        {
-            const double t = double(j) / pieces;
-            out.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
-        }
-        out.push_back(b);
-    }
-    return out;
-}
-
 terraplan::ompl_ext::detail::anyangle::RefineResult terraplan::ompl_ext::detail::anyangle::refine(
     const std::vector<Point> &poly, SegmentOracle &oracle, const RefineParams &params,
     const std::function<bool()> &stop)
 {
     Counted c{oracle, stop};
-    std::vector<Point> p = densify(poly);
+    // Back to unit steps (a lattice path's collinear runs to their cell centres).
+    std::vector<Point> p = split(poly, 1.0, oracle, true);
     const double maxJoin = std::max(1.0, params.segmentLength);
     for (unsigned round = 0; round < params.rounds && !c.halt(); ++round)
     {
         p = pull(p, params.span, c);
-        p = split(p, params.segmentLength);
+        p = split(p, params.segmentLength, oracle);
         std::vector<double> seg = segmentCosts(p, c);
-        double h = 0.5;
+        double h = params.firstStep;
         for (unsigned level = 0; level < params.stepLevels && !c.halt(); ++level, h *= 0.5)
+        {
+            std::vector<char> dirty(p.size(), 1);  // a new step: every vertex is tried again
             for (unsigned pass = 0; pass < params.passes && !c.halt(); ++pass)
-                if (!(relaxPass(p, seg, h, maxJoin, c) > 1e-12 * sum(seg)))
+                if (!(relaxPass(p, seg, dirty, h, maxJoin, c) > 1e-12 * sum(seg)))
                     break;
+        }
     }
     p = pull(p, params.span, c);  // collinear vertices out
     RefineResult r;

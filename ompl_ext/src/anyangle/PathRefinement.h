@@ -42,9 +42,10 @@ namespace terraplan
                 {
                     unsigned span{64};          ///< string pulling: vertices one shortcut may skip
                     double segmentLength{4.0};  ///< relaxation: segments split to at most this [cells]
-                    unsigned stepLevels{7};     ///< relaxation: move steps 0.5, 0.25, ... (this many) [cells]
-                    unsigned passes{4};         ///< relaxation: most passes per step
-                    unsigned rounds{2};         ///< pull + split + relax rounds
+                    double firstStep{2.0};      ///< relaxation: the first move step [cells]
+                    unsigned stepLevels{7};     ///< relaxation: move steps firstStep, half that, ... (this many)
+                    unsigned passes{8};         ///< relaxation: most passes per step
+                    unsigned rounds{1};         ///< pull + split + relax rounds
                 };
 
                 /** What refine() returns. */
@@ -55,10 +56,6 @@ namespace terraplan
                     std::uint64_t evaluations{0};  ///< segment costs asked of the oracle
                     bool stopped{false};           ///< whether \e stop ended it early
                 };
-
-                /** A polyline split into pieces of at most one cell along either axis (a lattice
-                    path's collinear runs back to their cell centres). */
-                std::vector<Point> densify(const std::vector<Point> &poly);
 
                 /** Refines \e poly (a valid polyline) under \e oracle: rounds of greedy string
                     pulling (from each kept vertex, the farthest vertex within \e span whose straight
