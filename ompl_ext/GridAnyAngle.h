@@ -104,7 +104,7 @@ namespace terraplan
             unsigned span_{64};
             double segmentLength_{4.0};
             double firstStep_{2.0};
-            unsigned stepLevels_{7};
+            unsigned stepLevels_{6};
             unsigned passes_{8};
             unsigned rounds_{1};
             std::atomic<std::uint64_t> expansions_{0};

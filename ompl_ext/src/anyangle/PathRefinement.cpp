@@ -125,7 +125,6 @@ namespace
     double relaxPass(std::vector<Point> &p, std::vector<double> &seg, std::vector<char> &dirty, double h,
                      double maxJoin, Counted &c)
     {
-        static const double DIRS[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
         double saved = 0.0;
         std::size_t i = 1;
         while (i + 1 < p.size())
@@ -158,7 +157,9 @@ namespace
             double best = cur, best1 = 0.0, best2 = 0.0;
             Point q{};
             bool found = false;
-            for (const auto &u : DIRS)
+            // Moves along the axes and the diagonals (h sqrt 2 long).
+            static const double moves[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
+            for (const auto &u : moves)
             {
                 const Point w{v.x + h * u[0], v.y + h * u[1]};
                 const double c1 = c.cost(a, w);

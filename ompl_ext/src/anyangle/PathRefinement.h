@@ -43,7 +43,7 @@ namespace terraplan
                     unsigned span{64};          ///< string pulling: vertices one shortcut may skip
                     double segmentLength{4.0};  ///< relaxation: segments split to at most this [cells]
                     double firstStep{2.0};      ///< relaxation: the first move step [cells]
-                    unsigned stepLevels{7};     ///< relaxation: move steps firstStep, half that, ... (this many)
+                    unsigned stepLevels{6};     ///< relaxation: move steps firstStep, half that, ... (this many)
                     unsigned passes{8};         ///< relaxation: most passes per step
                     unsigned rounds{1};         ///< pull + split + relax rounds
                 };
