@@ -10,6 +10,10 @@ namespace
     using terraplan::ompl_ext::detail::anyangle::RefineParams;
     using terraplan::ompl_ext::detail::anyangle::SegmentOracle;
 
+    /** A relaxation pass that saves less than this share of the path's cost ends its step (on
+        the paper's 2D queries: 40% fewer segment costs than 1e-12 for 0.03% more cost). */
+    constexpr double PASS_TOLERANCE = 1e-4;
+
     /** The oracle with its cost calls counted, and a stop flag latched once \e stop fired. */
     struct Counted
     {
@@ -215,7 +219,7 @@ terraplan::ompl_ext::detail::anyangle::RefineResult terraplan::ompl_ext::detail:
         {
             std::vector<char> dirty(p.size(), 1);  // a new step: every vertex is tried again
             for (unsigned pass = 0; pass < params.passes && !c.halt(); ++pass)
-                if (!(relaxPass(p, seg, dirty, h, maxJoin, c) > 1e-12 * sum(seg)))
+                if (!(relaxPass(p, seg, dirty, h, maxJoin, c) > PASS_TOLERANCE * sum(seg)))
                     break;
         }
     }
