@@ -337,3 +337,24 @@ TEST(GridAnyAngle, BadParametersRejectedAndRegistered)
     EXPECT_TRUE(te::PlannerRegistry::instance().has("GridAnyAngle"));
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 }
+
+TEST(GridAnyAngle, StoppedDuringRefinementGivesAValidPathNoDearer)
+{
+    const auto map = terraplan::test::mapFromArt(terraplan::test::twoWallsArt());
+    PlanningProblem lattice(map, to::CostModel::EXACT, 0.5, 0.5, 39.5, 11.5);
+    const double cl = solveWith<te::GridDijkstra>(lattice);
+    // The lattice search asks the condition once per check_interval expansions (4096: not on this
+    // map); the refinement once per vertex. Stop after n questions.
+    for (int n : {1, 5, 50, 500})
+    {
+        PlanningProblem p(map, to::CostModel::EXACT, 0.5, 0.5, 39.5, 11.5);
+        te::GridAnyAngle planner(p.si);
+        planner.setProblemDefinition(p.pdef);
+        int asked = 0;
+        const ob::PlannerTerminationCondition ptc([&] { return ++asked > n; });
+        ASSERT_EQ(planner.solve(ptc), ob::PlannerStatus::EXACT_SOLUTION) << n;
+        EXPECT_LE(p.solutionCost(), cl) << n;
+        EXPECT_NEAR(checkedExactCost(p), p.solutionCost(), 1e-9 * p.solutionCost());
+        EXPECT_TRUE(p.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->check());
+    }
+}
