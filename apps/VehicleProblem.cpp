@@ -91,7 +91,7 @@ ompl::base::ProblemDefinitionPtr terraplan::apps::makeQueryProblem(const Problem
 
 bool terraplan::apps::plansForPointOnly(const std::string &type)
 {
-    return type == "GridDijkstra" || type == "GridAStar" || type == "NIACO";
+    return type == "GridDijkstra" || type == "GridAStar" || type == "GridAnyAngle" || type == "NIACO";
 }
 
 std::string terraplan::apps::pointPlannerRefusal(const std::string &type, const std::string &vehicle)

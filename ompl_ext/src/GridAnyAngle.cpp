@@ -95,6 +95,7 @@ terraplan::ompl_ext::GridAnyAngle::GridAnyAngle(const ompl::base::SpaceInformati
       lattice_(std::make_shared<GridDijkstra>(si)),
       latticeCost_(std::numeric_limits<double>::quiet_NaN())
 {
+    lattice_->setName(getName());  // its log lines name the planner the user chose
     specs_.approximateSolutions = false;
     specs_.optimizingPaths = true;
     specs_.directed = true;
@@ -274,7 +275,10 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridAnyAngle::solve(const ompl::b
         OmplSegments oracle(si_, *opt);
         const auto refined = detail::anyangle::refine(poly, oracle, rp, [&ptc] { return ptc(); });
         evaluations_ = refined.evaluations;
-        memoryBytes_ = lattice_->memoryBytes() + 4 * poly.size() * sizeof(detail::anyangle::Point);
+        // The polyline's vertices held at once: two polylines (in and out of a pull), two costs
+        // per vertex (segment, prefix) and a flag.
+        memoryBytes_ = lattice_->memoryBytes() +
+                       refined.peakVertices * (2 * sizeof(detail::anyangle::Point) + 2 * sizeof(double) + 1);
         auto candidate = std::make_shared<ompl::geometric::PathGeometric>(si_);
         ob::ScopedState<> s(si_);
         for (std::size_t k = 0; k < refined.points.size(); ++k)

@@ -631,7 +631,7 @@ TEST(VehiclePlanning, EveryRegisteredPlannerOnAVehicleProblem)
     // OMPL 1.5.2's PDST may return an approximate path through invalid states (its exact ones
     // are checked as everyone's).
     const std::set<std::string> approximateUnchecked = {"PDST"};
-    const std::set<std::string> grid = {"GridDijkstra", "GridAStar", "NIACO"};
+    const std::set<std::string> grid = {"GridDijkstra", "GridAStar", "GridAnyAngle", "NIACO"};
     const auto names = te::PlannerRegistry::instance().names();
     ASSERT_GE(names.size(), 30u);
     int exact = 0;

@@ -208,11 +208,13 @@ terraplan::ompl_ext::detail::anyangle::RefineResult terraplan::ompl_ext::detail:
     Counted c{oracle, stop};
     // Back to unit steps (a lattice path's collinear runs to their cell centres).
     std::vector<Point> p = split(poly, 1.0, oracle, true);
+    std::size_t peak = p.size();
     const double maxJoin = std::max(1.0, params.segmentLength);
     for (unsigned round = 0; round < params.rounds && !c.halt(); ++round)
     {
         p = pull(p, params.span, c);
         p = split(p, params.segmentLength, oracle);
+        peak = std::max(peak, p.size());
         std::vector<double> seg = segmentCosts(p, c);
         double h = params.firstStep;
         for (unsigned level = 0; level < params.stepLevels && !c.halt(); ++level, h *= 0.5)
@@ -229,5 +231,6 @@ terraplan::ompl_ext::detail::anyangle::RefineResult terraplan::ompl_ext::detail:
     r.points = std::move(p);
     r.evaluations = c.evaluations;
     r.stopped = c.stopped;
+    r.peakVertices = peak;
     return r;
 }

@@ -55,6 +55,7 @@ namespace terraplan
                     double cost{0.0};              ///< the sum of its segments' exact costs
                     std::uint64_t evaluations{0};  ///< segment costs asked of the oracle
                     bool stopped{false};           ///< whether \e stop ended it early
+                    std::size_t peakVertices{0};   ///< the most vertices the polyline had (working memory)
                 };
 
                 /** Refines \e poly (a valid polyline) under \e oracle: rounds of greedy string
