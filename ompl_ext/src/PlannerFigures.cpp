@@ -1,5 +1,6 @@
 #include <terraplan/ompl_ext/PlannerFigures.h>
 
+#include <terraplan/ompl_ext/GridAnyAngle.h>
 #include <terraplan/ompl_ext/GridPlanner.h>
 #include <terraplan/ompl_ext/GuardedPlanner.h>
 #include <terraplan/ompl_ext/NIACO.h>
@@ -42,6 +43,12 @@ terraplan::ompl_ext::PlannerFigures terraplan::ompl_ext::plannerFigures(const om
         f.memoryBytes = grid->memoryBytes();
         f.memoryReported = true;
         f.expansions = grid->expansions();
+    }
+    else if (const auto *anyAngle = plannerAs<GridAnyAngle>(planner))
+    {
+        f.memoryBytes = anyAngle->memoryBytes();
+        f.memoryReported = true;
+        f.expansions = anyAngle->expansions();
     }
     else if (const auto *niaco = plannerAs<NIACO>(planner))
     {
