@@ -5,6 +5,7 @@ terraplan_library(ompl_ext
     src/BenchmarkLog.cpp
     src/CostToGoField.cpp
     src/GridAStar.cpp
+    src/GridAnyAngle.cpp
     src/GridDijkstra.cpp
     src/GridPlanner.cpp
     src/GuardedPlanner.cpp
@@ -16,6 +17,7 @@ terraplan_library(ompl_ext
     src/PlannerRegistry.cpp
     src/SolutionPlannerData.cpp
     src/StatusReason.cpp
+    src/anyangle/PathRefinement.cpp
     src/niaco/HopFlood.cpp
     src/niaco/Pheromone.cpp
     src/niaco/Workspace.cpp
@@ -24,6 +26,7 @@ terraplan_library(ompl_ext
     BenchmarkLog.h
     CostToGoField.h
     GridAStar.h
+    GridAnyAngle.h
     GridDijkstra.h
     GridPlanner.h
     GuardedPlanner.h
