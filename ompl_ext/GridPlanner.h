@@ -22,6 +22,7 @@ namespace terraplan
             struct Workspace;
             struct LatticeCells;
             struct SearchResult;
+            struct LandmarkSet;
         }  // namespace detail
 
         /** \brief Shared machinery of GridDijkstra and GridAStar: optimal search of the
@@ -75,6 +76,10 @@ namespace terraplan
             std::uint64_t expansions() const { return expansions_.load(); }
             /** \brief The planner's own working memory in bytes (search arrays and queue). */
             std::size_t memoryBytes() const { return memoryBytes_.load(); }
+            /** \brief Time spent computing the current ALT landmark fields [s] (0: none). */
+            double landmarkSeconds() const { return landmarkSeconds_.load(); }
+            /** \brief Bytes the current ALT landmark fields hold (0: none). */
+            std::size_t landmarkBytes() const { return landmarkBytes_.load(); }
             /** \brief Whether setup() found a lattice view (false: OMPL-call fallback). */
             bool usesLatticeView() const { return static_cast<bool>(lattice_); }
             /** \brief "goal unreachable" after a solve() that exhausted the search (status ABORT). */
@@ -86,6 +91,14 @@ namespace terraplan
 
             /** \brief Multiplies the heuristic (1: optimal; > 1: weighted A*, bounded suboptimal). */
             double heuristicWeight_{1.0};
+            /** \brief ALT landmarks asked for (0: none; GridAStar's "landmarks" parameter). */
+            int landmarks_{0};
+            /** \brief Whether A* of weight 1 without landmarks searches both ways instead
+                (GridAStar's "bidirectional" parameter, search/Bidirectional.h). */
+            bool bidirectional_{true};
+            /** \brief Compute the landmark fields of the current lattice view unless held already
+                (same view, same count); false if \e ptc stopped it. */
+            bool ensureLandmarks(const ompl::base::PlannerTerminationCondition &ptc);
 
         private:
             /** \brief Cells of a query and the states they came from (detail::Endpoint). */
@@ -122,6 +135,11 @@ namespace terraplan
             ompl::geometric::PathGeometricPtr lastPath_;                 ///< the last solution
             const ompl::base::ProblemDefinition *lastProblem_{nullptr};  ///< the problem it solves
             mutable std::vector<ompl::base::State *> treeStates_;        ///< planner data's tree, per closed cell
+            std::shared_ptr<detail::LandmarkSet> landmarkSet_;  ///< ALT fields, kept across solve() and clear()
+            objectives::LatticeViewPtr landmarkView_;           ///< the view they were computed on
+            int landmarkCount_{0};                              ///< the count asked for then
+            std::atomic<double> landmarkSeconds_{0.0};
+            std::atomic<std::size_t> landmarkBytes_{0};
         };
     }  // namespace ompl_ext
 }  // namespace terraplan

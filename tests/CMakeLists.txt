@@ -63,6 +63,7 @@ terraplan_test(test_ompl_ext
   ompl_ext/test_paper_queries.cpp
   ompl_ext/test_planner_contract.cpp
   ompl_ext/test_grid_planner.cpp
+  ompl_ext/test_grid_astar.cpp
   ompl_ext/test_lattice_problem.cpp
   ompl_ext/test_niaco_parts.cpp
   ompl_ext/test_niaco.cpp
@@ -78,6 +79,8 @@ terraplan_test(test_ompl_ext
   ompl_ext/search/test_bucket_queue.cpp
   ompl_ext/search/test_binary_heap_queue.cpp
   ompl_ext/search/test_cost_field.cpp
+  ompl_ext/search/test_landmarks.cpp
+  ompl_ext/search/test_bidirectional.cpp
   ompl_ext/test_path_simplification.cpp
   ompl_ext/test_life_cycle.cpp
   ompl_ext/test_planner_figures.cpp)

@@ -7,8 +7,23 @@
 terraplan::ompl_ext::GridAStar::GridAStar(const ompl::base::SpaceInformationPtr &si)
     : GridPlanner(si, "GridAStar", true)
 {
+    // Off by default: measured slower than A* and GridDijkstra on the paper's maps (README-astar.md).
+    bidirectional_ = false;
     detail::declareCheckedParam<double>(params_, "heuristic_weight", this, &GridAStar::setHeuristicWeight,
                                         &GridAStar::getHeuristicWeight, "1.:0.1:10.");
+    detail::declareCheckedParam<int>(params_, "landmarks", this, &GridAStar::setLandmarks, &GridAStar::getLandmarks,
+                                     "0:1:64");
+    detail::declareCheckedParam<bool>(params_, "bidirectional", this, &GridAStar::setBidirectional,
+                                      &GridAStar::getBidirectional, "0,1");
+    addPlannerProgressProperty("landmark preprocessing time REAL",
+                               [this] { return std::to_string(landmarkSeconds()); });
+    addPlannerProgressProperty("landmark memory bytes INTEGER", [this] { return std::to_string(landmarkBytes()); });
+}
+
+void terraplan::ompl_ext::GridAStar::setLandmarks(int n)
+{
+    detail::requireRange("landmarks", n, 0, 64);
+    landmarks_ = n;
 }
 
 void terraplan::ompl_ext::GridAStar::setHeuristicWeight(double w)

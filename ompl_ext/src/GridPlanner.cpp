@@ -4,6 +4,7 @@
 #include <terraplan/ompl_ext/src/LatticeGeometry.h>
 #include <terraplan/ompl_ext/src/LatticeProblem.h>
 #include <terraplan/ompl_ext/src/SolutionPlannerData.h>
+#include <terraplan/ompl_ext/src/search/Bidirectional.h>
 #include <terraplan/ompl_ext/src/search/GridSearch.h>
 #include <terraplan/ompl_ext/src/LatticeQuery.h>
 #include <terraplan/ompl_ext/src/search/OmplLatticeKernel.h>
@@ -18,7 +19,9 @@
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace
 {
@@ -95,6 +98,38 @@ void terraplan::ompl_ext::GridPlanner::setup()
         OMPL_WARN("%s: the objective's lattice does not match the space's cells; using OMPL calls", getName().c_str());
     if (!lattice_)
         OMPL_INFORM("%s: objective has no lattice view; searching through OMPL calls (slow)", getName().c_str());
+    // Landmarks are preprocessing, not query time: computed here (once per view and count).
+    ensureLandmarks(ompl::base::plannerNonTerminatingCondition());
+}
+
+bool terraplan::ompl_ext::GridPlanner::ensureLandmarks(const ompl::base::PlannerTerminationCondition &ptc)
+{
+    if (!useHeuristic_ || landmarks_ <= 0 || !lattice_)
+        return true;
+    if (landmarkSet_ && landmarkView_ == lattice_ && landmarkCount_ == landmarks_)
+        return true;
+    // A new map or objective (another view), or another count: the old fields go first.
+    landmarkSet_.reset();
+    landmarkView_.reset();
+    landmarkSeconds_ = 0.0;
+    landmarkBytes_ = 0;
+    auto set = std::make_shared<detail::LandmarkSet>();
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool done =
+        std::visit([&](const auto &k)
+                   { return detail::buildLandmarks(k, lattice_->width(), lattice_->height(), landmarks_, *set, ptc); },
+                   lattice_->kernel());
+    if (!done)
+        return false;
+    set->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    landmarkSeconds_ = set->seconds;
+    landmarkBytes_ = set->bytes();
+    OMPL_INFORM("%s: %d landmarks (%s costs) in %.3f s, %zu bytes", getName().c_str(), set->count(),
+                set->symmetric ? "symmetric" : "directed", set->seconds, set->bytes());
+    landmarkSet_ = std::move(set);
+    landmarkView_ = lattice_;
+    landmarkCount_ = landmarks_;
+    return true;
 }
 
 void terraplan::ompl_ext::GridPlanner::clear()
@@ -162,7 +197,7 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::solve(const ompl::ba
         reason_ = "goal unreachable";
         return ompl::base::PlannerStatus::ABORT;
     }
-    return addSolution(detail::tracePath(*ws_, cells_->width, r.goal), starts, goals);
+    return addSolution(r.path.empty() ? detail::tracePath(*ws_, cells_->width, r.goal) : r.path, starts, goals);
 }
 
 terraplan::ompl_ext::detail::SearchResult terraplan::ompl_ext::GridPlanner::search(
@@ -183,10 +218,32 @@ terraplan::ompl_ext::detail::SearchResult terraplan::ompl_ext::GridPlanner::sear
         OMPL_INFORM("%s: %zu goal cells; searching without a heuristic", getName().c_str(), q.goals.size());
     q.heuristicWeight = heuristicWeight_;
     q.checkInterval = checkInterval_;
+    // ALT landmarks join the heuristic of a guided search (computed in setup(); here only if
+    // the parameter changed since).
+    detail::LandmarkHeuristic landmarkH;
+    if (q.useHeuristic && landmarks_ > 0 && lattice_ && ensureLandmarks(ptc) && landmarkSet_ &&
+        landmarkSet_->count() > 0)
+    {
+        landmarkH = detail::landmarkHeuristic(*landmarkSet_, q.starts, q.goals);
+        q.landmarks = &landmarkH;
+        q.heuristicExcess = detail::landmarkExcess(*landmarkSet_);
+    }
 
+    // A* of weight 1 to a few goal cells without landmarks: both ways instead, when the kernel
+    // states a least edge cost (the octile bound prunes little on road maps; two balls of half
+    // the radius hold fewer cells), unless "bidirectional" is off.
+    q.bidirectional = bidirectional_ && q.useHeuristic && !q.cellHeuristic && !q.landmarks && heuristicWeight_ == 1.0;
     ws_->reserve(cells_->size());
     if (lattice_)
-        return std::visit([&](const auto &kernel) { return detail::search(kernel, q, *ws_, ptc); }, lattice_->kernel());
+        return std::visit(
+            [&](const auto &kernel)
+            {
+                const double minEdge = kernel.minEdgeCost();
+                if (q.bidirectional && minEdge > 0.0 && minEdge < std::numeric_limits<double>::infinity())
+                    return detail::bidirectionalSearch(kernel, q, *ws_, ptc);
+                return detail::search(kernel, q, *ws_, ptc);
+            },
+            lattice_->kernel());
     const auto &opt = *pdef_->getOptimizationObjective();
     return detail::search(
         detail::OmplLatticeKernel(si_, opt, cells_->width, cells_->height, cells_->lowX, cells_->lowY), q, *ws_, ptc);
@@ -232,6 +289,11 @@ void terraplan::ompl_ext::GridPlanner::getPlannerData(ompl::base::PlannerData &d
     ompl::base::Planner::getPlannerData(data);
     data.properties["expansions INTEGER"] = std::to_string(expansions());
     data.properties["working memory bytes INTEGER"] = std::to_string(memoryBytes());
+    if (landmarks_ > 0)
+    {
+        data.properties["landmark preprocessing time REAL"] = std::to_string(landmarkSeconds());
+        data.properties["landmark memory bytes INTEGER"] = std::to_string(landmarkBytes());
+    }
     // The solution (not one of an earlier problem), the other starts, the goals without one.
     const bool solved = lastPath_ && lastProblem_ == pdef_.get();
     detail::addSolutionPlannerData(data, *si_, pdef_, solved ? lastPath_.get() : nullptr);

@@ -98,6 +98,11 @@ namespace terraplan
                 {
                     return g < pool_[bound_[cell]].g();
                 }
+                /** The exact cost of the live entry of \e cell (an open cell with an entry here). */
+                [[gnu::always_inline]] double liveCost(objectives::CellIndex cell) const
+                {
+                    return pool_[bound_[cell]].g();
+                }
                 /** Queue \e item, the least entry of its cell from now on (after start()). */
                 [[gnu::always_inline]] void push(const Item &item) { file(item, bucketOf(item.f)); }
                 /** Whether no entry remains; skips stale entries and opens the next bucket when
@@ -128,6 +133,13 @@ namespace terraplan
                             i = after(i / CHUNK - 1);
                     }
                     return best;
+                }
+                /** A lower bound of every key queued (after empty() returned false: of the
+                    bucket served, which holds the least): the served bucket's first key, less a
+                    margin for the rounding of bucketOf(). */
+                double keyFloor() const
+                {
+                    return current_ <= 1 ? 0.0 : (static_cast<double>(current_ - 1) / inverse_) * (1.0 - 1e-9);
                 }
                 /** The next entry (call only after empty() returned false). */
                 [[gnu::always_inline]] Item pop()

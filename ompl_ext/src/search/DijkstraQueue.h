@@ -41,10 +41,14 @@ namespace terraplan
                 {
                     return buckets_.improves(cell, g);
                 }
+                /** The exact cost queued for \e cell (SEEN, open). */
+                [[gnu::always_inline]] double liveCost(CellIndex cell) const { return buckets_.liveCost(cell); }
                 /** Not const: the buckets skip stale entries and open the next bucket here. */
                 [[gnu::always_inline]] bool empty() { return buckets_.empty(); }
                 /** Queue \e item, whose key is the cost of a popped entry plus an edge cost. */
                 [[gnu::always_inline]] void push(const DijkstraEntry &item) { buckets_.push(item); }
+                /** A lower bound of every key queued (after empty() returned false). */
+                double keyFloor() const { return buckets_.keyFloor(); }
                 /** The next entry (call only after empty() returned false). */
                 [[gnu::always_inline]] DijkstraEntry pop() { return buckets_.pop(); }
                 /** The cheapest goal entry (see BucketQueue::cheapestGoal). */

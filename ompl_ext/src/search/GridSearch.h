@@ -9,6 +9,7 @@
 #include <terraplan/objectives/LatticeView.h>
 #include <terraplan/ompl_ext/src/search/CellFlags.h>
 #include <terraplan/ompl_ext/src/search/KernelTraits.h>
+#include <terraplan/ompl_ext/src/search/Landmarks.h>
 #include <terraplan/ompl_ext/src/search/SearchEntries.h>
 #include <terraplan/ompl_ext/src/search/SearchRequest.h>
 #include <terraplan/ompl_ext/src/search/Workspace.h>
@@ -77,17 +78,25 @@ namespace terraplan
                 const double *cellH;
                 const std::pair<int, int> *goal0;
                 std::size_t goalCount;
+                const LandmarkHeuristic *landmarks;  ///< null: none
 
                 [[gnu::always_inline]] double operator()(int x, int y) const
                 {
-                    if (INFORMED && cellH)
-                        return weight * cellH[static_cast<CellIndex>(y) * static_cast<CellIndex>(width) +
-                                              static_cast<CellIndex>(x)];
-                    if (!INFORMED || goalCount == 0)
+                    if (!INFORMED)
                         return 0.0;
-                    double best = k.heuristic(x, y, goal0[0].first, goal0[0].second);
-                    for (std::size_t i = 1; i < goalCount; ++i)
-                        best = std::min(best, k.heuristic(x, y, goal0[i].first, goal0[i].second));
+                    const CellIndex c =
+                        static_cast<CellIndex>(y) * static_cast<CellIndex>(width) + static_cast<CellIndex>(x);
+                    double best = 0.0;
+                    if (cellH)
+                        best = cellH[c];
+                    else if (goalCount != 0)
+                    {
+                        best = k.heuristic(x, y, goal0[0].first, goal0[0].second);
+                        for (std::size_t i = 1; i < goalCount; ++i)
+                            best = std::min(best, k.heuristic(x, y, goal0[i].first, goal0[i].second));
+                    }
+                    if (landmarks)
+                        best = std::max(best, (*landmarks)(c));
                     return weight * best;
                 }
             };
@@ -162,9 +171,12 @@ namespace terraplan
                     const double g = eg + c;
                     if ((fn & SEEN) && !queue.improves(n, g))
                         continue;
-                    flags[n] = static_cast<std::uint8_t>(fn | SEEN);
                     const double f =
                         INFORMED ? g + h(ex + objectives::LATTICE_DX[d], ey + objectives::LATTICE_DY[d]) : g;
+                    // An infinite bound (landmarks): no goal is reachable from n.
+                    if (INFORMED && f == std::numeric_limits<double>::infinity())
+                        continue;
+                    flags[n] = static_cast<std::uint8_t>(fn | SEEN);
                     queue.push(makeEntry<E>(f, g, n, static_cast<std::uint8_t>(d)));
                 }
             }
@@ -201,7 +213,7 @@ namespace terraplan
                 const LatticeDeltas delta(w);
                 const auto goalXY = goalCoordinates<informed>(q);
                 const GoalHeuristic<informed, Kernel> h{
-                    k, w, q.heuristicWeight, q.cellHeuristic, goalXY.data(), goalXY.size()};
+                    k, w, q.heuristicWeight, q.cellHeuristic, goalXY.data(), goalXY.size(), q.landmarks};
                 // 2. Seed the queue with the start cells, flag the goal cells.
                 seedStarts<E>(q, flags, h, queue);
                 SearchResult result;
@@ -261,12 +273,25 @@ namespace terraplan
                     ws.dijkstraHeap.setCells(ws.bound.get());
                     return search<DijkstraEntry>(kernel, q, ws, ws.dijkstraHeap, ptc);
                 }
+                // A heuristic that may exceed consistency by U per edge (heuristicExcess): weakened
+                // by (1 - s), s = max(ASTAR_SLACK, 2U / (c_min + 2U)): the reduced edge costs
+                // c - (1 - s)(h(a) - h(b)) >= s c - (1 - s) U >= s (c_min - (1 - s) U / s) > 0,
+                // at least s c_min / 2, so A* stays exact, and the buckets' width is s times that
+                // least edge cost c_min - (1 - s) U / s >= c_min / 2.
+                const double excess = q.heuristicExcess > 0.0 && minEdge > 0.0 ? q.heuristicExcess : 0.0;
+                const double slack = std::max(ASTAR_SLACK, 2.0 * excess / (minEdge + 2.0 * excess));
                 if (buckets && q.heuristicWeight == 1.0)
                 {
-                    ws.astar.setCells(minEdge, ASTAR_SLACK, ws.flags.get(), ws.bound.get());
+                    ws.astar.setCells(minEdge - (1.0 - slack) * excess / slack, slack, ws.flags.get(), ws.bound.get());
                     return search<AStarEntry>(kernel, q, ws, ws.astar, ptc);
                 }
                 ws.astarHeap.setCells(ws.bound.get());
+                if (excess > 0.0)
+                {
+                    SearchRequest weakened = q;
+                    weakened.heuristicWeight *= 1.0 - slack;
+                    return search<AStarEntry>(kernel, weakened, ws, ws.astarHeap, ptc);
+                }
                 return search<AStarEntry>(kernel, q, ws, ws.astarHeap, ptc);
             }
 

@@ -3,6 +3,8 @@
 
 // Compile-time questions the lattice search asks of a kernel (objectives/LatticeView.h).
 
+#include <terraplan/objectives/LatticeView.h>
+
 #include <type_traits>
 
 namespace terraplan
@@ -25,6 +27,31 @@ namespace terraplan
             constexpr bool costlyEdges()
             {
                 return CostlyEdges<Kernel>::value;
+            }
+
+            /** Whether a kernel's edge masks are symmetric by construction (edge a -> b iff
+                b -> a): the objectives' kernels (both ends free; a grade limit on |dz| / run,
+                whose sign flips exactly). Others (tests' tables, OMPL calls): not assumed. */
+            template <class Kernel>
+            struct SymmetricMasks : std::false_type
+            {
+            };
+            template <class W>
+            struct SymmetricMasks<objectives::LineIntegralKernelT<W>> : std::true_type
+            {
+            };
+            template <class W>
+            struct SymmetricMasks<objectives::PaperStepKernelT<W>> : std::true_type
+            {
+            };
+            template <class W>
+            struct SymmetricMasks<objectives::WeightedSlopeKernelT<W>> : std::true_type
+            {
+            };
+            template <class Kernel>
+            constexpr bool symmetricMasks()
+            {
+                return SymmetricMasks<Kernel>::value;
             }
         }  // namespace detail
     }      // namespace ompl_ext

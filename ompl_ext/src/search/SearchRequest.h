@@ -16,6 +16,8 @@ namespace terraplan
         {
             using objectives::CellIndex;
 
+            struct LandmarkHeuristic;  // search/Landmarks.h
+
             /** What a search asks for: start and goal cells of a width x height lattice. */
             struct SearchRequest
             {
@@ -29,7 +31,17 @@ namespace terraplan
                     null: the kernel's. */
                 const double *cellHeuristic{nullptr};
                 double heuristicWeight{1.0};
+                /** ALT landmarks (search/Landmarks.h) whose bound joins the heuristic (the max of
+                    both), or null. */
+                const LandmarkHeuristic *landmarks{nullptr};
+                /** How far the heuristic may break consistency over one edge [cost]: h(a) - h(b)
+                    <= edge(a, b) + this (the float rounding of landmark fields); the search
+                    weakens the heuristic to make up for it (search/GridSearch.h). */
+                double heuristicExcess{0.0};
                 unsigned checkInterval{4096};  ///< expansions between termination checks
+                /** Search both ways (search/Bidirectional.h; kernels with a positive least edge
+                    cost only), ignoring the heuristic. */
+                bool bidirectional{false};
             };
 
             enum class Outcome
@@ -46,6 +58,9 @@ namespace terraplan
                 CellIndex goal{0};
                 double cost{0.0};
                 std::uint64_t expansions{0};
+                /** The cells from a start to the goal when the search traced them itself
+                    (bidirectional); empty: trace the flags (tracePath). */
+                std::vector<CellIndex> path;
             };
         }  // namespace detail
     }      // namespace ompl_ext
