@@ -118,8 +118,11 @@ namespace
         double cost{-1.0};
 
         bool isTextbook() const { return !planner; }
-        std::uint64_t expansions() const { return planner ? planner->expansions() : textbook->expansions; }
-        std::size_t bytes() const { return planner ? planner->memoryBytes() : cells * 12 + textbook->heapBytes; }
+        std::uint64_t lastExpansions{0};  ///< of this case's last solve (a planner may be shared)
+        std::size_t lastBytes{0};
+
+        std::uint64_t expansions() const { return lastExpansions; }
+        std::size_t bytes() const { return lastBytes; }
         double nsPerExpansion() const { return 1e6 * median(ms) / std::max<double>(1.0, expansions()); }
         /** One solve, timed unless \e warmUp. */
         void solveOnce(bool warmUp)
@@ -133,6 +136,8 @@ namespace
                 if (!warmUp)
                     ms.push_back(
                         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+                lastExpansions = textbook->expansions;
+                lastBytes = cells * 12 + textbook->heapBytes;
                 return;
             }
             // A planner shared by the queries of a scene (GridAStar+L keeps its landmarks).
@@ -147,6 +152,8 @@ namespace
             if (!warmUp)
                 ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
             cost = pdef->getSolutionPath() ? pdef->getSolutionPath()->cost(opt).value() : -1.0;
+            lastExpansions = planner->expansions();
+            lastBytes = planner->memoryBytes();
         }
     };
 
