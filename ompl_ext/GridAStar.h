@@ -32,7 +32,7 @@ namespace terraplan
 
             /** \brief ALT landmarks (0 = off, default; at most 64; throws ompl::Exception
                 otherwise): the heuristic becomes the max of the octile bound and the landmark
-                bounds (the 4 best at the start, per query), still exact. Their cost fields (one
+                bounds (the 2 best at the start, per query), still exact. Their cost fields (one
                 per landmark with symmetric edge costs, two otherwise; 4 bytes per cell each) are
                 computed in setup() and kept across solve() and clear() while the objective's
                 lattice view and the count stay the same; chosen by farthest-point selection from

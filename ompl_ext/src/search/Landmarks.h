@@ -218,7 +218,7 @@ namespace terraplan
 
             /** The landmarks used per query at most (those with the largest bound at the start):
                 fewer loads per relaxation, most of the bound. */
-            constexpr int MAX_ACTIVE_LANDMARKS = 4;
+            constexpr int MAX_ACTIVE_LANDMARKS = 2;
 
             /** The ALT heuristic of one query over a LandmarkSet: terms with constant parts from
                 the goal cells. Exact arithmetic would make it consistent; the floats stored
