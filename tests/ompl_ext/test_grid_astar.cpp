@@ -180,3 +180,32 @@ TEST(GridAStarLandmarks, KeptAcrossSolvesDroppedForAnotherObjective)
     off.setup();
     EXPECT_EQ(off.landmarkBytes(), 0u);
 }
+
+TEST(GridAStarBidirectional, RandomMapsBothModelsAgainstBellmanFord)
+{
+    // The "bidirectional" parameter (off by default): the same costs, valid paths.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    std::mt19937 rng(517);
+    int solved = 0, unreachable = 0;
+    for (int trial = 0; trial < 150; ++trial)
+    {
+        const int w = std::uniform_int_distribution<int>(2, 16)(rng);
+        const int h = std::uniform_int_distribution<int>(2, 16)(rng);
+        const auto map = terraplan::test::randomMap(rng, w, h, 0.3, trial % 2 == 0);
+        const auto free = freeCells(*map);
+        const auto s = free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng)];
+        const auto g = free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng)];
+        for (auto model : {to::CostModel::EXACT, to::CostModel::PAPER})
+        {
+            const double expected = terraplan::test::bellmanFord(*map, model, s.first, s.second, g.first, g.second);
+            terraplan::test::PlanningProblem p(map, model, s.first + 0.5, s.second + 0.5, g.first + 0.5,
+                                               g.second + 0.5);
+            te::GridAStar planner(p.si);
+            ASSERT_TRUE(planner.params().setParam("bidirectional", "1"));
+            EXPECT_TRUE(sameCost(solve(planner, p.pdef, p.opt), expected)) << "trial " << trial;
+            std::isinf(expected) ? ++unreachable : ++solved;
+        }
+    }
+    EXPECT_GT(solved, 150);
+    EXPECT_GT(unreachable, 5);
+}
