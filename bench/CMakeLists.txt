@@ -45,3 +45,8 @@ target_link_libraries(queries_bench PRIVATE terraplan)
 target_include_directories(queries_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(queries_bench PRIVATE TERRAPLAN_APP="$<TARGET_FILE:terraplan_app>")
 terraplan_warnings(queries_bench)
+
+add_executable(search_report search_report.cpp)
+target_link_libraries(search_report PRIVATE terraplan)
+target_include_directories(search_report PRIVATE ${PROJECT_SOURCE_DIR})
+terraplan_warnings(search_report)

@@ -11,6 +11,8 @@
 #include <terraplan/state_spaces/RasterProblem.h>
 #include <terraplan/state_spaces/TerrainSpaceInformation.h>
 
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -75,6 +77,33 @@ namespace terraplan
             t.objective = std::make_shared<objectives::WeightedSlopeObjective>(t.si, t.roads, t.dem, slope);
             t.objective->latticeView();
             return t;
+        }
+        /** Road map \e map (weight classes) upscaled by nearest neighbour to \e big x \e big cells
+            (as tile_bench's tiles; the cell size shrinks so that the extent stays); null when the
+            map keeps float weights. */
+        inline maps::RoadMapPtr upscaledRoads(const maps::RoadMap &map, int big)
+        {
+            if (!map.weightClasses() || big <= 0)
+                return nullptr;
+            const int sw = map.width(), sh = map.height();
+            std::vector<std::uint8_t> classes(static_cast<std::size_t>(big) * big);
+            for (int y = 0; y < big; ++y)
+            {
+                const std::uint8_t *row = map.weightClasses() + static_cast<std::size_t>(long(y) * sh / big) * sw;
+                for (int x = 0; x < big; ++x)
+                    classes[static_cast<std::size_t>(y) * big + x] = row[long(x) * sw / big];
+            }
+            const std::vector<float> table(map.weightTable(), map.weightTable() + 256);
+            const maps::CellSize cell{map.cell().dx * sw / big, map.cell().dy * sh / big};
+            return std::make_shared<maps::RoadMap>(big, big, std::move(classes), table, cell, "upscaled");
+        }
+
+        /** Query \e q of a \e w x \e h map scaled to the centres of its cells' blocks on a \e big x
+            \e big upscaled map, named \e name (kept by the caller). */
+        inline PaperQuery upscaledQuery(const PaperQuery &q, int w, int h, int big, const char *name)
+        {
+            auto scale = [&](int v, int s) { return static_cast<int>(long(v) * big / s + big / (2 * s)); };
+            return {name, scale(q.sx, w), scale(q.sy, h), scale(q.gx, w), scale(q.gy, h)};
         }
     }  // namespace bench
 }  // namespace terraplan
