@@ -6,6 +6,7 @@
 #include <terraplan/objectives/SlopeModel.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <functional>
@@ -155,6 +156,115 @@ namespace terraplan
                 out[d] = byClass[LATTICE_STEP_CLASS[d]];
         }
 
+        /** \brief The most lattice directions a kernel may have (connectivity 32). */
+        constexpr int MAX_DIRECTIONS = 32;
+        /** \brief The 32 directions of the wide lattices in their fixed order: 0-7 as LATTICE_DX/DY,
+            8-15 the knight moves (+-2, +-1), (+-1, +-2) (connectivity 16), 16-31 (+-3, +-1),
+            (+-1, +-3), (+-3, +-2), (+-2, +-3) (connectivity 32). Connectivity n uses directions
+            0 to n - 1. */
+        constexpr int WIDE_DX[MAX_DIRECTIONS] = {1, -1, 0, 0,  1, -1, 1, -1, 2, -2, 2, -2, 1, -1, 1, -1,
+                                                 3, -3, 3, -3, 1, -1, 1, -1, 3, -3, 3, -3, 2, -2, 2, -2};
+        constexpr int WIDE_DY[MAX_DIRECTIONS] = {0, 0, 1,  -1, 1, 1, -1, -1, 1, 1, -1, -1, 2, 2, -2, -2,
+                                                 1, 1, -1, -1, 3, 3, -3, -3, 2, 2, -2, -2, 3, 3, -3, -3};
+        /** \brief Whether \e n is a lattice connectivity the grid planners offer: 8, 16 or 32. */
+        constexpr bool isConnectivity(int n)
+        {
+            return n == 8 || n == 16 || n == 32;
+        }
+
+        /** \brief The most cells a long edge crosses ((2, 3) and (3, 2): 6). */
+        constexpr int MAX_LONG_EDGE_CELLS = 6;
+
+        /** \brief What a long edge (direction 8-31) from a cell centre crosses: the same cells,
+            relative to its start, and the same fractions of its length, from every cell centre
+            (maps::traverseSegment from (0.5, 0.5): its border distances are exact halves, so
+            the fractions are bit for bit those of any other centre). Its exact road cost is
+            (sum_i frac_i w(cell_i)) x lengthA x lengthB, in exactSegmentCost's order of operations. */
+        struct LongEdge
+        {
+            int count{0};                        ///< cells crossed (a corner pass enters neither side cell)
+            int ox[MAX_LONG_EDGE_CELLS]{};       ///< per crossed cell, its column offset from the start cell
+            int oy[MAX_LONG_EDGE_CELLS]{};       ///< per crossed cell, its row offset
+            double frac[MAX_LONG_EDGE_CELLS]{};  ///< per crossed cell, the fraction of the edge inside it
+            double lengthA{0.0}, lengthB{0.0};   ///< edge length [m] = lengthA x lengthB (see CellSize::scaledLength)
+        };
+
+        /** \brief The long edges of directions 8-31 over cells \e cell (index d - 8). */
+        std::vector<LongEdge> longEdges(const maps::CellSize &cell);
+
+        /** \brief Edge costs of the exact road cost on the 16- or 32-connected lattice: the
+            8 lattice directions as \e Base (LineIntegralKernelT), the long ones as the exact
+            line integral over every cell they cross (a table look-up per cell: offsets and
+            fractions from longEdges()); an edge is valid iff all those cells are free (a blocked
+            one makes its cost infinite, and the search drops it), as the motion validator has
+            it. Heuristic: w_min x the Euclidean distance (octile is no bound for a knight move:
+            octile(2, 1) = 2.414 > sqrt 5), consistent since every edge costs at least w_min x its
+            length. */
+        template <class Weights>
+        struct WideLineIntegralKernelT
+        {
+            LineIntegralKernelT<Weights> base;                   ///< the 8 lattice directions
+            int width{0}, height{0};                             ///< the lattice [cells]
+            unsigned longMask{0};                                ///< bits of the long directions in use (8-15 or 8-31)
+            long offset[MAX_DIRECTIONS][MAX_LONG_EDGE_CELLS]{};  ///< per long direction, crossed cells' index deltas
+            double frac[MAX_DIRECTIONS][MAX_LONG_EDGE_CELLS]{};  ///< their fractions of the edge
+            int count[MAX_DIRECTIONS]{};                         ///< cells crossed
+            double lengthA[MAX_DIRECTIONS]{}, lengthB[MAX_DIRECTIONS]{};  ///< edge length [m] = A x B
+            double hdx{0.0}, hdy{0.0};  ///< w_min x (1 - 1e-12) x dx, dy [m]: the Euclidean bound's scales
+
+            /** \brief Directions this kernel may use (planners size their tables by it). */
+            static constexpr int DIRECTIONS = MAX_DIRECTIONS;
+            /** \brief Several look-ups per long edge: planners evaluate a cell's edges first. */
+            static constexpr bool COSTLY_EDGES = true;
+
+            /** \brief Bit d: an edge in direction d may exist (long ones: the end cell is on the
+                lattice; edge() says infinity if a crossed cell is blocked). A cell without
+                8-connected edges has none: every long edge crosses an 8-neighbour first. */
+            unsigned edges(CellIndex c) const
+            {
+                const unsigned m = base.edges(c);
+                if (m == 0)
+                    return 0;
+                const int x = static_cast<int>(c % static_cast<CellIndex>(width));
+                const int y = static_cast<int>(c / static_cast<CellIndex>(width));
+                if (x >= 3 && y >= 3 && x + 3 < width && y + 3 < height)
+                    return m | longMask;
+                unsigned inside = 0;
+                for (unsigned mm = longMask; mm; mm &= mm - 1)
+                {
+                    const int d = __builtin_ctz(mm);
+                    const int nx = x + WIDE_DX[d], ny = y + WIDE_DY[d];
+                    inside |= static_cast<unsigned>(nx >= 0 && ny >= 0 && nx < width && ny < height) << d;
+                }
+                return m | inside;
+            }
+            /** \brief The exact line integral of edge a -> b in direction d (infinite across a blocked cell). */
+            double edge(CellIndex a, CellIndex b, int d) const
+            {
+                if (d < 8)
+                    return base.edge(a, b, d);
+                double sum = 0.0;
+                for (int i = 0; i < count[d]; ++i)
+                    sum +=
+                        double(base.weight[static_cast<CellIndex>(static_cast<long>(a) + offset[d][i])]) * frac[d][i];
+                return sum * lengthA[d] * lengthB[d];
+            }
+            /** \brief Admissible and consistent: w_min x the Euclidean distance [m] (shrunk by
+                1e-12 so that rounding never breaks consistency). */
+            double heuristic(int x, int y, int gx, int gy) const
+            {
+                const double ex = (x - gx) * hdx, ey = (y - gy) * hdy;
+                return std::sqrt(ex * ex + ey * ey);
+            }
+            /** \brief A lower bound of every edge cost: the 8-connected one (long edges are longer). */
+            double minEdgeCost() const { return base.minEdgeCost(); }
+        };
+
+        /** \brief The kernels of the 16- and 32-connected lattices; monostate: none (the view's
+            cost model has no long-edge table). */
+        using WideKernel =
+            std::variant<std::monostate, WideLineIntegralKernelT<FloatWeights>, WideLineIntegralKernelT<ClassWeights>>;
+
         /** \brief The kernels over float weights. */
         using LineIntegralKernel = LineIntegralKernelT<FloatWeights>;
         using PaperStepKernel = PaperStepKernelT<FloatWeights>;
@@ -235,6 +345,12 @@ namespace terraplan
         };
 
         using LatticeViewPtr = std::shared_ptr<const LatticeView>;
+
+        /** \brief The kernel of the \e connectivity-connected lattice (16 or 32) over \e view:
+            the line-integral kernels get their long edges (WideLineIntegralKernelT); other cost
+            models have none (monostate: the paper's step model defines no cost for a long
+            edge; the weighted-slope one is searched through its objective). */
+        WideKernel wideKernel(const LatticeView &view, int connectivity);
 
         /** \brief Implemented by objectives that grid planners can search exactly. */
         class LatticeObjective

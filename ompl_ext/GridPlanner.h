@@ -47,7 +47,10 @@ namespace terraplan
 
             Working memory: 5 bytes per cell (a flag byte with the parent direction, and a float
             upper bound of the best queued cost; exact costs stay doubles in the queue) plus the
-            queue, kept between solves and reported by memoryBytes(). */
+            queue, kept between solves and reported by memoryBytes(); with connectivity 16 or 32
+            a sixth byte per cell holds the parent direction.
+
+            Parameter connectivity (8, 16, 32): the lattice's neighbourhood (setConnectivity()). */
         class GridPlanner : public ompl::base::Planner, public StatusReason
         {
         public:
@@ -64,6 +67,16 @@ namespace terraplan
             void setCheckInterval(unsigned n);
             /** \brief Expansions between checks of the termination condition. */
             unsigned getCheckInterval() const { return checkInterval_; }
+            /** \brief The lattice's connectivity: 8 (default: the 8 neighbours), 16 (also the 8
+                knight moves (+-2, +-1), (+-1, +-2)) or 32 (also (+-3, +-1), (+-1, +-3), (+-3, +-2),
+                (+-2, +-3)). A long edge costs the objective's exact cost of its segment (the line
+                integral over every cell it crosses) and is valid iff all those cells are free.
+                Throws ompl::Exception for any other value (and setParam() returns false). The
+                paper's step model defines no cost for long edges: solve() then aborts and says
+                why (statusReason()). */
+            void setConnectivity(int n);
+            /** \brief The lattice's connectivity (8, 16 or 32). */
+            int getConnectivity() const { return connectivity_; }
             /** \brief Whether getPlannerData() adds the search tree (closed cells, parent edges;
                 their states belong to the planner until the next solve() or clear(), as an OMPL
                 planner's tree does). */
@@ -91,6 +104,9 @@ namespace terraplan
             /** \brief Cells of a query and the states they came from (detail::Endpoint). */
             using Endpoints = std::vector<std::pair<objectives::CellIndex, const ompl::base::State *>>;
 
+            /** \brief Why connectivity_ cannot serve the objective's lattice (the paper's step
+                model and more than 8 directions), or empty. */
+            std::string connectivityRefusal() const;
             /** \brief Free the states of the planner data's search tree. */
             void freeTreeStates() const;
             /** \brief Search the lattice (the objective's view, else OMPL calls) from \e starts to \e goals. */
@@ -108,6 +124,7 @@ namespace terraplan
 
             bool useHeuristic_;
             unsigned checkInterval_{4096};
+            int connectivity_{8};  ///< 8, 16 or 32 lattice directions
             bool plannerDataTree_{false};
             std::unique_ptr<detail::LatticeCells> cells_;  ///< the space's unit cells
             objectives::LatticeViewPtr lattice_;

@@ -54,12 +54,14 @@ terraplan_test(test_objectives
   objectives/test_road_cost_objective.cpp
   objectives/test_slope_model.cpp
   objectives/test_lattice_view.cpp
+  objectives/test_lattice_view_long_edges.cpp
   objectives/test_vehicle_curve_cost.cpp
   objectives/test_vehicle_objectives.cpp
   objectives/test_weighted_slope_objective.cpp)
 terraplan_test(test_ompl_ext
   ompl_ext/test_benchmark_log.cpp
   ompl_ext/test_grid_vs_brute_force.cpp
+  ompl_ext/test_grid_connectivity.cpp
   ompl_ext/test_paper_queries.cpp
   ompl_ext/test_planner_contract.cpp
   ompl_ext/test_grid_planner.cpp

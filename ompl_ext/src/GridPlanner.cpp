@@ -19,6 +19,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
+#include <variant>
 
 namespace
 {
@@ -51,6 +53,8 @@ terraplan::ompl_ext::GridPlanner::GridPlanner(const ompl::base::SpaceInformation
                                           &GridPlanner::getCheckInterval, "1:1:1000000");
     detail::declareCheckedParam<bool>(params_, "planner_data_tree", this, &GridPlanner::setPlannerDataTree,
                                       &GridPlanner::getPlannerDataTree, "0,1");
+    detail::declareCheckedParam<int>(params_, "connectivity", this, &GridPlanner::setConnectivity,
+                                     &GridPlanner::getConnectivity, "8,16,32");
     addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(expansions()); });
     addPlannerProgressProperty("working memory bytes INTEGER", [this] { return std::to_string(memoryBytes()); });
 }
@@ -65,6 +69,30 @@ void terraplan::ompl_ext::GridPlanner::setCheckInterval(unsigned n)
     if (n == 0)
         throw ompl::Exception(getName() + ": check_interval must be at least 1");
     checkInterval_ = n;
+}
+
+void terraplan::ompl_ext::GridPlanner::setConnectivity(int n)
+{
+    if (!objectives::isConnectivity(n))
+        throw ompl::Exception(getName() + ": connectivity must be 8, 16 or 32, not " + std::to_string(n));
+    connectivity_ = n;
+}
+
+std::string terraplan::ompl_ext::GridPlanner::connectivityRefusal() const
+{
+    if (connectivity_ == 8 || !lattice_ ||
+        !std::visit(
+            [](const auto &k)
+            {
+                using K = std::decay_t<decltype(k)>;
+                return std::is_same_v<K, objectives::PaperStepKernel> ||
+                       std::is_same_v<K, objectives::PaperStepKernelT<objectives::ClassWeights>>;
+            },
+            lattice_->kernel()))
+        return {};
+    return getName() + ": connectivity " + std::to_string(connectivity_) +
+           " is not defined for the paper's step model (it costs 8-connected steps only); use connectivity 8, "
+           "or the exact or slope cost";
 }
 
 void terraplan::ompl_ext::GridPlanner::freeTreeStates() const
@@ -95,6 +123,9 @@ void terraplan::ompl_ext::GridPlanner::setup()
         OMPL_WARN("%s: the objective's lattice does not match the space's cells; using OMPL calls", getName().c_str());
     if (!lattice_)
         OMPL_INFORM("%s: objective has no lattice view; searching through OMPL calls (slow)", getName().c_str());
+    const std::string wide = connectivityRefusal();
+    if (!wide.empty())
+        OMPL_ERROR("%s", wide.c_str());
 }
 
 void terraplan::ompl_ext::GridPlanner::clear()
@@ -124,6 +155,12 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::solve(const ompl::ba
         return ompl::base::PlannerStatus::INVALID_START;
     }
     checkValidity();
+    reason_ = connectivityRefusal();
+    if (!reason_.empty())
+    {
+        OMPL_ERROR("%s", reason_.c_str());
+        return ompl::base::PlannerStatus::ABORT;
+    }
     if (!pdef_->hasOptimizationObjective())
     {
         OMPL_INFORM("%s: no optimization objective given; optimizing path length", name.c_str());
@@ -185,9 +222,28 @@ terraplan::ompl_ext::detail::SearchResult terraplan::ompl_ext::GridPlanner::sear
     q.checkInterval = checkInterval_;
 
     ws_->reserve(cells_->size());
+    const auto &opt = *pdef_->getOptimizationObjective();
+    if (connectivity_ > 8)
+    {
+        // The long edges of the objective's kernel; else (the slope cost) through OMPL calls.
+        const objectives::WideKernel wide =
+            lattice_ ? objectives::wideKernel(*lattice_, connectivity_) : objectives::WideKernel{};
+        if (!std::holds_alternative<std::monostate>(wide))
+            return std::visit(
+                [&](const auto &kernel) -> detail::SearchResult
+                {
+                    if constexpr (std::is_same_v<std::decay_t<decltype(kernel)>, std::monostate>)
+                        return {};
+                    else
+                        return detail::search(kernel, q, *ws_, ptc);
+                },
+                wide);
+        return detail::search(detail::OmplWideLatticeKernel(si_, opt, cells_->width, cells_->height, cells_->lowX,
+                                                            cells_->lowY, connectivity_),
+                              q, *ws_, ptc);
+    }
     if (lattice_)
         return std::visit([&](const auto &kernel) { return detail::search(kernel, q, *ws_, ptc); }, lattice_->kernel());
-    const auto &opt = *pdef_->getOptimizationObjective();
     return detail::search(
         detail::OmplLatticeKernel(si_, opt, cells_->width, cells_->height, cells_->lowX, cells_->lowY), q, *ws_, ptc);
 }
@@ -270,10 +326,13 @@ void terraplan::ompl_ext::GridPlanner::addSearchTree(ompl::base::PlannerData &da
             data.addVertex(v);
             continue;
         }
-        const int d = flags[c] & detail::DIR_MASK;
-        const CellIndex p = static_cast<CellIndex>(static_cast<long>(c) - detail::latticeOffset(d, w));
-        const double cost = lattice_ ? std::visit([&](const auto &k) { return k.edge(p, c, d); }, lattice_->kernel())
-                                     : edgeCost(treeStates_[p], treeStates_[c]).value();
+        const int d = ws_->parentDirection(c);
+        const CellIndex p =
+            static_cast<CellIndex>(static_cast<long>(c) - (objectives::WIDE_DY[d] * w + objectives::WIDE_DX[d]));
+        // Long edges (d >= 8) cost what the objective says of their segment.
+        const double cost = lattice_ && d < 8
+                                ? std::visit([&](const auto &k) { return k.edge(p, c, d); }, lattice_->kernel())
+                                : edgeCost(treeStates_[p], treeStates_[c]).value();
         data.addEdge(ob::PlannerDataVertex(treeStates_[p], 1), v, ob::PlannerDataEdge(), ob::Cost(cost));
     }
 }

@@ -16,7 +16,8 @@ namespace terraplan
         namespace detail
         {
             /** Per-cell flags, one byte: bits 0-2 the direction the cell was reached by (written
-                when it closes), then: */
+                when it closes; on 16- and 32-connected lattices, whose directions need 4 and 5
+                bits, it is kept in Workspace::dirs instead and these bits stay 0), then: */
             enum : std::uint8_t
             {
                 DIR_MASK = 0x07,

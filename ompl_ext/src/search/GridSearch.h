@@ -36,15 +36,30 @@ namespace terraplan
                                         : static_cast<std::uint8_t>((fl & ~DIR_MASK) | dir);
             }
 
+            /** closed() for a lattice of \e WIDE (more than 8) directions: the direction goes to
+                \e dirs, a byte per cell, as the flag byte has room for 8 only. */
+            template <bool WIDE>
+            [[gnu::always_inline]] inline std::uint8_t closed(std::uint8_t fl, std::uint8_t dir, std::uint8_t *dirs,
+                                                              CellIndex c)
+            {
+                if (!WIDE)
+                    return closed(fl, dir);
+                if (dir == START_DIR)
+                    return closed(fl, dir);
+                dirs[c] = dir;
+                return closed(fl, 0);
+            }
+
             /** Neighbour offsets as linear index deltas, in the lattice's fixed direction order
-                (objectives::LATTICE_DX, LATTICE_DY), so that tie-breaking is deterministic. */
+                (objectives::WIDE_DX, WIDE_DY, whose first 8 are LATTICE_DX, LATTICE_DY), so that
+                tie-breaking is deterministic; the first \e n directions (8, 16 or 32). */
             struct LatticeDeltas
             {
-                long d[8];
-                explicit LatticeDeltas(int width)
+                long d[objectives::MAX_DIRECTIONS];
+                explicit LatticeDeltas(int width, int n = 8)
                 {
-                    for (int k = 0; k < 8; ++k)
-                        d[k] = objectives::LATTICE_DY[k] * static_cast<long>(width) + objectives::LATTICE_DX[k];
+                    for (int k = 0; k < n; ++k)
+                        d[k] = objectives::WIDE_DY[k] * static_cast<long>(width) + objectives::WIDE_DX[k];
                 }
                 CellIndex neighbour(CellIndex c, int k) const
                 {
@@ -130,6 +145,9 @@ namespace terraplan
                 {
                     const int d = __builtin_ctz(mm);
                     cost[d] = k.edge(c, delta.neighbour(c, d), d);
+                    // A long edge across a blocked cell costs infinity: no edge.
+                    if (kernelDirections<Kernel>() > 8 && !(cost[d] < std::numeric_limits<double>::infinity()))
+                        open &= ~(1u << d);
                 }
                 return open;
             }
@@ -147,7 +165,7 @@ namespace terraplan
                 const int ey = INFORMED ? static_cast<int>(e.cell / static_cast<CellIndex>(width)) : 0;
                 const double eg = e.g();
                 unsigned m = k.edges(e.cell);
-                double cost[8];
+                double cost[kernelDirections<Kernel>()];
                 if constexpr (costly)
                     m = openEdgeCosts(k, e.cell, m, flags, delta, cost);
                 while (m)
@@ -163,8 +181,7 @@ namespace terraplan
                     if ((fn & SEEN) && !queue.improves(n, g))
                         continue;
                     flags[n] = static_cast<std::uint8_t>(fn | SEEN);
-                    const double f =
-                        INFORMED ? g + h(ex + objectives::LATTICE_DX[d], ey + objectives::LATTICE_DY[d]) : g;
+                    const double f = INFORMED ? g + h(ex + objectives::WIDE_DX[d], ey + objectives::WIDE_DY[d]) : g;
                     queue.push(makeEntry<E>(f, g, n, static_cast<std::uint8_t>(d)));
                 }
             }
@@ -172,12 +189,13 @@ namespace terraplan
             /** The result of reaching goal entry \e e: the cheapest goal the queue holds (with
                 several goal cells a bucket queue may hold a cheaper one in the bucket served,
                 arrival order), closed. */
-            template <class E, class Queue>
-            SearchResult found(const Queue &queue, const E &e, std::uint8_t *flags, SearchResult result)
+            template <bool WIDE, class E, class Queue>
+            SearchResult found(const Queue &queue, const E &e, std::uint8_t *flags, std::uint8_t *dirs,
+                               SearchResult result)
             {
                 const E best = queue.cheapestGoal(e);
                 if (best.cell != e.cell)
-                    flags[best.cell] = closed(flags[best.cell], best.dir);
+                    flags[best.cell] = closed<WIDE>(flags[best.cell], best.dir, dirs, best.cell);
                 result.outcome = Outcome::FOUND;
                 result.goal = best.cell;
                 result.cost = best.g();
@@ -192,13 +210,17 @@ namespace terraplan
                                 const ompl::base::PlannerTerminationCondition &ptc)
             {
                 constexpr bool informed = !std::is_same<E, DijkstraEntry>::value;
+                // More than 8 directions: the parent directions go to a byte array of their own.
+                constexpr int directions = kernelDirections<Kernel>();
+                constexpr bool wide = directions > 8;
+                std::uint8_t *const dirs = wide ? ws.wideDirections() : nullptr;
                 // A local copy: its pointers stay in registers (the byte stores to flags may
                 // alias anything, so members of a referenced kernel are reloaded after each).
                 const Kernel k = kernel;
                 std::uint8_t *const flags = ws.flags.get();
                 const int w = q.width;  // a local for the same reason
                 // 1. Set up: neighbour offsets and the heuristic to the goal cells.
-                const LatticeDeltas delta(w);
+                const LatticeDeltas delta(w, directions);
                 const auto goalXY = goalCoordinates<informed>(q);
                 const GoalHeuristic<informed, Kernel> h{
                     k, w, q.heuristicWeight, q.cellHeuristic, goalXY.data(), goalXY.size()};
@@ -215,12 +237,12 @@ namespace terraplan
                     if (fl & CLOSED)
                         continue;
                     // 4. Close its cell: cost and parent direction are final.
-                    fl = closed(fl, e.dir);
+                    fl = closed<wide>(fl, e.dir, dirs, e.cell);
                     flags[e.cell] = fl;
                     ++result.expansions;
                     // 5. A goal cell: done, with the cheapest goal the queue holds.
                     if (fl & GOAL)
-                        return found(queue, e, flags, result);
+                        return found<wide>(queue, e, flags, dirs, result);
                     // 6. Every checkInterval expansions, ask the termination condition.
                     if (--untilCheck == 0)
                     {
@@ -273,12 +295,12 @@ namespace terraplan
             /** Cells from a start to \e goal, following the parent directions of closed cells. */
             inline std::vector<CellIndex> tracePath(const Workspace &ws, int width, CellIndex goal)
             {
-                const LatticeDeltas delta(width);
+                const LatticeDeltas delta(width, objectives::MAX_DIRECTIONS);
                 std::vector<CellIndex> cells{goal};
                 CellIndex c = goal;
                 while (!(ws.flags[c] & START))
                 {
-                    c = static_cast<CellIndex>(static_cast<long>(c) - delta.d[ws.flags[c] & DIR_MASK]);
+                    c = static_cast<CellIndex>(static_cast<long>(c) - delta.d[ws.parentDirection(c)]);
                     cells.push_back(c);
                 }
                 std::reverse(cells.begin(), cells.end());

@@ -26,6 +26,22 @@ namespace terraplan
             {
                 return CostlyEdges<Kernel>::value;
             }
+
+            /** The lattice directions a kernel may use (member DIRECTIONS; 8 without one). */
+            template <class Kernel, class = void>
+            struct KernelDirections : std::integral_constant<int, 8>
+            {
+            };
+            template <class Kernel>
+            struct KernelDirections<Kernel, std::void_t<decltype(Kernel::DIRECTIONS)>>
+                : std::integral_constant<int, Kernel::DIRECTIONS>
+            {
+            };
+            template <class Kernel>
+            constexpr int kernelDirections()
+            {
+                return KernelDirections<Kernel>::value;
+            }
         }  // namespace detail
     }      // namespace ompl_ext
 }  // namespace terraplan

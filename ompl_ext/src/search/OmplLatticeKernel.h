@@ -18,33 +18,48 @@ namespace terraplan
     {
         namespace detail
         {
-            class OmplLatticeKernel
+            /** The fallback kernel of \e N directions (8; or objectives::MAX_DIRECTIONS, of which
+                the constructor's \e connectivity, 16 or 32, are used: long edges are valid when
+                checkMotion says so, and cost motionCost, as short ones). */
+            template <int N>
+            class OmplLatticeKernelT
             {
             public:
-                OmplLatticeKernel(const ompl::base::SpaceInformationPtr &si,
-                                  const ompl::base::OptimizationObjective &opt, int width, int height, double lowX,
-                                  double lowY)
-                    : si_(si), opt_(opt), width_(width), height_(height), lowX_(lowX), lowY_(lowY), a_(si), b_(si)
+                /** Directions this kernel may use. */
+                static constexpr int DIRECTIONS = N;
+
+                OmplLatticeKernelT(const ompl::base::SpaceInformationPtr &si,
+                                   const ompl::base::OptimizationObjective &opt, int width, int height, double lowX,
+                                   double lowY, int connectivity = 8)
+                    : si_(si),
+                      opt_(opt),
+                      width_(width),
+                      height_(height),
+                      lowX_(lowX),
+                      lowY_(lowY),
+                      connectivity_(N == 8 ? 8 : connectivity),
+                      a_(si),
+                      b_(si)
                 {
                 }
 
-                std::uint8_t edges(objectives::CellIndex c) const
+                unsigned edges(objectives::CellIndex c) const
                 {
                     const int x = static_cast<int>(c % width_);
                     const int y = static_cast<int>(c / width_);
                     place(a_.get(), x, y);
                     if (!si_->isValid(a_.get()))
                         return 0;
-                    std::uint8_t m = 0;
-                    for (int d = 0; d < 8; ++d)
+                    unsigned m = 0;
+                    for (int d = 0; d < connectivity_; ++d)
                     {
-                        const int nx = x + objectives::LATTICE_DX[d];
-                        const int ny = y + objectives::LATTICE_DY[d];
+                        const int nx = x + objectives::WIDE_DX[d];
+                        const int ny = y + objectives::WIDE_DY[d];
                         if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_)
                             continue;
                         place(b_.get(), nx, ny);
                         if (si_->isValid(b_.get()) && si_->checkMotion(a_.get(), b_.get()))
-                            m |= static_cast<std::uint8_t>(1u << d);
+                            m |= 1u << d;
                     }
                     return m;
                 }
@@ -79,9 +94,15 @@ namespace terraplan
                 const ompl::base::OptimizationObjective &opt_;
                 int width_, height_;
                 double lowX_, lowY_;
+                int connectivity_;
                 mutable ompl::base::ScopedState<> a_;
                 mutable ompl::base::ScopedState<> b_;
             };
+
+            /** The 8-connected fallback kernel. */
+            using OmplLatticeKernel = OmplLatticeKernelT<8>;
+            /** The 16- or 32-connected fallback kernel. */
+            using OmplWideLatticeKernel = OmplLatticeKernelT<objectives::MAX_DIRECTIONS>;
         }  // namespace detail
     }      // namespace ompl_ext
 }  // namespace terraplan

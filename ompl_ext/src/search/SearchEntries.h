@@ -37,8 +37,8 @@ namespace terraplan
                 double g() const { return cost; }
             };
 
-            /** The direction of a start entry (lattice directions are 0-7). */
-            constexpr std::uint8_t START_DIR = 8;
+            /** The direction of a start entry (lattice directions are 0-31). */
+            constexpr std::uint8_t START_DIR = 0xFF;
 
             /** An entry of either kind (f is dropped by DijkstraEntry, where it equals g). */
             template <class E>

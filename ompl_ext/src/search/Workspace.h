@@ -3,6 +3,7 @@
 
 #include <terraplan/ompl_ext/src/search/AStarQueue.h>
 #include <terraplan/ompl_ext/src/search/BinaryHeapQueue.h>
+#include <terraplan/ompl_ext/src/search/CellFlags.h>
 #include <terraplan/ompl_ext/src/search/DijkstraQueue.h>
 #include <terraplan/ompl_ext/src/search/SearchEntries.h>
 
@@ -17,7 +18,8 @@ namespace terraplan
         namespace detail
         {
             /** Reusable working memory of the lattice search: 5 bytes per cell (search/CellFlags.h)
-                plus the queues, kept between searches. */
+                plus the queues, kept between searches; a sixth byte per cell, the parent
+                direction, on lattices of more than 8 directions (the flag byte holds 3 bits). */
             struct Workspace
             {
                 std::size_t cells{0};
@@ -27,6 +29,8 @@ namespace terraplan
                 AStarQueue astar;                             ///< A* (weight 1) with a least edge cost
                 BinaryHeapQueue<DijkstraEntry> dijkstraHeap;  ///< Dijkstra without one
                 BinaryHeapQueue<AStarEntry> astarHeap;        ///< weighted A*, or A* without one
+                std::unique_ptr<std::uint8_t[]> dirs;         ///< per cell, the parent direction (wide lattices)
+                bool wide{false};                             ///< whether the last search wrote dirs
 
                 /** Room for \e n cells, their flags cleared, the queues emptied. */
                 void reserve(std::size_t n)
@@ -35,20 +39,33 @@ namespace terraplan
                     {
                         flags.reset(new std::uint8_t[n]);
                         bound.reset(new std::uint32_t[n]);  // read only where SEEN: never initialised
+                        dirs.reset();
                         cells = n;
                     }
                     std::memset(flags.get(), 0, n);
+                    wide = false;
                     dijkstra.clear();
                     astar.clear();
                     dijkstraHeap.clear();
                     astarHeap.clear();
                 }
+                /** The per-cell parent directions of a search over more than 8 directions
+                    (allocated on first use, read only where CLOSED: never initialised). */
+                std::uint8_t *wideDirections()
+                {
+                    if (!dirs)
+                        dirs.reset(new std::uint8_t[cells]);
+                    wide = true;
+                    return dirs.get();
+                }
+                /** The direction closed cell \e c was reached by (not a start). */
+                int parentDirection(CellIndex c) const { return wide ? dirs[c] : (flags[c] & DIR_MASK); }
                 /** Give all memory back. */
                 void release() { *this = Workspace(); }
                 std::size_t bytes() const
                 {
-                    return cells * (sizeof(std::uint8_t) + sizeof(std::uint32_t)) + dijkstra.bytes() + astar.bytes() +
-                           dijkstraHeap.bytes() + astarHeap.bytes();
+                    return cells * (sizeof(std::uint8_t) + sizeof(std::uint32_t)) + (dirs ? cells : 0) +
+                           dijkstra.bytes() + astar.bytes() + dijkstraHeap.bytes() + astarHeap.bytes();
                 }
             };
         }  // namespace detail
