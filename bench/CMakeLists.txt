@@ -34,3 +34,8 @@ terraplan_warnings(vehicle_collision_bench)
 add_executable(fcl_ccd_probe fcl_ccd_probe.cpp)
 target_link_libraries(fcl_ccd_probe PRIVATE fcl)
 terraplan_warnings(fcl_ccd_probe)
+
+add_executable(connectivity_bench connectivity_bench.cpp)
+target_link_libraries(connectivity_bench PRIVATE terraplan)
+target_include_directories(connectivity_bench PRIVATE ${PROJECT_SOURCE_DIR})
+terraplan_warnings(connectivity_bench)
