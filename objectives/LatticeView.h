@@ -211,6 +211,10 @@ namespace terraplan
             int count[MAX_DIRECTIONS]{};                         ///< cells crossed
             double lengthA[MAX_DIRECTIONS]{}, lengthB[MAX_DIRECTIONS]{};  ///< edge length [m] = A x B
             double hdx{0.0}, hdy{0.0};  ///< w_min x (1 - 1e-12) x dx, dy [m]: the Euclidean bound's scales
+            /** Per 8-connected mask m, the long directions (of longMask) whose crossed 8-neighbours
+                are all free by m (bit k of m: the neighbour in direction k, then free): the
+                others cross a blocked cell for certain, so they are left out before any cost. */
+            std::uint32_t longByMask[256]{};
 
             /** \brief Directions this kernel may use (planners size their tables by it). */
             static constexpr int DIRECTIONS = MAX_DIRECTIONS;
@@ -223,14 +227,15 @@ namespace terraplan
             unsigned edges(CellIndex c) const
             {
                 const unsigned m = base.edges(c);
-                if (m == 0)
-                    return 0;
+                const unsigned wanted = longByMask[m];
+                if (wanted == 0)
+                    return m;
                 const int x = static_cast<int>(c % static_cast<CellIndex>(width));
                 const int y = static_cast<int>(c / static_cast<CellIndex>(width));
                 if (x >= 3 && y >= 3 && x + 3 < width && y + 3 < height)
-                    return m | longMask;
+                    return m | wanted;
                 unsigned inside = 0;
-                for (unsigned mm = longMask; mm; mm &= mm - 1)
+                for (unsigned mm = wanted; mm; mm &= mm - 1)
                 {
                     const int d = __builtin_ctz(mm);
                     const int nx = x + WIDE_DX[d], ny = y + WIDE_DY[d];

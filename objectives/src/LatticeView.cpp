@@ -134,9 +134,14 @@ namespace
         // halfStep holds dx / 2 (E-W) and dy / 2 (N-S) exactly.
         const terraplan::maps::CellSize cell{2.0 * base.halfStep[0], 2.0 * base.halfStep[2]};
         const auto table = to::longEdges(cell);
+        unsigned needs[to::MAX_DIRECTIONS] = {};  // per long direction, the 8-neighbours it crosses
         for (int d = 8; d < to::MAX_DIRECTIONS; ++d)
         {
             const to::LongEdge &e = table[static_cast<std::size_t>(d - 8)];
+            for (int i = 0; i < e.count; ++i)
+                for (int j = 0; j < 8; ++j)
+                    if (e.ox[i] == to::LATTICE_DX[j] && e.oy[i] == to::LATTICE_DY[j])
+                        needs[d] |= 1u << j;
             k.count[d] = e.count;
             for (int i = 0; i < e.count; ++i)
             {
@@ -146,6 +151,10 @@ namespace
             k.lengthA[d] = e.lengthA;
             k.lengthB[d] = e.lengthB;
         }
+        for (unsigned m = 0; m < 256; ++m)
+            for (int d = 8; d < connectivity; ++d)
+                if ((m & needs[d]) == needs[d])
+                    k.longByMask[m] |= 1u << d;
         // hx = w_min dx, hy = w_min dy.
         const double shrink = 1.0 - 1e-12;
         k.hdx = base.hx * shrink;
