@@ -123,9 +123,7 @@ void terraplan::ompl_ext::GridPlanner::setup()
         OMPL_WARN("%s: the objective's lattice does not match the space's cells; using OMPL calls", getName().c_str());
     if (!lattice_)
         OMPL_INFORM("%s: objective has no lattice view; searching through OMPL calls (slow)", getName().c_str());
-    const std::string wide = connectivityRefusal();
-    if (!wide.empty())
-        OMPL_ERROR("%s", wide.c_str());
+    // A connectivity the objective cannot serve (connectivityRefusal()) is refused by solve().
 }
 
 void terraplan::ompl_ext::GridPlanner::clear()
