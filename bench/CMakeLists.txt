@@ -39,3 +39,8 @@ add_executable(connectivity_bench connectivity_bench.cpp)
 target_link_libraries(connectivity_bench PRIVATE terraplan)
 target_include_directories(connectivity_bench PRIVATE ${PROJECT_SOURCE_DIR})
 terraplan_warnings(connectivity_bench)
+
+add_executable(anyangle_bench anyangle_bench.cpp)
+target_link_libraries(anyangle_bench PRIVATE terraplan)
+target_include_directories(anyangle_bench PRIVATE ${PROJECT_SOURCE_DIR})
+terraplan_warnings(anyangle_bench)
