@@ -35,6 +35,11 @@ add_executable(fcl_ccd_probe fcl_ccd_probe.cpp)
 target_link_libraries(fcl_ccd_probe PRIVATE fcl)
 terraplan_warnings(fcl_ccd_probe)
 
+add_executable(connectivity_bench connectivity_bench.cpp)
+target_link_libraries(connectivity_bench PRIVATE terraplan)
+target_include_directories(connectivity_bench PRIVATE ${PROJECT_SOURCE_DIR})
+terraplan_warnings(connectivity_bench)
+
 add_executable(anyangle_bench anyangle_bench.cpp)
 target_link_libraries(anyangle_bench PRIVATE terraplan)
 target_include_directories(anyangle_bench PRIVATE ${PROJECT_SOURCE_DIR})

@@ -22,6 +22,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <type_traits>
+#include <variant>
 
 namespace
 {
@@ -54,6 +56,8 @@ terraplan::ompl_ext::GridPlanner::GridPlanner(const ompl::base::SpaceInformation
                                           &GridPlanner::getCheckInterval, "1:1:1000000");
     detail::declareCheckedParam<bool>(params_, "planner_data_tree", this, &GridPlanner::setPlannerDataTree,
                                       &GridPlanner::getPlannerDataTree, "0,1");
+    detail::declareCheckedParam<int>(params_, "connectivity", this, &GridPlanner::setConnectivity,
+                                     &GridPlanner::getConnectivity, "8,16,32");
     addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(expansions()); });
     addPlannerProgressProperty("working memory bytes INTEGER", [this] { return std::to_string(memoryBytes()); });
 }
@@ -68,6 +72,30 @@ void terraplan::ompl_ext::GridPlanner::setCheckInterval(unsigned n)
     if (n == 0)
         throw ompl::Exception(getName() + ": check_interval must be at least 1");
     checkInterval_ = n;
+}
+
+void terraplan::ompl_ext::GridPlanner::setConnectivity(int n)
+{
+    if (!objectives::isConnectivity(n))
+        throw ompl::Exception(getName() + ": connectivity must be 8, 16 or 32, not " + std::to_string(n));
+    connectivity_ = n;
+}
+
+std::string terraplan::ompl_ext::GridPlanner::connectivityRefusal() const
+{
+    if (connectivity_ == 8 || !lattice_ ||
+        !std::visit(
+            [](const auto &k)
+            {
+                using K = std::decay_t<decltype(k)>;
+                return std::is_same_v<K, objectives::PaperStepKernel> ||
+                       std::is_same_v<K, objectives::PaperStepKernelT<objectives::ClassWeights>>;
+            },
+            lattice_->kernel()))
+        return {};
+    return getName() + ": connectivity " + std::to_string(connectivity_) +
+           " is not defined for the paper's step model (it costs 8-connected steps only); use connectivity 8, "
+           "or the exact or slope cost";
 }
 
 void terraplan::ompl_ext::GridPlanner::freeTreeStates() const
@@ -98,13 +126,15 @@ void terraplan::ompl_ext::GridPlanner::setup()
         OMPL_WARN("%s: the objective's lattice does not match the space's cells; using OMPL calls", getName().c_str());
     if (!lattice_)
         OMPL_INFORM("%s: objective has no lattice view; searching through OMPL calls (slow)", getName().c_str());
+    // A connectivity the objective cannot serve (connectivityRefusal()) is refused by solve().
     // Landmarks are preprocessing, not query time: computed here (once per view and count).
     ensureLandmarks(ompl::base::plannerNonTerminatingCondition());
 }
 
 bool terraplan::ompl_ext::GridPlanner::ensureLandmarks(const ompl::base::PlannerTerminationCondition &ptc)
 {
-    if (!useHeuristic_ || landmarks_ <= 0 || !lattice_)
+    // Landmark fields hold 8-connected costs: no bound for a wider lattice's cheaper paths.
+    if (!useHeuristic_ || landmarks_ <= 0 || !lattice_ || connectivity_ > 8)
         return true;
     if (landmarkSet_ && landmarkView_ == lattice_ && landmarkCount_ == landmarks_)
         return true;
@@ -159,6 +189,12 @@ ompl::base::PlannerStatus terraplan::ompl_ext::GridPlanner::solve(const ompl::ba
         return ompl::base::PlannerStatus::INVALID_START;
     }
     checkValidity();
+    reason_ = connectivityRefusal();
+    if (!reason_.empty())
+    {
+        OMPL_ERROR("%s", reason_.c_str());
+        return ompl::base::PlannerStatus::ABORT;
+    }
     if (!pdef_->hasOptimizationObjective())
     {
         OMPL_INFORM("%s: no optimization objective given; optimizing path length", name.c_str());
@@ -221,7 +257,10 @@ terraplan::ompl_ext::detail::SearchResult terraplan::ompl_ext::GridPlanner::sear
     // ALT landmarks join the heuristic of a guided search (computed in setup(); here only if
     // the parameter changed since).
     detail::LandmarkHeuristic landmarkH;
-    if (q.useHeuristic && landmarks_ > 0 && lattice_ && ensureLandmarks(ptc) && landmarkSet_ &&
+    if (q.useHeuristic && landmarks_ > 0 && connectivity_ > 8)
+        OMPL_INFORM("%s: landmarks bound 8-connected costs only; connectivity %d searches without them",
+                    getName().c_str(), connectivity_);
+    if (q.useHeuristic && landmarks_ > 0 && connectivity_ == 8 && lattice_ && ensureLandmarks(ptc) && landmarkSet_ &&
         landmarkSet_->count() > 0)
     {
         landmarkH = detail::landmarkHeuristic(*landmarkSet_, q.starts, q.goals);
@@ -234,6 +273,26 @@ terraplan::ompl_ext::detail::SearchResult terraplan::ompl_ext::GridPlanner::sear
     // the radius hold fewer cells), unless "bidirectional" is off.
     q.bidirectional = bidirectional_ && q.useHeuristic && !q.cellHeuristic && !q.landmarks && heuristicWeight_ == 1.0;
     ws_->reserve(cells_->size());
+    const auto &opt = *pdef_->getOptimizationObjective();
+    if (connectivity_ > 8)
+    {
+        // The long edges of the objective's kernel; else (the slope cost) through OMPL calls.
+        const objectives::WideKernel wide =
+            lattice_ ? objectives::wideKernel(*lattice_, connectivity_) : objectives::WideKernel{};
+        if (!std::holds_alternative<std::monostate>(wide))
+            return std::visit(
+                [&](const auto &kernel) -> detail::SearchResult
+                {
+                    if constexpr (std::is_same_v<std::decay_t<decltype(kernel)>, std::monostate>)
+                        return {};
+                    else
+                        return detail::search(kernel, q, *ws_, ptc);
+                },
+                wide);
+        return detail::search(detail::OmplWideLatticeKernel(si_, opt, cells_->width, cells_->height, cells_->lowX,
+                                                            cells_->lowY, connectivity_),
+                              q, *ws_, ptc);
+    }
     if (lattice_)
         return std::visit(
             [&](const auto &kernel)
@@ -244,7 +303,6 @@ terraplan::ompl_ext::detail::SearchResult terraplan::ompl_ext::GridPlanner::sear
                 return detail::search(kernel, q, *ws_, ptc);
             },
             lattice_->kernel());
-    const auto &opt = *pdef_->getOptimizationObjective();
     return detail::search(
         detail::OmplLatticeKernel(si_, opt, cells_->width, cells_->height, cells_->lowX, cells_->lowY), q, *ws_, ptc);
 }
@@ -332,10 +390,13 @@ void terraplan::ompl_ext::GridPlanner::addSearchTree(ompl::base::PlannerData &da
             data.addVertex(v);
             continue;
         }
-        const int d = flags[c] & detail::DIR_MASK;
-        const CellIndex p = static_cast<CellIndex>(static_cast<long>(c) - detail::latticeOffset(d, w));
-        const double cost = lattice_ ? std::visit([&](const auto &k) { return k.edge(p, c, d); }, lattice_->kernel())
-                                     : edgeCost(treeStates_[p], treeStates_[c]).value();
+        const int d = ws_->parentDirection(c);
+        const CellIndex p =
+            static_cast<CellIndex>(static_cast<long>(c) - (objectives::WIDE_DY[d] * w + objectives::WIDE_DX[d]));
+        // Long edges (d >= 8) cost what the objective says of their segment.
+        const double cost = lattice_ && d < 8
+                                ? std::visit([&](const auto &k) { return k.edge(p, c, d); }, lattice_->kernel())
+                                : edgeCost(treeStates_[p], treeStates_[c]).value();
         data.addEdge(ob::PlannerDataVertex(treeStates_[p], 1), v, ob::PlannerDataEdge(), ob::Cost(cost));
     }
 }
