@@ -5,7 +5,7 @@
 // lattice (bench/TextbookDijkstra.h, 12 bytes per cell) timed in the same round robin:
 // GridDijkstra, GridAStar, GridAStar with LANDMARKS ALT landmarks (one planner per scene: the
 // landmarks are computed once, in setup(); their time and memory printed apart), GridDijkstra
-// with connectivity 16 (refused by the paper's step model), GridAnyAngle, and OMPL's RRT* given
+// with connectivity 16 (not on the paper's step model, which refuses it), GridAnyAngle, and OMPL's RRT* given
 // RRT_SECONDS once per query (seed 1, after the round robin). Prints figures; asserts nothing.
 //
 // usage: search_report [PAPER_DIR] [RUNS] [RRT_SECONDS] [BIG] [LANDMARKS]
@@ -161,6 +161,8 @@ namespace
                 }
                 else if (name == "GridDijkstra c16")
                 {
+                    if (s.model == "paper")
+                        continue;  // the paper's step model costs 8-connected steps only (refused)
                     c.planner = std::make_shared<tp::ompl_ext::GridDijkstra>(s.si);
                     if (!c.planner->params().setParam("connectivity", "16"))
                         continue;
