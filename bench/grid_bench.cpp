@@ -14,6 +14,7 @@
 // ../shared/paper, RUNS to 25, WARMUP, the untimed solves of a case before each timed one, to 1,
 // BIG to 0 (none; e.g. 8192), LANDMARKS to 16 (0: no landmark cases))
 #include "bench/PaperScenes.h"
+#include "bench/TextbookDijkstra.h"
 #include <terraplan/maps/Legend.h>
 #include <terraplan/maps/RoadMapIO.h>
 #include <terraplan/objectives/RoadCostObjective.h>
@@ -47,60 +48,7 @@ namespace
         return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
     }
 
-    /** The textbook Dijkstra: a binary heap (std::priority_queue of (cost, cell)), a double
-        cost and a uint32 parent per cell (12 bytes per cell), lazy deletion, stopped when the
-        goal pops; the kernel's edges(c) and edge(a, b, d), 8-connected. */
-    struct TextbookDijkstra
-    {
-        std::vector<double> dist;
-        std::vector<std::uint32_t> parent;
-        std::uint64_t expansions{0};
-        std::size_t heapBytes{0};
-
-        template <class Kernel>
-        double run(const Kernel &k, int width, std::size_t cells, std::uint32_t start, std::uint32_t goal)
-        {
-            dist.assign(cells, std::numeric_limits<double>::infinity());
-            parent.assign(cells, std::numeric_limits<std::uint32_t>::max());
-            using Item = std::pair<double, std::uint32_t>;
-            std::vector<Item> storage;
-            storage.reserve(1024);
-            std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq(std::greater<Item>(),
-                                                                                std::move(storage));
-            long delta[8];
-            for (int d = 0; d < 8; ++d)
-                delta[d] = tp::objectives::LATTICE_DY[d] * long(width) + tp::objectives::LATTICE_DX[d];
-            expansions = 0;
-            std::size_t most = 0;
-            dist[start] = 0.0;
-            pq.push({0.0, start});
-            while (!pq.empty())
-            {
-                const auto [g, c] = pq.top();
-                pq.pop();
-                if (g > dist[c])
-                    continue;
-                ++expansions;
-                if (c == goal)
-                    break;
-                for (unsigned m = k.edges(c); m; m &= m - 1)
-                {
-                    const int d = __builtin_ctz(m);
-                    const std::uint32_t n = static_cast<std::uint32_t>(long(c) + delta[d]);
-                    const double ng = g + k.edge(c, n, d);
-                    if (ng < dist[n])
-                    {
-                        dist[n] = ng;
-                        parent[n] = c;
-                        pq.push({ng, n});
-                        most = std::max(most, pq.size());
-                    }
-                }
-            }
-            heapBytes = most * sizeof(Item);
-            return dist[goal];
-        }
-    };
+    using terraplan::bench::TextbookDijkstra;
 
     /** One planner (or the textbook Dijkstra) on one query of one scene, set up once and solved
         many times. */
@@ -240,30 +188,18 @@ namespace
         flatOpt->latticeView();
         addCases(cases, "flat", flatSi, flatOpt, flatOpt, terraplan::bench::paperQueries3d(), terrain.roads->size(),
                  landmarks);
-        if (big > 0 && map->weightClasses())
+        if (const auto bigMap = terraplan::bench::upscaledRoads(*map, big))
         {
             // The 2D map upscaled by nearest neighbour to big x big cells (as tile_bench's
             // tiles), in the exact model; query 2D path 1 scaled to the centre of its block.
-            const int sw = map->width(), sh = map->height();
-            std::vector<std::uint8_t> classes(static_cast<std::size_t>(big) * big);
-            for (int y = 0; y < big; ++y)
-            {
-                const std::uint8_t *row = map->weightClasses() + static_cast<std::size_t>(long(y) * sh / big) * sw;
-                for (int x = 0; x < big; ++x)
-                    classes[static_cast<std::size_t>(y) * big + x] = row[long(x) * sw / big];
-            }
-            const std::vector<float> table(map->weightTable(), map->weightTable() + 256);
-            const tp::maps::CellSize cell{map->cell().dx * sw / big, map->cell().dy * sh / big};
-            auto bigMap = std::make_shared<tp::maps::RoadMap>(big, big, std::move(classes), table, cell, "upscaled");
             const auto bigSi = tp::state_spaces::makeRoadSpaceInformation(bigMap);
             auto bigOpt = std::make_shared<tp::objectives::RoadCostObjective>(
                 bigSi, bigMap, tp::objectives::costModelFromString("exact"));
             bigOpt->latticeView();
-            const PaperQuery q1 = terraplan::bench::paperQueries2d()[0];
-            auto scale = [&](int v, int s) { return static_cast<int>(long(v) * big / s + big / (2 * s)); };
             static std::string name;
             name = std::to_string(big) + "^2 p1";
-            const PaperQuery q{name.c_str(), scale(q1.sx, sw), scale(q1.sy, sh), scale(q1.gx, sw), scale(q1.gy, sh)};
+            const PaperQuery q = terraplan::bench::upscaledQuery(terraplan::bench::paperQueries2d()[0], map->width(),
+                                                                 map->height(), big, name.c_str());
             addCases(cases, "exact", bigSi, bigOpt, bigOpt, {q}, bigMap->size(), landmarks);
         }
         return cases;
