@@ -309,6 +309,10 @@ int terraplan::apps::planCommand(const std::vector<std::string> &args)
     const auto pdef = makeQueryProblem(problem, input.start, input.goal);
     planner->setProblemDefinition(pdef);
     planner->setup();
+    // A lattice the planner's connectivity cannot serve is a bad option, refused before solving.
+    if (const auto *grid = ompl_ext::plannerAs<ompl_ext::GridPlanner>(*planner))
+        if (const std::string refusal = grid->connectivityRefusal(); !refusal.empty())
+            throw std::invalid_argument(refusal);
     if (const auto *lattice = dynamic_cast<const objectives::LatticeObjective *>(problem.objective.get()))
         lattice->latticeView();
     clock.lap(prepareS);

@@ -98,6 +98,11 @@ namespace terraplan
             /** \brief "goal unreachable" after a solve() that exhausted the search (status ABORT). */
             std::string statusReason() const override { return reason_; }
 
+            /** \brief After setup(): why the connectivity cannot serve the objective's lattice
+                (the paper's step model with more than 8 directions), or empty; solve() then
+                returns ABORT with this reason. */
+            std::string connectivityRefusal() const;
+
         protected:
             /** \brief A grid planner called \e name; A* when \e useHeuristic. */
             GridPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name, bool useHeuristic);
@@ -117,9 +122,6 @@ namespace terraplan
             /** \brief Cells of a query and the states they came from (detail::Endpoint). */
             using Endpoints = std::vector<std::pair<objectives::CellIndex, const ompl::base::State *>>;
 
-            /** \brief Why connectivity_ cannot serve the objective's lattice (the paper's step
-                model and more than 8 directions), or empty. */
-            std::string connectivityRefusal() const;
             /** \brief Free the states of the planner data's search tree. */
             void freeTreeStates() const;
             /** \brief Search the lattice (the objective's view, else OMPL calls) from \e starts to \e goals. */

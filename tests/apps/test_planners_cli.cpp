@@ -160,6 +160,42 @@ TEST(PlannersCli, ASettingForAPlannerNotInUseIsRefused)
     }
 }
 
+TEST(PlannersCli, ConnectivityOnThePaperStepModelIsRefusedBeforeSolving)
+{
+    // The paper's step model costs 8-connected steps only: a wider lattice is a bad option (one
+    // line, exit 2), while the exact cost plans with it.
+    for (const std::string planner : {"GridDijkstra", "GridAStar"})
+    {
+        const std::vector<std::string> common{"plan",
+                                              "--map",
+                                              wallsPng(),
+                                              "--legend",
+                                              "paper",
+                                              "--start",
+                                              "1,1",
+                                              "--goal",
+                                              "38,10",
+                                              "--planner",
+                                              planner,
+                                              "--set",
+                                              planner + ".connectivity=16"};
+        auto args = common;
+        args.insert(args.end(), {"--cost", "paper"});
+        const auto r = run(args);
+        EXPECT_EQ(r.code, 2) << describe(r);
+        EXPECT_EQ(r.out, "");
+        EXPECT_EQ(r.err, "terraplan: error: " + planner +
+                             ": connectivity 16 is not defined for the paper's step model (it costs 8-connected "
+                             "steps only); use connectivity 8, or the exact or slope cost\n")
+            << r.err;
+        args = common;
+        args.insert(args.end(), {"--cost", "exact"});
+        const auto ok = run(args);
+        EXPECT_EQ(ok.code, 0) << describe(ok);
+        EXPECT_NE(ok.out.find("Exact solution"), std::string::npos) << ok.out;
+    }
+}
+
 TEST(PlannersCli, BenchWithLazyPrmRecordsItsRunsAndGoesOn)
 {
     // Before: "terminate called after throwing an instance of 'ompl::Exception'", exit 134, no
