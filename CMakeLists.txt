@@ -44,6 +44,7 @@ set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
 # Arrows point one way: apps -> ompl_ext -> objectives -> state_spaces -> maps.
 add_subdirectory(maps)
+add_subdirectory(imagery)  # imagery -> maps: weighted road maps from images (terraplan weights)
 add_subdirectory(state_spaces)
 add_subdirectory(objectives)
 add_subdirectory(ompl_ext)
@@ -51,7 +52,7 @@ add_subdirectory(ompl_ext)
 # The umbrella target other OMPL programs link: terraplan::terraplan.
 add_library(terraplan INTERFACE)
 add_library(terraplan::terraplan ALIAS terraplan)
-target_link_libraries(terraplan INTERFACE terraplan_maps terraplan_state_spaces
+target_link_libraries(terraplan INTERFACE terraplan_maps terraplan_imagery terraplan_state_spaces
                       terraplan_objectives terraplan_ompl_ext)
 
 add_subdirectory(apps)

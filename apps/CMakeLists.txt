@@ -41,6 +41,7 @@ add_executable(terraplan_app
   VehicleTrack.cpp
   Version.cpp
   WarpInput.cpp
+  WeightsCommand.cpp
   main.cpp)
 set_target_properties(terraplan_app PROPERTIES OUTPUT_NAME terraplan)
 target_link_libraries(terraplan_app PRIVATE terraplan Boost::program_options GDAL::GDAL opencv_core opencv_imgproc

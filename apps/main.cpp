@@ -6,6 +6,7 @@
 #include "apps/ProgressLine.h"
 #include "apps/SynthCommand.h"
 #include "apps/Version.h"
+#include "apps/WeightsCommand.h"
 
 #include <terraplan/maps/GdalMessages.h>
 
@@ -27,6 +28,7 @@ namespace
         "  bench   run an experiment config with OMPL's Benchmark (terraplan bench --help)\n"
         "  merge   merge the results folders of an experiment's shards (terraplan merge --help)\n"
         "  synth   generate the synthetic demo maps (terraplan synth --help)\n"
+        "  weights a weighted road map from imagery and a road mask (terraplan weights --help)\n"
         "terraplan --version prints the versions of terraplan, OMPL, GDAL and OpenCV.\n";
 }
 
@@ -60,6 +62,8 @@ int main(int argc, char **argv)
             return terraplan::apps::mergeCommand(args);
         if (command == "synth")
             return terraplan::apps::synthCommand(args);
+        if (command == "weights")
+            return terraplan::apps::weightsCommand(args);
         std::cerr << "terraplan: error: unknown command '" << command << "'\n" << USAGE;
         return 2;
     }

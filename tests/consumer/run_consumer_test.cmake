@@ -39,7 +39,8 @@ step("install" ${CMAKE_COMMAND} --install ${BINARY_DIR} --prefix ${prefix})
 file(GLOB_RECURSE config ${prefix}/*/terraplanConfig.cmake)
 file(GLOB_RECURSE maps_lib ${prefix}/*/libterraplan_maps.so)
 foreach(f include/terraplan/ompl_ext/GridAStar.h include/terraplan/objectives/RoadCostObjective.h
-          include/terraplan/state_spaces/RoadSpace.h include/terraplan/maps/RoadMap.h bin/terraplan)
+          include/terraplan/state_spaces/RoadSpace.h include/terraplan/maps/RoadMap.h
+          include/terraplan/imagery/SurfaceRules.h bin/terraplan)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "install: ${prefix}/${f} is missing")
   endif()
