@@ -55,3 +55,8 @@ add_executable(search_report search_report.cpp)
 target_link_libraries(search_report PRIVATE terraplan)
 target_include_directories(search_report PRIVATE ${PROJECT_SOURCE_DIR})
 terraplan_warnings(search_report)
+
+# terraplan weights against a green/white reference map (README-weights.md's real data check).
+add_executable(weights_compare weights_compare.cpp)
+target_link_libraries(weights_compare PRIVATE GDAL::GDAL opencv_core opencv_imgproc opencv_imgcodecs)
+terraplan_warnings(weights_compare)

@@ -41,7 +41,8 @@ namespace terraplan
         /** \brief K-means (OpenCV, k-means++ centres from a seeded RNG: the same input gives
             the same classes) on the clusterFeatures, each standardised over the road pixels (a
             feature with no spread is left out). Classes are ordered by the sum of the
-            standardised vegetation and texture of their centres (brightness breaks ties),
+            standardised vegetation and half the standardised texture of their centres
+            (overgrown dearer than rough, rough dearer than smooth; brightness breaks ties),
             cheapest first, named surface1 .. surfaceK, weighted by defaultWeights(k) and
             coloured by rampColour. Throws std::invalid_argument for k out of range or fewer road
             pixels than k. */

@@ -38,6 +38,14 @@ terraplan_test(test_maps
   maps/test_text_file.cpp
   maps/test_text_number.cpp)
 target_link_libraries(test_maps PRIVATE GDAL::GDAL)  # test_cell_geometry checks against GDAL's transformations
+terraplan_test(test_imagery
+  imagery/SyntheticSurfaces.cpp
+  imagery/test_image_bands.cpp
+  imagery/test_surface_clusters.cpp
+  imagery/test_surface_features.cpp
+  imagery/test_surface_rules.cpp
+  imagery/test_weight_raster.cpp)
+target_link_libraries(test_imagery PRIVATE GDAL::GDAL)  # the synthetic scenes are written with GDAL
 terraplan_test(test_state_spaces
   state_spaces/test_raster_state_space.cpp
   state_spaces/test_road_validity_checker.cpp

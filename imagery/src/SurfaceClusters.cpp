@@ -115,11 +115,13 @@ terraplan::imagery::Classification terraplan::imagery::clusterSurfaces(const Sur
         for (std::size_t k = 0; k < m; ++k)
             out.classOf[k] = static_cast<std::uint8_t>(labels.at<int>(static_cast<int>(k)));
     }
-    // Order: vegetation + texture (standardised) ascending, then brightness, then the label.
+    // Order: vegetation + texture / 2 (standardised) ascending, then brightness, then the label.
     std::vector<int> order(static_cast<std::size_t>(options.k));
     std::iota(order.begin(), order.end(), 0);
+    // Vegetation counts twice as much as texture: an overgrown road is dearer than a rough one,
+    // a rough one dearer than a smooth one.
     auto score = [&](int c)
-    { return centres[static_cast<std::size_t>(c)][0] + centres[static_cast<std::size_t>(c)][2]; };
+    { return centres[static_cast<std::size_t>(c)][0] + 0.5 * centres[static_cast<std::size_t>(c)][2]; };
     std::stable_sort(order.begin(), order.end(),
                      [&](int a, int b)
                      {
