@@ -111,6 +111,7 @@ terraplan_test(test_apps apps/test_plan_cli.cpp apps/test_bench_cli.cpp apps/tes
                apps/test_vehicle_cli.cpp
                apps/test_queries_cli.cpp
                apps/test_query_file.cpp
+               apps/test_weights_cli.cpp imagery/SyntheticSurfaces.cpp
                ${PROJECT_SOURCE_DIR}/apps/AtomicFile.cpp
                ${PROJECT_SOURCE_DIR}/apps/PathFile.cpp
                ${PROJECT_SOURCE_DIR}/apps/CommandLine.cpp
