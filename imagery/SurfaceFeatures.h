@@ -31,6 +31,10 @@ namespace terraplan
         /** \brief The feature's name in rules files and messages ("ndvi", "exg", ...). */
         const char *featureName(Feature f);
 
+        /** \brief The least value feature \e f takes: -1 for ndvi, exg and vari, 0 for the others
+            (brightness, texture, width, slope). */
+        double featureLeast(Feature f);
+
         /** \brief The feature named \e name, or nothing. */
         std::optional<Feature> featureByName(const std::string &name);
 

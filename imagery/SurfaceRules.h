@@ -41,8 +41,10 @@ namespace terraplan
             WEIGHT is a number > 0 or `blocked`; R,G,B the preview colour (0-255 each); FEATURE
             one of ndvi, exg, vari, brightness, texture, width, slope; LO..HI a half-open range
             [LO, HI) with -inf and inf allowed; a feature a rule does not name takes any value.
-            The rules must partition the space of the features they name: a point that two
-            rules take (overlap) or none takes (gap) is refused, naming FILE:LINE and the place. */
+            The rules must partition the space of the features they name, from each feature's
+            least value (featureLeast: -1 for the indices, 0 for the others) to +inf: a point
+            that two rules take (overlap) or none takes (gap) is refused, naming FILE:LINE and
+            the place. (So a top range ends at inf: ndvi can be exactly 1.) */
         class SurfaceRules
         {
         public:

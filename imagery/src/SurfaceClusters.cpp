@@ -142,6 +142,7 @@ terraplan::imagery::Classification terraplan::imagery::clusterSurfaces(const Sur
         s.weight = weights[static_cast<std::size_t>(r)];
         s.colour = rampColour(r, options.k);
         std::ostringstream d;
+        d.setf(std::ios::fixed);
         d.precision(3);
         for (std::size_t j = 0; j < features.size(); ++j)
             d << (j ? " " : "") << featureName(features[j]) << " " << mean[j] + c[j] * sd[j];

@@ -17,6 +17,11 @@ const char *terraplan::imagery::featureName(Feature f)
     return NAMES[static_cast<int>(f)];
 }
 
+double terraplan::imagery::featureLeast(Feature f)
+{
+    return f == Feature::NDVI || f == Feature::EXG || f == Feature::VARI ? -1.0 : 0.0;
+}
+
 std::optional<terraplan::imagery::Feature> terraplan::imagery::featureByName(const std::string &name)
 {
     for (int i = 0; i < FEATURE_COUNT; ++i)

@@ -121,17 +121,18 @@ namespace
     void checkPartition(const std::vector<SurfaceRule> &rules, const std::vector<Feature> &features,
                         const std::string &source, int lastLine)
     {
-        std::vector<std::vector<double>> cuts;  // per named feature: -inf, the bounds, inf
+        std::vector<std::vector<double>> cuts;  // per named feature: its least value, the bounds above, inf
         double boxes = 1.0;
         for (Feature f : features)
         {
-            std::vector<double> c{-HUGE_VAL, HUGE_VAL};
+            // Values below the feature's least value never occur: no rule need cover them.
+            const double least = terraplan::imagery::featureLeast(f);
+            std::vector<double> c{least, HUGE_VAL};
             for (const auto &r : rules)
                 if (const auto &range = r.ranges[static_cast<int>(f)])
-                {
-                    c.push_back(range->lo);
-                    c.push_back(range->hi);
-                }
+                    for (double b : {range->lo, range->hi})
+                        if (b > least)
+                            c.push_back(b);
             std::sort(c.begin(), c.end());
             c.erase(std::unique(c.begin(), c.end()), c.end());
             boxes *= static_cast<double>(c.size() - 1);

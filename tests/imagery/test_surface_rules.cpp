@@ -57,7 +57,19 @@ TEST(SurfaceRules, RefusesAGapNamingTheFileTheLineAndThePlace)
         "gravel 5 230,200,0 exg=-inf..0.1 texture=0.06..inf\n"
         "green 20 255,255,255 exg=0.1..inf\n");
     EXPECT_NE(msg.find("r.rules:3:"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("no rule covers exg in [-inf, 0.1) and texture in [0.05, 0.06)"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("no rule covers exg in [-1, 0.1) and texture in [0.05, 0.06)"), std::string::npos) << msg;
+}
+
+TEST(SurfaceRules, NoRuleNeedCoverValuesBelowAFeaturesLeast)
+{
+    // Widths and textures are >= 0, the indices >= -1: [0, ...) and [-1, ...) start the partition.
+    EXPECT_EQ(parseError("narrow 9 0,0,0 width=0..4\nwide 1 0,0,0 width=4..inf\n"), "(no error)");
+    EXPECT_EQ(parseError("bare 1 0,0,0 exg=-1..0.1\ngreen 9 0,0,0 exg=0.1..inf\n"), "(no error)");
+    EXPECT_NE(parseError("bare 1 0,0,0 exg=-0.5..0.1\ngreen 9 0,0,0 exg=0.1..inf\n").find("exg in [-1, -0.5)"),
+              std::string::npos);
+    // ndvi can be exactly 1: a top range must end at inf.
+    EXPECT_NE(parseError("bare 1 0,0,0 ndvi=-1..0.3\ngreen 9 0,0,0 ndvi=0.3..1\n").find("ndvi in [1, inf)"),
+              std::string::npos);
 }
 
 TEST(SurfaceRules, RefusesAnOverlapNamingBothLines)
