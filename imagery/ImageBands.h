@@ -24,7 +24,8 @@ namespace terraplan
 
         /** \brief The bands of an image read for surface features, as reflectance-like values:
             8-bit bands / 255, 16-bit / 65535 (signed 16-bit / 32767), 32-bit integers / their
-            maximum, floating-point bands as they are (taken as reflectance in [0, 1]). */
+            maximum, floating-point bands as they are (taken as reflectance in [0, 1]). A band's
+            nodata value and non-finite values are NaN. */
         struct ImageBands
         {
             int width{0};              ///< [cells]

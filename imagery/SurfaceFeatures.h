@@ -78,7 +78,9 @@ namespace terraplan
         /** \brief The features of the road pixels (\e road, one per cell of \e bands' grid):
             NDVI when \e bands has near-infrared, ExG, VARI, brightness, texture, width; slope
             when \e slope (a grade per cell, NaN without data) is given. Throws
-            std::invalid_argument for a window that is even, < 3 or > 101. */
+            std::invalid_argument for a window that is even, < 3 or > 101, and MapError naming
+            the image when a road pixel has no image data (NaN in a band: nodata), with their
+            count and the first one. */
         SurfaceFeatures computeFeatures(const ImageBands &bands, const std::vector<bool> &road,
                                         const FeatureOptions &options, const std::vector<float> *slope = nullptr);
     }  // namespace imagery

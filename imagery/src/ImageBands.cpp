@@ -95,17 +95,10 @@ namespace
         const float scale = static_cast<float>(1.0 / scaleOf(b->GetRasterDataType()));
         int has = 0;
         const double noData = b->GetNoDataValue(&has);
-        for (std::size_t i = 0; i < v.size(); ++i)
-        {
-            if (has && v[i] == static_cast<float>(noData))
-                throw MapError(path, "band " + std::to_string(band) + " has its nodata value at pixel (" +
-                                         std::to_string(i % w) + ", " + std::to_string(i / w) +
-                                         "); every pixel of the image must have data");
-            if (!std::isfinite(v[i]))
-                throw MapError(path, "band " + std::to_string(band) + " is not finite at pixel (" +
-                                         std::to_string(i % w) + ", " + std::to_string(i / w) + ")");
-            v[i] *= scale;
-        }
+        // Nodata and non-finite values become NaN: off the road they do not matter, on it
+        // computeFeatures refuses them.
+        for (float &x : v)
+            x = (has && x == static_cast<float>(noData)) || !std::isfinite(x) ? std::nanf("") : x * scale;
         return v;
     }
 }  // namespace

@@ -1,6 +1,7 @@
 #include <terraplan/imagery/SurfaceFeatures.h>
 
 #include <terraplan/maps/DistanceTransform.h>
+#include <terraplan/maps/MapError.h>
 
 #include <algorithm>
 #include <cmath>
@@ -115,6 +116,24 @@ terraplan::imagery::SurfaceFeatures terraplan::imagery::computeFeatures(const Im
         if (road[i])
             f.roadCells.push_back(static_cast<maps::CellIndex>(i));
     const std::size_t m = f.roadCells.size();
+    {
+        std::size_t missing = 0, first = 0;
+        for (std::size_t k = m; k-- > 0;)
+        {
+            const std::size_t i = f.roadCells[k];
+            if (std::isnan(bands.red[i]) || std::isnan(bands.green[i]) || std::isnan(bands.blue[i]) ||
+                (bands.hasNir() && std::isnan(bands.nir[i])))
+            {
+                ++missing;
+                first = i;
+            }
+        }
+        if (missing)
+            throw maps::MapError(bands.source, "has no data (nodata or not finite) at " + std::to_string(missing) +
+                                                   " road pixel(s) of the mask, the first at (" +
+                                                   std::to_string(first % w) + ", " + std::to_string(first / w) +
+                                                   "); every road pixel needs image data");
+    }
     auto &ndviV = f.values[static_cast<int>(Feature::NDVI)];
     auto &exgV = f.values[static_cast<int>(Feature::EXG)];
     auto &variV = f.values[static_cast<int>(Feature::VARI)];

@@ -1,9 +1,12 @@
 #include <terraplan/imagery/ImageBands.h>
+#include <terraplan/imagery/SurfaceFeatures.h>
 
 #include "tests/imagery/SyntheticSurfaces.h"
 #include "tests/support/TestRasters.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 using namespace terraplan;
 
@@ -101,4 +104,30 @@ TEST(ImageBands, NamesAMissingFile)
     const std::string msg =
         test::mapErrorOf([&] { imagery::readImageBands(missing, {}, frameOf(scene.mask), scene.mask); });
     EXPECT_NE(msg.find(missing), std::string::npos) << msg;
+}
+
+TEST(ImageBands, NodataOffTheRoadIsFineOnTheRoadRefused)
+{
+    // 16 x 16, three bands, nodata 0 at pixel (0, 0); the road is the right half.
+    const int n = 16 * 16;
+    std::vector<double> v(3 * n, 100.0);
+    for (int b = 0; b < 3; ++b)
+        v[static_cast<std::size_t>(b * n)] = 0.0;
+    const std::string image = test::writeTiledTiff("nodata_image.tif", 16, 16, 3, "Byte", v, 16, 0.0);
+    std::vector<std::uint8_t> maskPixels(n, 0);
+    std::vector<bool> road(n, false);
+    for (int i = 0; i < n; ++i)
+        if (i % 16 >= 8)
+            maskPixels[static_cast<std::size_t>(i)] = 255, road[static_cast<std::size_t>(i)] = true;
+    const std::string mask = test::writeImage("nodata_mask.png", 16, 16, 1, maskPixels);
+    const auto bands = imagery::readImageBands(image, {}, frameOf(mask), mask);
+    EXPECT_TRUE(std::isnan(bands.red[0]));
+    EXPECT_FLOAT_EQ(bands.red[1], 100.f / 255.f);
+    EXPECT_EQ(imagery::computeFeatures(bands, road, {}).roadCells.size(), 128u);
+    road[0] = true;
+    const std::string msg = test::mapErrorOf([&] { imagery::computeFeatures(bands, road, {}); });
+    EXPECT_NE(
+        msg.find(image + ": has no data (nodata or not finite) at 1 road pixel(s) of the mask, the first at (0, 0)"),
+        std::string::npos)
+        << msg;
 }
