@@ -70,9 +70,10 @@ namespace terraplan
 
         /** \brief Road width [m] of every cell of a mask (0 off the road): 2 x the distance to the
             nearest non-road cell or the grid's edge (maps::distanceToBlocked) at the ridge cells
-            (no 8-neighbour farther from the edge), each painting the disc (ellipse on rectangular
-            cells) of that radius [m] with its width; every road cell keeps the largest width
-            painted on it and at least twice its own distance. */
+            (a local maximum of that distance across one of the four directions: horizontal,
+            vertical, the two diagonals), each painting the disc (an ellipse in cells on
+            rectangular cells) of that radius [m] with its width; every road cell keeps the
+            largest width painted on it, at least twice its own distance. */
         std::vector<float> roadWidth(int width, int height, const std::vector<bool> &road, maps::CellSize cell);
 
         /** \brief The features of the road pixels (\e road, one per cell of \e bands' grid):

@@ -68,17 +68,20 @@ std::vector<float> terraplan::imagery::roadWidth(int width, int height, const st
             const std::size_t i = static_cast<std::size_t>(y) * width + x;
             if (!road[i])
                 continue;
-            bool ridge = true;
-            for (int dy = -1; dy <= 1 && ridge; ++dy)
-                for (int dx = -1; dx <= 1; ++dx)
+            // A ridge cell is a local maximum of the distance across at least one of the four
+            // directions (the centre line of a road of any orientation, also where the road
+            // widens or narrows along it); outside the grid counts as distance 0.
+            auto at = [&](int xx, int yy) -> float {
+                return xx >= 0 && yy >= 0 && xx < width && yy < height ? d[static_cast<std::size_t>(yy) * width + xx]
+                                                                       : 0.f;
+            };
+            bool ridge = false;
+            for (const auto &e :
+                 {std::make_pair(1, 0), std::make_pair(0, 1), std::make_pair(1, 1), std::make_pair(1, -1)})
+                if (d[i] >= at(x + e.first, y + e.second) && d[i] >= at(x - e.first, y - e.second))
                 {
-                    const int xx = x + dx, yy = y + dy;
-                    if ((dx || dy) && xx >= 0 && yy >= 0 && xx < width && yy < height &&
-                        d[static_cast<std::size_t>(yy) * width + xx] > d[i])
-                    {
-                        ridge = false;
-                        break;
-                    }
+                    ridge = true;
+                    break;
                 }
             if (!ridge)
                 continue;

@@ -49,6 +49,26 @@ TEST(SurfaceFeatures, WidthOfAStripOnRectangularCellsIsItsWidthInMetres)
         EXPECT_FLOAT_EQ(cw[7 * w + x], 6.f);
 }
 
+TEST(SurfaceFeatures, WidthOfAWideningRoadReachesItsEdges)
+{
+    // A wedge: rows 15 - h .. 15 + h with h = 3 + x / 10 cells, 1 m cells. Its centre line is no
+    // 8-neighbourhood maximum (the road widens along it), but a maximum across it.
+    const int w = 80, h = 31;
+    std::vector<bool> road(static_cast<std::size_t>(w) * h, false);
+    for (int x = 0; x < w; ++x)
+        for (int y = 15 - (3 + x / 10); y <= 15 + (3 + x / 10); ++y)
+            road[static_cast<std::size_t>(y) * w + x] = true;
+    const auto width = imagery::roadWidth(w, h, road, 1.0);
+    // Column 45 holds 15 rows (8 .. 22); discs centred a little further on, where the road holds
+    // 17 rows, reach it too: every cell of the column, edges included, is 15 to 17 cells wide
+    // (not the 1 cell twice its own distance would give at the edge).
+    for (int y = 8; y <= 22; ++y)
+    {
+        EXPECT_GE(width[static_cast<std::size_t>(y) * w + 45], 15.f) << y;
+        EXPECT_LE(width[static_cast<std::size_t>(y) * w + 45], 17.f) << y;
+    }
+}
+
 TEST(SurfaceFeatures, TextureIsTheStandardDeviationOverTheWindowsRoadPixels)
 {
     // 9 x 9 image, road everywhere but column 8; brightness alternates 0.2 / 0.6 by column on
