@@ -72,8 +72,9 @@ namespace terraplan
             nearest non-road cell or the grid's edge (maps::distanceToBlocked) at the ridge cells
             (a local maximum of that distance across one of the four directions: horizontal,
             vertical, the two diagonals), each painting the disc (an ellipse in cells on
-            rectangular cells) of that radius [m] with its width; every road cell keeps the
-            largest width painted on it, at least twice its own distance. */
+            rectangular cells) of that radius [m], at most 32 cells along each axis, with its
+            width; every road cell keeps the largest width painted on it, at least twice its
+            own distance. Exact for roads up to 64 cells wide. */
         std::vector<float> roadWidth(int width, int height, const std::vector<bool> &road, maps::CellSize cell);
 
         /** \brief The features of the road pixels (\e road, one per cell of \e bands' grid):

@@ -9,9 +9,12 @@
 
 namespace
 {
+    /** The farthest a ridge cell paints its width [cells along each axis]. */
+    constexpr int MAX_PAINT = 32;
+
     const char *const NAMES[terraplan::imagery::FEATURE_COUNT] = {"ndvi",    "exg",   "vari", "brightness",
                                                                   "texture", "width", "slope"};
-}
+}  // namespace
 
 const char *terraplan::imagery::featureName(Feature f)
 {
@@ -69,8 +72,9 @@ std::vector<float> terraplan::imagery::roadWidth(int width, int height, const st
             if (!road[i])
                 continue;
             // A ridge cell is a local maximum of the distance across at least one of the four
-            // directions (the centre line of a road of any orientation, also where the road
-            // widens or narrows along it); outside the grid counts as distance 0.
+            // directions, not less than both neighbours and more than one (the centre line of a
+            // road of any orientation, also where the road widens or narrows along it, and not
+            // every cell along a straight road); outside the grid counts as distance 0.
             auto at = [&](int xx, int yy) -> float {
                 return xx >= 0 && yy >= 0 && xx < width && yy < height ? d[static_cast<std::size_t>(yy) * width + xx]
                                                                        : 0.f;
@@ -78,17 +82,24 @@ std::vector<float> terraplan::imagery::roadWidth(int width, int height, const st
             bool ridge = false;
             for (const auto &e :
                  {std::make_pair(1, 0), std::make_pair(0, 1), std::make_pair(1, 1), std::make_pair(1, -1)})
-                if (d[i] >= at(x + e.first, y + e.second) && d[i] >= at(x - e.first, y - e.second))
+            {
+                const float a = at(x + e.first, y + e.second), b = at(x - e.first, y - e.second);
+                if (d[i] >= a && d[i] >= b && (d[i] > a || d[i] > b))
                 {
                     ridge = true;
                     break;
                 }
+            }
             if (!ridge)
                 continue;
             // The disc of radius d[i] [m] round the ridge cell's centre: cells whose centres lie
             // strictly inside it (on rectangular cells an ellipse in cells).
             const double r = d[i];
-            const int rx = static_cast<int>(std::ceil(r / cell.dx)), ry = static_cast<int>(std::ceil(r / cell.dy));
+            // At most MAX_PAINT cells either way: exact for roads up to 2 x MAX_PAINT cells wide;
+            // in wider areas (squares, yards) the cells farther from a ridge keep twice their
+            // own distance, and the cost stays linear in the ridge's length.
+            const int rx = std::min(MAX_PAINT, static_cast<int>(std::ceil(r / cell.dx)));
+            const int ry = std::min(MAX_PAINT, static_cast<int>(std::ceil(r / cell.dy)));
             const float w = 2.f * d[i];
             for (int yy = std::max(0, y - ry); yy <= std::min(height - 1, y + ry); ++yy)
                 for (int xx = std::max(0, x - rx); xx <= std::min(width - 1, x + rx); ++xx)
