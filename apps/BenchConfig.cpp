@@ -246,9 +246,7 @@ namespace
                                         "counter-clockwise)");
                 }
             }
-            if (vehicle.isPoint())
-                return;
-            for (const auto &p : c_.planners)
+            for (const auto &p : c_.planners)  // the point refuses LatticeSE2
             {
                 const std::string refusal = vehiclePlannerRefusal(p.type, vehicle);
                 if (!refusal.empty())

@@ -183,9 +183,11 @@ namespace
                 throw std::invalid_argument("--path-cells is for the point robot's paths (a " + vehicle.name +
                                             "'s path has states with headings)");
         }
+        else if (const std::string refusal = vehiclePlannerRefusal(o.planner, vehicle); !refusal.empty())
+            throw std::invalid_argument(refusal);  // LatticeSE2 without a vehicle
         if (vm.count("time"))
             o.time = timeLimitArgument("--time", vm["time"].as<std::string>());
-        else if (o.planner == "GridDijkstra" || o.planner == "GridAStar")
+        else if (o.planner == "GridDijkstra" || o.planner == "GridAStar" || o.planner == "LatticeSE2")
             o.time = std::numeric_limits<double>::infinity();  // a complete search ends by itself
         if (vm.count("iterations"))
         {

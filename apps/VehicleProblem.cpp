@@ -105,7 +105,9 @@ std::string terraplan::apps::pointPlannerRefusal(const std::string &type, const 
 std::string terraplan::apps::vehiclePlannerRefusal(const std::string &type, const state_spaces::VehicleModel &vehicle)
 {
     if (vehicle.isPoint())
-        return {};
+        return type == "LatticeSE2" ? "LatticeSE2 plans for a vehicle in SE(2) (headings and turning radius); give "
+                                      "--vehicle car or a vehicle file, or use GridAStar for the point robot"
+                                    : std::string();
     if (plansForPointOnly(type))
         return pointPlannerRefusal(type, vehicle.name);
     // OMPL 1.5.2's planners that never return on the vehicle spaces (measured: no crash guard

@@ -51,7 +51,8 @@ namespace terraplan
         std::string pointPlannerRefusal(const std::string &type, const std::string &vehicle);
 
         /** \brief Empty when \e type may plan for \e vehicle, else the one line saying why not:
-            the grid planners plan for points (pointPlannerRefusal), OMPL 1.5.2's AITstar never
+            LatticeSE2 plans for vehicles only (refused for the point), the grid planners plan for
+            points (pointPlannerRefusal), OMPL 1.5.2's AITstar never
             stops on the vehicle spaces, its BITstar and ABITstar never stop and its LBTRRT aborts on
             a forward-only (Dubins) vehicle. */
         std::string vehiclePlannerRefusal(const std::string &type, const state_spaces::VehicleModel &vehicle);

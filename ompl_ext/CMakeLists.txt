@@ -10,6 +10,7 @@ terraplan_library(ompl_ext
     src/GridPlanner.cpp
     src/GuardedPlanner.cpp
     src/LatticeQuery.cpp
+    src/LatticeSE2.cpp
     src/NIACO.cpp
     src/LatticeProblem.cpp
     src/PathSimplification.cpp
@@ -18,6 +19,7 @@ terraplan_library(ompl_ext
     src/SolutionPlannerData.cpp
     src/StatusReason.cpp
     src/anyangle/PathRefinement.cpp
+    src/lattice/RelaxedMoves.cpp
     src/niaco/HopFlood.cpp
     src/niaco/Pheromone.cpp
     src/niaco/Workspace.cpp
@@ -30,6 +32,7 @@ terraplan_library(ompl_ext
     GridDijkstra.h
     GridPlanner.h
     GuardedPlanner.h
+    LatticeSE2.h
     NIACO.h
     PathSimplification.h
     PlannerFigures.h

@@ -75,6 +75,7 @@ terraplan_test(test_ompl_ext
   ompl_ext/test_every_planner.cpp
   ompl_ext/test_terrain_planning.cpp
   ompl_ext/test_vehicle_planning.cpp
+  ompl_ext/test_lattice_se2.cpp
   ompl_ext/search/SearchLattices.cpp
   ompl_ext/search/test_grid_search.cpp
   ompl_ext/search/test_dijkstra_queue.cpp

@@ -3,6 +3,7 @@
 #include <terraplan/ompl_ext/GridAnyAngle.h>
 #include <terraplan/ompl_ext/GridPlanner.h>
 #include <terraplan/ompl_ext/GuardedPlanner.h>
+#include <terraplan/ompl_ext/LatticeSE2.h>
 #include <terraplan/ompl_ext/NIACO.h>
 
 #include <ompl/base/ProblemDefinition.h>
@@ -49,6 +50,12 @@ terraplan::ompl_ext::PlannerFigures terraplan::ompl_ext::plannerFigures(const om
         f.memoryBytes = anyAngle->memoryBytes();
         f.memoryReported = true;
         f.expansions = anyAngle->expansions();
+    }
+    else if (const auto *lattice = plannerAs<LatticeSE2>(planner))
+    {
+        f.memoryBytes = lattice->memoryBytes();
+        f.memoryReported = true;
+        f.expansions = lattice->expansions();
     }
     else if (const auto *niaco = plannerAs<NIACO>(planner))
     {

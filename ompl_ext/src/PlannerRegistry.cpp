@@ -4,6 +4,7 @@
 #include <terraplan/ompl_ext/GridAnyAngle.h>
 #include <terraplan/ompl_ext/GridDijkstra.h>
 #include <terraplan/ompl_ext/GuardedPlanner.h>
+#include <terraplan/ompl_ext/LatticeSE2.h>
 #include <terraplan/ompl_ext/NIACO.h>
 #include <terraplan/ompl_ext/src/CheckedParam.h>
 
@@ -66,6 +67,7 @@ terraplan::ompl_ext::PlannerRegistry::PlannerRegistry()
     add("GridAStar", alloc<GridAStar>());
     add("GridAnyAngle", alloc<GridAnyAngle>());
     add("NIACO", alloc<NIACO>());
+    add("LatticeSE2", alloc<LatticeSE2>());  // vehicles (SE(2)) only
     add("RRT", alloc<og::RRT>());
     add("RRTConnect", alloc<og::RRTConnect>());
     add("RRTstar", alloc<og::RRTstar>());

@@ -45,6 +45,10 @@ namespace
         well under a millisecond, so this holds under ASan too). */
     const std::set<std::string> EXACT = {"GridDijkstra", "GridAStar", "GridAnyAngle", "NIACO"};
 
+    /** Planners for vehicles (SE(2)) only: on these 2D problems they refuse with INVALID_START
+        and say why (test_vehicle_planning.cpp runs them on a vehicle problem). */
+    const std::set<std::string> VEHICLE_ONLY = {"LatticeSE2"};
+
     constexpr double TIME = 0.2;  // [s] per planner and problem
 
     /** 30 x 20 open roads (a few blocked cells) over a Gaussian hill whose flanks are steeper
@@ -123,6 +127,11 @@ namespace
             const ob::PlannerStatus status = runOne(name, si, make(), text);
             std::cout << what << "  " << name << ": " << text << std::endl;
             const auto type = static_cast<ob::PlannerStatus::StatusType>(status);
+            if (VEHICLE_ONLY.count(name))
+            {
+                EXPECT_EQ(type, ob::PlannerStatus::INVALID_START) << name << ": " << text;
+                continue;
+            }
             EXPECT_NE(type, ob::PlannerStatus::UNKNOWN) << name;
             EXPECT_EQ(text.find("Unknown status"), std::string::npos) << name << ": " << text;
             // The problem is valid and solvable: no complaint about start, goal or goal type.

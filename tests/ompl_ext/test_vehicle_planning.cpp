@@ -8,6 +8,7 @@
 #include <terraplan/ompl_ext/GridAStar.h>
 #include <terraplan/ompl_ext/GridDijkstra.h>
 #include <terraplan/ompl_ext/GuardedPlanner.h>
+#include <terraplan/ompl_ext/LatticeSE2.h>
 #include <terraplan/ompl_ext/NIACO.h>
 #include <terraplan/ompl_ext/PlannerRegistry.h>
 #include <terraplan/ompl_ext/StatusReason.h>
@@ -483,6 +484,56 @@ TEST(VehiclePlanning, HairpinForwardOnlyCannotReedsSheppReverses)
     EXPECT_TRUE(car.visits(66, 4, 80, 24));  // it turned in the bay
 }
 
+TEST(VehiclePlanning, LatticeNarrowRoadGoesRoundAndAloneReportsUnreachable)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    const PointPlan point(narrowLaneMap(true), 10.5, 29.5, 150.5, 29.5);
+    {
+        VehicleProblem car(narrowLaneMap(true), ss::carVehicle(), 10.5, 29.5, 0.0, 150.5, 29.5, 0.0);
+        te::LatticeSE2 planner(car.si);
+        planner.setProblemDefinition(car.pdef);
+        ASSERT_EQ(planner.solve(20.0), ob::PlannerStatus::EXACT_SOLUTION);
+        car.expectValidSolution("LatticeSE2");
+        EXPECT_TRUE(car.path().check());
+        EXPECT_TRUE(car.visits(50, 2, 110, 14));
+        EXPECT_FALSE(car.visits(50, 14, 110, 60));
+        const double sum = car.motionCostSum();
+        EXPECT_NEAR(car.path().cost(car.opt).value(), sum, 1e-9 * sum);
+        EXPECT_NEAR(planner.bestCost(), sum, 1e-9 * sum);
+        EXPECT_GT(sum, point.cost + 2 * 5.0);
+    }
+    // Without the top road: the lattice is exhausted, "goal unreachable" (not a time-out).
+    VehicleProblem car(narrowLaneMap(false), ss::carVehicle(), 10.5, 29.5, 0.0, 150.5, 29.5, 0.0);
+    te::LatticeSE2 planner(car.si);
+    planner.setProblemDefinition(car.pdef);
+    EXPECT_EQ(planner.solve(20.0), ob::PlannerStatus::ABORT);
+    EXPECT_EQ(planner.statusReason(), "goal unreachable");
+    EXPECT_FALSE(car.pdef->hasSolution());
+}
+
+TEST(VehiclePlanning, LatticeHairpinForwardOnlyReportsNoneReedsSheppReverses)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    {
+        VehicleProblem car(hairpinMap(), forwardCar(), 30.0, 28.0, 0.0, 15.0, 28.0, 180.0);
+        te::LatticeSE2 planner(car.si);
+        planner.setProblemDefinition(car.pdef);
+        EXPECT_EQ(planner.solve(20.0), ob::PlannerStatus::ABORT);  // exhausted, quickly
+        EXPECT_EQ(planner.statusReason(), "goal unreachable");
+        EXPECT_FALSE(car.pdef->hasSolution());
+    }
+    VehicleProblem car(hairpinMap(), ss::carVehicle(), 30.0, 28.0, 0.0, 15.0, 28.0, 180.0);
+    te::LatticeSE2 planner(car.si);
+    planner.setProblemDefinition(car.pdef);
+    ASSERT_EQ(planner.solve(20.0), ob::PlannerStatus::EXACT_SOLUTION);
+    car.expectValidSolution("LatticeSE2");
+    EXPECT_TRUE(car.path().check());
+    EXPECT_GT(car.reversingLength(), 0.5);
+    EXPECT_TRUE(car.visits(66, 4, 80, 24));
+    const double sum = car.motionCostSum();
+    EXPECT_NEAR(planner.bestCost(), sum, 1e-9 * sum);
+}
+
 // ---------------------------------------------------------------------------------------------
 // The planner contract over SE(2) (as test_planner_contract.cpp for points)
 
@@ -522,7 +573,7 @@ protected:
     }
 };
 
-using VehiclePlanners = ::testing::Types<og::RRTstar, og::RRTConnect, og::BITstar>;
+using VehiclePlanners = ::testing::Types<og::RRTstar, og::RRTConnect, og::BITstar, te::LatticeSE2>;
 TYPED_TEST_SUITE(VehicleContract, VehiclePlanners);
 
 TYPED_TEST(VehicleContract, SolveSolveAgainClearSolve)
