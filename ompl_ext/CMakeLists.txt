@@ -18,6 +18,7 @@ terraplan_library(ompl_ext
     src/SolutionPlannerData.cpp
     src/StatusReason.cpp
     src/anyangle/PathRefinement.cpp
+    src/lattice/LowerBoundField.cpp
     src/niaco/HopFlood.cpp
     src/niaco/Pheromone.cpp
     src/niaco/Workspace.cpp

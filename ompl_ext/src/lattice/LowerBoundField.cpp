@@ -1,0 +1,282 @@
+#include <terraplan/ompl_ext/src/lattice/LowerBoundField.h>
+
+#include <terraplan/maps/DistanceTransform.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace terraplan
+{
+    namespace ompl_ext
+    {
+        namespace detail
+        {
+            namespace lattice
+            {
+                namespace
+                {
+                    constexpr double INF = std::numeric_limits<double>::infinity();
+                    constexpr float FINF = std::numeric_limits<float>::infinity();
+
+                    /** Heap order: the smallest value on top. */
+                    struct Later
+                    {
+                        bool operator()(const std::pair<double, std::uint32_t> &a,
+                                        const std::pair<double, std::uint32_t> &b) const
+                        {
+                            return a.first > b.first;
+                        }
+                    };
+                }  // namespace
+
+                LowerBoundField::LowerBoundField(unsigned width, unsigned height,
+                                                 std::function<float(std::uint32_t)> weight,
+                                                 std::vector<RelaxedMove> moves)
+                    : width_(width), height_(height)
+                {
+                    if (width == 0 || height == 0)
+                        throw std::invalid_argument("LowerBoundField: empty map");
+                    // The border: as wide as any cell or end offset reaches, so that from a cell
+                    // inside the map every offset stays inside the padded arrays.
+                    int reach = 0;
+                    for (const RelaxedMove &m : moves)
+                    {
+                        if (!(m.weightedMetres >= 0.0) || !std::isfinite(m.weightedMetres) || m.cells.empty())
+                            throw std::invalid_argument(
+                                "LowerBoundField: a move needs a finite weightedMetres >= 0 and its cells");
+                        reach = std::max({reach, std::abs(m.dx), std::abs(m.dy)});
+                        for (const auto &c : m.cells)
+                            reach = std::max({reach, std::abs(c[0]), std::abs(c[1])});
+                    }
+                    pad_ = static_cast<unsigned>(reach);
+                    stride_ = static_cast<std::size_t>(width_) + 2 * pad_;
+                    const std::size_t rows = static_cast<std::size_t>(height_) + 2 * pad_;
+                    weight_.assign(stride_ * rows, FINF);
+                    double least = INF;
+                    for (std::uint32_t y = 0; y < height_; ++y)
+                        for (std::uint32_t x = 0; x < width_; ++x)
+                        {
+                            const std::uint32_t c = y * width_ + x;
+                            float w = weight(c);
+                            if (std::isnan(w) || w < 0.f)
+                                throw std::invalid_argument("LowerBoundField: weight of cell " + std::to_string(c) +
+                                                            " is negative or NaN");
+                            weight_[padded(c)] = w;
+                            if (w < FINF)
+                                least = std::min(least, static_cast<double>(w));
+                        }
+                    minWeight_ = std::isfinite(least) ? least : 0.0;
+                    value_.assign(weight_.size(), INF);
+
+                    // Group by displacement; within a group, one move per distinct set of cells
+                    // (the least weightedMetres), by increasing weightedMetres.
+                    std::map<std::pair<int, int>, std::map<std::vector<std::array<int, 2>>, double>> byEnd;
+                    for (RelaxedMove &m : moves)
+                    {
+                        std::sort(m.cells.begin(), m.cells.end());
+                        m.cells.erase(std::unique(m.cells.begin(), m.cells.end()), m.cells.end());
+                        auto &sets = byEnd[{m.dx, m.dy}];
+                        auto it = sets.find(m.cells);
+                        if (it == sets.end())
+                            sets.emplace(m.cells, m.weightedMetres);
+                        else
+                            it->second = std::min(it->second, m.weightedMetres);
+                    }
+                    const auto linear = [this](int dx, int dy)
+                    { return static_cast<std::int64_t>(dy) * static_cast<std::int64_t>(stride_) + dx; };
+                    for (const auto &[end, sets] : byEnd)
+                    {
+                        std::vector<std::pair<double, const std::vector<std::array<int, 2>> *>> order;
+                        for (const auto &[cells, metres] : sets)
+                            order.emplace_back(metres, &cells);
+                        std::stable_sort(order.begin(), order.end(),
+                                         [](const auto &a, const auto &b) { return a.first < b.first; });
+                        Group g{linear(end.first, end.second), order.front().first,
+                                static_cast<std::uint32_t>(moves_.size()), static_cast<std::uint32_t>(order.size())};
+                        for (const auto &[metres, cells] : order)
+                        {
+                            // Cells far from both ends first: there a narrow road is blocked soonest
+                            // (both end cells are usually free), so blocked moves stop early.
+                            std::vector<std::array<int, 2>> c = *cells;
+                            const auto away = [&end](const std::array<int, 2> &o)
+                            {
+                                const int a = std::max(std::abs(o[0]), std::abs(o[1]));
+                                const int b = std::max(std::abs(o[0] - end.first), std::abs(o[1] - end.second));
+                                return std::min(a, b);
+                            };
+                            std::stable_sort(c.begin(), c.end(),
+                                             [&](const auto &a, const auto &b) { return away(a) > away(b); });
+                            moves_.push_back({metres, static_cast<std::uint32_t>(offsets_.size()),
+                                              static_cast<std::uint32_t>(c.size())});
+                            for (const auto &o : c)
+                                offsets_.push_back(linear(o[0], o[1]));
+                        }
+                        groups_.push_back(g);
+                    }
+                }
+
+                void LowerBoundField::blockTightCells(maps::CellSize cell, double radius, unsigned subdivisions)
+                {
+                    if (!(radius > 0.0))
+                        return;
+                    if (subdivisions == 0)
+                        throw std::invalid_argument("LowerBoundField::blockTightCells: subdivisions must be >= 1");
+                    const unsigned s = subdivisions;
+                    const int fw = static_cast<int>(width_ * s), fh = static_cast<int>(height_ * s);
+                    std::vector<std::uint8_t> blocked(static_cast<std::size_t>(fw) * fh);
+                    for (int y = 0; y < fh; ++y)
+                        for (int x = 0; x < fw; ++x)
+                        {
+                            const std::uint32_t c = static_cast<std::uint32_t>(y / s) * width_ + x / s;
+                            blocked[static_cast<std::size_t>(y) * fw + x] = !(weight_[padded(c)] < FINF);
+                        }
+                    const maps::CellSize fine{cell.dx / s, cell.dy / s};
+                    const std::vector<float> d = maps::distanceToBlocked(fw, fh, blocked, fine);
+                    // Any point of a sub-cell is within its half diagonal of the sub-cell's centre,
+                    // and the distance is 1-Lipschitz: the sub-cell's best is at most d + half.
+                    // The margin covers the float rounding of d.
+                    const double half = 0.5 * std::hypot(fine.dx, fine.dy);
+                    const double margin = 1e-6 * (radius + half) + 1e-9;
+                    for (std::uint32_t y = 0; y < height_; ++y)
+                        for (std::uint32_t x = 0; x < width_; ++x)
+                        {
+                            const std::uint32_t c = y * width_ + x;
+                            float &w = weight_[padded(c)];
+                            if (!(w < FINF))
+                                continue;
+                            double best = 0.0;
+                            for (unsigned j = 0; j < s; ++j)
+                                for (unsigned i = 0; i < s; ++i)
+                                    best = std::max(best, static_cast<double>(
+                                                              d[static_cast<std::size_t>(y * s + j) * fw + x * s + i]));
+                            if (best + half + margin < radius)
+                                w = FINF;
+                        }
+                }
+
+                double LowerBoundField::edgeCost(const Group &g, std::size_t v) const
+                {
+                    const float *w = weight_.data() + v;
+                    double best = INF;
+                    const Move *m = moves_.data() + g.firstMove;
+                    const Move *end = m + g.moveCount;
+                    for (; m != end; ++m)
+                    {
+                        // Moves by increasing weightedMetres: none after this one can do better.
+                        if (m->weightedMetres * minWeight_ >= best)
+                            break;
+                        float least = FINF;
+                        const std::int64_t *o = offsets_.data() + m->first;
+                        const std::int64_t *oEnd = o + m->count;
+                        for (; o != oEnd; ++o)
+                        {
+                            const float x = w[*o];
+                            if (!(x < FINF))
+                                break;
+                            least = x < least ? x : least;
+                        }
+                        if (o == oEnd)
+                            best = std::min(best, m->weightedMetres * static_cast<double>(least));
+                    }
+                    return best;
+                }
+
+                void LowerBoundField::compute(const std::vector<std::uint32_t> &seeds, double bound)
+                {
+                    if (std::isnan(bound))
+                        throw std::invalid_argument("LowerBoundField::compute: NaN bound");
+                    bound_ = bound;
+                    std::fill(value_.begin(), value_.end(), INF);
+                    heap_.clear();
+                    settled_ = 0;
+                    const std::size_t cells = static_cast<std::size_t>(width_) * height_;
+                    for (const std::uint32_t s : seeds)
+                    {
+                        if (s >= cells)
+                            throw std::invalid_argument("LowerBoundField::compute: seed cell " + std::to_string(s) +
+                                                        " outside the " + std::to_string(width_) + " x " +
+                                                        std::to_string(height_) + " map");
+                        const std::size_t p = padded(s);
+                        if (value_[p] > 0.0)
+                        {
+                            value_[p] = 0.0;
+                            heap_.emplace_back(0.0, static_cast<std::uint32_t>(p));
+                        }
+                    }
+                    // The seeds all have value 0: already a heap.
+                    double *value = value_.data();
+                    const float *weight = weight_.data();
+                    const Group *gBegin = groups_.data();
+                    const Group *gEnd = gBegin + groups_.size();
+                    while (!heap_.empty())
+                    {
+                        std::pop_heap(heap_.begin(), heap_.end(), Later());
+                        const auto [f, u] = heap_.back();
+                        heap_.pop_back();
+                        if (f > value[u])
+                            continue;  // stale: the cell was settled cheaper
+                        if (f > bound)
+                            break;
+                        ++settled_;
+                        // Backwards: the predecessors v = u - d of the moves of displacement d.
+                        for (const Group *g = gBegin; g != gEnd; ++g)
+                        {
+                            const std::size_t v = static_cast<std::size_t>(static_cast<std::int64_t>(u) - g->delta);
+                            if (value[v] <= f + g->leastMetres * minWeight_)
+                                continue;  // no edge of this group can improve it
+                            if (!(weight[v] < FINF))
+                                continue;  // blocked, or outside the map
+                            const double c = edgeCost(*g, v);
+                            const double nf = f + c;
+                            if (nf < value[v])
+                            {
+                                value[v] = nf;
+                                if (nf <= bound)
+                                {
+                                    heap_.emplace_back(nf, static_cast<std::uint32_t>(v));
+                                    std::push_heap(heap_.begin(), heap_.end(), Later());
+                                }
+                            }
+                        }
+                    }
+                }
+
+                std::size_t LowerBoundField::bytes() const
+                {
+                    return weight_.capacity() * sizeof(float) + value_.capacity() * sizeof(double) +
+                           groups_.capacity() * sizeof(Group) + moves_.capacity() * sizeof(Move) +
+                           offsets_.capacity() * sizeof(std::int64_t) +
+                           heap_.capacity() * sizeof(std::pair<double, std::uint32_t>);
+                }
+
+                double referenceRadius(const state_spaces::VehicleModel &vehicle)
+                {
+                    const auto &p = vehicle.footprint;
+                    if (p.size() < 3)
+                        return 0.0;
+                    double r = INF;
+                    for (std::size_t i = 0; i < p.size(); ++i)
+                    {
+                        const auto &a = p[i];
+                        const auto &b = p[(i + 1) % p.size()];
+                        const double ex = b[0] - a[0], ey = b[1] - a[1];
+                        const double len = std::hypot(ex, ey);
+                        if (!(len > 0.0))
+                            continue;
+                        // Counter-clockwise: the inside is on the left of each edge.
+                        const double left = (ex * (0.0 - a[1]) - ey * (0.0 - a[0])) / len;
+                        r = std::min(r, left);
+                    }
+                    return std::isfinite(r) && r > 0.0 ? r : 0.0;
+                }
+            }  // namespace lattice
+        }      // namespace detail
+    }          // namespace ompl_ext
+}  // namespace terraplan
