@@ -19,6 +19,7 @@ terraplan_library(ompl_ext
     src/SolutionPlannerData.cpp
     src/StatusReason.cpp
     src/anyangle/PathRefinement.cpp
+    src/lattice/LowerBoundField.cpp
     src/lattice/RelaxedMoves.cpp
     src/niaco/HopFlood.cpp
     src/niaco/Pheromone.cpp
