@@ -21,6 +21,7 @@ terraplan_library(ompl_ext
     src/anyangle/PathRefinement.cpp
     src/lattice/LowerBoundField.cpp
     src/lattice/RelaxedMoves.cpp
+    src/lattice/SureCells.cpp
     src/niaco/HopFlood.cpp
     src/niaco/Pheromone.cpp
     src/niaco/Workspace.cpp

@@ -99,6 +99,13 @@ namespace terraplan
             void setCheckInterval(unsigned n);
             /** \brief Expansions between checks of the termination condition. */
             unsigned getCheckInterval() const { return checkInterval_; }
+            /** \brief Whether a primitive the table cannot decide (its swept superset has a
+                blocked cell, but no cell the footprint surely overlaps is blocked: a grazing
+                motion) is asked to the oracle, checkMotion (true, the default: the lattice is then
+                exactly the oracle's), or taken as invalid (false: table look-ups only). */
+            void setExactValidity(bool on) { exactValidity_ = on; }
+            /** \brief Whether grazing primitives are asked to the oracle. */
+            bool getExactValidity() const { return exactValidity_; }
             /** \brief Whether getPlannerData() adds the search tree (closed states, parent edges). */
             void setPlannerDataTree(bool on) { plannerDataTree_ = on; }
             /** \brief Whether getPlannerData() adds the search tree. */
@@ -108,6 +115,8 @@ namespace terraplan
             std::uint64_t expansions() const { return expansions_.load(); }
             /** \brief Analytic shots costed by the last solve() (start joins and goal shots). */
             std::uint64_t shots() const { return shots_.load(); }
+            /** \brief Grazing primitives the last solve() asked the oracle about (exact_validity). */
+            std::uint64_t oracleChecks() const { return oracleChecks_.load(); }
             /** \brief The planner's own working memory [bytes]: state arrays, queue, primitives,
                 cost table, field. */
             std::size_t memoryBytes() const { return memoryBytes_.load(); }
@@ -133,9 +142,11 @@ namespace terraplan
             std::string primitivesFile_;
             unsigned checkInterval_{4096};
             bool plannerDataTree_{false};
+            bool exactValidity_{true};
             std::unique_ptr<detail::lattice::Search> search_;
             std::atomic<std::uint64_t> expansions_{0};
             std::atomic<std::uint64_t> shots_{0};
+            std::atomic<std::uint64_t> oracleChecks_{0};
             std::atomic<std::size_t> memoryBytes_{0};
             std::atomic<double> bestCost_{0.0};
             std::string reason_;

@@ -9,6 +9,7 @@
 #include <terraplan/ompl_ext/src/lattice/LatticeStates.h>
 #include <terraplan/ompl_ext/src/lattice/LowerBoundField.h>
 #include <terraplan/ompl_ext/src/lattice/RelaxedMoves.h>
+#include <terraplan/ompl_ext/src/lattice/SureCells.h>
 #include <terraplan/ompl_ext/src/search/BinaryHeapQueue.h>
 #include <terraplan/state_spaces/MotionPrimitives.h>
 #include <terraplan/state_spaces/VehicleStateSpace.h>
@@ -67,6 +68,7 @@ namespace terraplan
                     std::string primsFile;
                     std::vector<std::pair<std::uint16_t, std::uint16_t>> ids;  ///< id -> (heading, k)
                     std::vector<std::uint32_t> firstId;                        ///< per heading
+                    std::unique_ptr<SureCells> sure;                           ///< of prims (reset before them)
                     // The cost table of the roads.
                     std::shared_ptr<const objectives::PrimitiveCostTable> table;
                     maps::RoadMapPtr tableRoads;
@@ -86,11 +88,36 @@ namespace terraplan
                     std::shared_ptr<ompl::geometric::PathGeometric> lastPath;
                     const ob::ProblemDefinition *lastProblem{nullptr};
                     ob::State *scratch{nullptr};
+                    ob::State *from{nullptr};  ///< the oracle's motion start
+                    ob::State *to{nullptr};    ///< and end
 
                     ~Search()
                     {
-                        if (scratch && si)
-                            si->freeState(scratch);
+                        for (ob::State *st : {scratch, from, to})
+                            if (st && si)
+                                si->freeState(st);
+                    }
+
+                    /** Queue \e e, which is still to be checked (a shot): it does not bound its
+                        state, so that, should it prove invalid, it hides no dearer entry. */
+                    void pushUnchecked(const Entry &e)
+                    {
+                        const std::uint32_t kept = states.bound[e.cell];
+                        open.push(e);
+                        states.bound[e.cell] = kept;
+                    }
+
+                    /** Whether one of \e cells (offsets from cell (x, y)) is blocked or off the map. */
+                    bool anyBlocked(long x, long y, const std::vector<state_spaces::CellOffset> &cells) const
+                    {
+                        for (const auto &o : cells)
+                        {
+                            const long cx = x + o.dx, cy = y + o.dy;
+                            if (cx < 0 || cy < 0 || cx >= static_cast<long>(width) || cy >= static_cast<long>(height) ||
+                                !std::isfinite(table->weight(static_cast<std::uint32_t>(cy * width + cx))))
+                                return true;
+                        }
+                        return false;
                     }
 
                     std::uint32_t goalNode() const { return static_cast<std::uint32_t>(states.size()); }
@@ -167,6 +194,8 @@ terraplan::ompl_ext::LatticeSE2::LatticeSE2(const ob::SpaceInformationPtr &si)
                                         &LatticeSE2::getShotRadius, "0.:1.:50.");
     detail::declareCheckedParam<unsigned>(params_, "check_interval", this, &LatticeSE2::setCheckInterval,
                                           &LatticeSE2::getCheckInterval, "1:1:1000000");
+    detail::declareCheckedParam<bool>(params_, "exact_validity", this, &LatticeSE2::setExactValidity,
+                                      &LatticeSE2::getExactValidity, "0,1");
     detail::declareCheckedParam<bool>(params_, "planner_data_tree", this, &LatticeSE2::setPlannerDataTree,
                                       &LatticeSE2::getPlannerDataTree, "0,1");
     params_.declareParam<std::string>(
@@ -268,11 +297,13 @@ void terraplan::ompl_ext::LatticeSE2::setup()
     s.space = state_spaces::vehicleSpaceOf(si_->getStateSpace().get());
     s.objective = dynamic_cast<const objectives::VehicleRoadObjective *>(pdef_->getOptimizationObjective().get());
     s.roads = s.objective->roads();
-    if (!s.scratch)
-        s.scratch = si_->allocState();
+    for (ob::State **st : {&s.scratch, &s.from, &s.to})
+        if (!*st)
+            *st = si_->allocState();
     // The primitives: generated (or read) once per space, headings and file.
     if (!s.prims || s.primsSpace != s.space || s.primsHeadings != headings_ || s.primsFile != primitivesFile_)
     {
+        s.sure.reset();
         try
         {
             if (primitivesFile_.empty())
@@ -312,6 +343,7 @@ void terraplan::ompl_ext::LatticeSE2::setup()
             setup_ = false;
             return;
         }
+        s.sure = std::make_unique<dl::SureCells>(*s.prims);
         s.table.reset();
     }
     if (!s.table || s.tableRoads != s.roads)
@@ -348,9 +380,9 @@ void terraplan::ompl_ext::LatticeSE2::clear()
 namespace
 {
     /** The search proper: A* over the lattice from the queued start entries. */
-    dl::Outcome runSearch(dl::Search &s, double weight, unsigned checkInterval, double shotRadius,
+    dl::Outcome runSearch(dl::Search &s, double weight, unsigned checkInterval, double shotRadius, bool exactValidity,
                           const ob::PlannerTerminationCondition &ptc, std::atomic<std::uint64_t> &expansions,
-                          std::atomic<std::uint64_t> &shots)
+                          std::atomic<std::uint64_t> &shots, std::uint64_t &oracle)
     {
         const auto &frame = s.space->frame();
         const std::uint32_t goalNode = s.goalNode();
@@ -371,12 +403,11 @@ namespace
             if (e.cell == goalNode)
             {
                 // A curve to a goal: checked now that it is the cheapest thing open.
-                const ob::State *from = s.starts[e.from].state;
-                if (e.kind != dl::BY_DIRECT)
-                {
+                const ob::State *from = shotEnd;
+                if (e.kind == dl::BY_DIRECT)
+                    from = s.starts[e.from].state;
+                else
                     s.setState(e.from, shotEnd);
-                    from = shotEnd;
-                }
                 if (!s.si->checkMotion(from, s.goals[e.goal].state))
                     continue;
                 s.found = e;
@@ -430,8 +461,6 @@ namespace
                 const long nx = cx + p.end.dx, ny = cy + p.end.dy;
                 if (nx < 0 || ny < 0 || nx >= W || ny >= static_cast<long>(s.height))
                     continue;
-                if (!s.table->sweptFree(c, h, k))
-                    continue;
                 const double cost = s.table->cost(c, h, k);
                 if (!std::isfinite(cost))
                     continue;
@@ -441,6 +470,18 @@ namespace
                 const double g = e.cost + cost;
                 if (!s.open.improves(next, g))
                     continue;
+                // Valid by table when the swept superset is free; invalid when a cell the
+                // footprint surely overlaps is blocked; in between (grazing) the oracle decides.
+                if (!s.table->sweptFree(c, h, k))
+                {
+                    if (!exactValidity || s.anyBlocked(cx, cy, s.sure->of(h, k)))
+                        continue;
+                    s.setState(e.cell, s.from);
+                    s.setState(next, s.to);
+                    ++oracle;
+                    if (!s.si->checkMotion(s.from, s.to))
+                        continue;
+                }
                 dl::Entry q;
                 q.cell = next;
                 q.cost = g;
@@ -456,12 +497,9 @@ namespace
                 if (dl::metresTo(frame, s.width, c, goal.x, goal.y) > shotRadius)
                     continue;
                 s.setState(e.cell, shotEnd);
-                // Not better than what is queued for the goal even at the bound: skip.
-                if (!s.open.improves(goalNode, e.cost + s.wMin * s.space->curveLengthBetween(shotEnd, goal.state)))
-                    continue;
                 ++shotCount;
                 const double cost = opt.motionCost(shotEnd, goal.state).value();
-                if (!std::isfinite(cost) || !s.open.improves(goalNode, e.cost + cost))
+                if (!std::isfinite(cost))
                     continue;
                 dl::Entry q;
                 q.cell = goalNode;
@@ -470,7 +508,7 @@ namespace
                 q.from = e.cell;
                 q.goal = static_cast<std::uint16_t>(gi);
                 q.kind = dl::BY_GOAL_SHOT;
-                s.open.push(q);
+                s.pushUnchecked(q);
             }
         }
         expansions = n;
@@ -585,6 +623,8 @@ ob::PlannerStatus terraplan::ompl_ext::LatticeSE2::solve(const ob::PlannerTermin
         s.field->compute(seeds, std::numeric_limits<double>::infinity());
     }
 
+    if (ptc())  // already over (e.g. Ctrl-C before the search)
+        return ob::PlannerStatus::TIMEOUT;
     // Start entries: a lattice start itself; an off-lattice one, the curves to the lattice
     // states within the radius (checked when popped).
     std::uint64_t startShots = 0;
@@ -609,7 +649,7 @@ ob::PlannerStatus terraplan::ompl_ext::LatticeSE2::solve(const ob::PlannerTermin
         const long y0 = std::max(0L, static_cast<long>(std::floor(st.y - ry))),
                    y1 = std::min(static_cast<long>(s.height) - 1, static_cast<long>(std::ceil(st.y + ry)));
         ob::State *end = si_->allocState();
-        for (long y = y0; y <= y1; ++y)
+        for (long y = y0; y <= y1 && !ptc(); ++y)
             for (long x = x0; x <= x1; ++x)
             {
                 const auto c = static_cast<std::uint32_t>(y * s.width + x);
@@ -629,7 +669,7 @@ ob::PlannerStatus terraplan::ompl_ext::LatticeSE2::solve(const ob::PlannerTermin
                     q.f = cost + heuristicWeight_ * s.heuristic(ls);
                     q.from = i;
                     q.kind = dl::BY_START_SHOT;
-                    s.open.push(q);
+                    s.pushUnchecked(q);
                 }
             }
         si_->freeState(end);
@@ -640,7 +680,7 @@ ob::PlannerStatus terraplan::ompl_ext::LatticeSE2::solve(const ob::PlannerTermin
                 continue;
             ++startShots;
             const double cost = s.objective->motionCost(st.state, s.goals[gi].state).value();
-            if (!std::isfinite(cost) || !s.open.improves(s.goalNode(), cost))
+            if (!std::isfinite(cost))
                 continue;
             dl::Entry q;
             q.cell = s.goalNode();
@@ -649,14 +689,22 @@ ob::PlannerStatus terraplan::ompl_ext::LatticeSE2::solve(const ob::PlannerTermin
             q.from = i;
             q.goal = static_cast<std::uint16_t>(gi);
             q.kind = dl::BY_DIRECT;
-            s.open.push(q);
+            s.pushUnchecked(q);
         }
     }
 
-    const dl::Outcome outcome = runSearch(s, heuristicWeight_, checkInterval_, radius, ptc, expansions_, shots_);
+    std::uint64_t oracle = 0;
+    if (ptc())  // over while the start was joined
+    {
+        shots_ = startShots;
+        return ob::PlannerStatus::TIMEOUT;
+    }
+    const dl::Outcome outcome =
+        runSearch(s, heuristicWeight_, checkInterval_, radius, exactValidity_, ptc, expansions_, shots_, oracle);
+    oracleChecks_ = oracle;
     shots_ += startShots;
     s.searched = true;
-    memoryBytes_ = s.states.bytes() + s.open.bytes() + s.prims->bytes() + s.table->bytes() +
+    memoryBytes_ = s.states.bytes() + s.open.bytes() + s.prims->bytes() + s.table->bytes() + s.sure->bytes() +
                    (s.field ? s.field->bytes() : 0) + s.startOf.size() * 16;
     if (outcome == dl::Outcome::TERMINATED)
     {
