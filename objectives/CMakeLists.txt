@@ -2,6 +2,7 @@
 terraplan_library(objectives
   SOURCES
     src/LatticeView.cpp
+    src/PrimitiveCosts.cpp
     src/RoadCost.cpp
     src/RoadCostObjective.cpp
     src/VehicleCurveCost.cpp
@@ -11,6 +12,7 @@ terraplan_library(objectives
     src/WeightedSlopeObjective.cpp
   HEADERS
     LatticeView.h
+    PrimitiveCosts.h
     RoadCost.h
     RoadCostObjective.h
     SlopeModel.h

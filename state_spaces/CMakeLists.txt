@@ -2,6 +2,8 @@
 terraplan_library(state_spaces
   SOURCES
     src/DubinsWords.cpp
+    src/MotionPrimitives.cpp
+    src/PrimitiveFile.cpp
     src/RasterMotionValidator.cpp
     src/RasterProblem.cpp
     src/RasterProjection.cpp
@@ -18,6 +20,7 @@ terraplan_library(state_spaces
     src/VehicleStateSpace.cpp
     src/VehicleValidityChecker.cpp
   HEADERS
+    MotionPrimitives.h
     RasterMotionValidator.h
     RasterProblem.h
     RasterProjection.h

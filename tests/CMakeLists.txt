@@ -48,7 +48,8 @@ terraplan_test(test_state_spaces
   state_spaces/test_vehicle_state_space.cpp
   state_spaces/test_vehicle_collision.cpp
   state_spaces/test_vehicle_validity_checker.cpp
-  state_spaces/test_vehicle_motion_validator.cpp)
+  state_spaces/test_vehicle_motion_validator.cpp
+  state_spaces/test_motion_primitives.cpp)
 terraplan_test(test_objectives
   objectives/test_road_cost.cpp
   objectives/test_road_cost_objective.cpp
