@@ -16,12 +16,20 @@ namespace terraplan
             enter a side cell (the grid traversal's corner rule: neither side cell is entered). */
         constexpr double ARC_SLIVER = 1e-12;
 
+        /** \brief Parts of a straight piece shorter than this [m] are merged into the next cell's
+            part (a last one is left out): a straight between cell centres through a cell corner
+            (a diagonal lattice step) passes it a few ulps off, on a side that depends on where on
+            the map it lies, and must enter neither side cell, as the grid traversal's corner rule
+            and ARC_SLIVER have it. */
+        constexpr double SEGMENT_SLIVER = 1e-9;
+
         /** \brief Exact line integral of the cell weight along one curve piece of the reference
             point [weight x m], without any reverse factor; +infinity if it crosses a blocked cell
             or leaves the map.
 
             A straight piece is maps::traverseSegment between its ends in pixel coordinates
-            (exactSegmentCost: the same number on the same segment). An arc is cut, with no
+            (exactSegmentCost: the same number on the same segment, but for parts shorter than
+            SEGMENT_SLIVER, merged into the next cell). An arc is cut, with no
             approximation, where its circle (in metres) crosses the grid lines X = k dx and
             Y = -k dy (angles from acos / asin, sorted along the arc); each sub-arc lies in one
             cell, found from its midpoint, and costs w(cell) x radius x angle. */

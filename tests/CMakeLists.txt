@@ -58,7 +58,8 @@ terraplan_test(test_objectives
   objectives/test_lattice_view_long_edges.cpp
   objectives/test_vehicle_curve_cost.cpp
   objectives/test_vehicle_objectives.cpp
-  objectives/test_weighted_slope_objective.cpp)
+  objectives/test_weighted_slope_objective.cpp
+  objectives/test_primitive_costs.cpp)
 terraplan_test(test_ompl_ext
   ompl_ext/test_benchmark_log.cpp
   ompl_ext/test_grid_vs_brute_force.cpp

@@ -133,7 +133,8 @@ namespace terraplan
                 order, calling visit(cx, cy, amount) for each part (amount: a fraction of a
                 straight, an angle [rad] of an arc; \e scale turns amounts into metres). A
                 straight is maps::traverseSegment between its ends in pixel coordinates (the cut
-                of exactSegmentCost); an arc is cut where its circle crosses the grid lines, each
+                of exactSegmentCost), parts shorter than SEGMENT_SLIVER merged into the next one
+                (and a last one left out); an arc is cut where its circle crosses the grid lines, each
                 sub-arc's cell found from its midpoint; sub-arcs shorter than ARC_SLIVER are merged
                 into the next one (and a last sliver is left out). Cells may be outside any map.
                 Returns false when visit stopped the walk or the piece is not finite. */
@@ -147,9 +148,24 @@ namespace terraplan
                     const double x0 = frame.pixelX(piece.start), y0 = frame.pixelY(piece.start);
                     const double x1 = frame.pixelX(end), y1 = frame.pixelY(end);
                     scale = {true, x1 - x0, y1 - y0, 0.0};
+                    // A part shorter than SEGMENT_SLIVER [m] is merged into the next one: a
+                    // straight between cell centres through a corner (a diagonal lattice step)
+                    // passes it a few ulps off, on a side that changes with the position on the
+                    // map, and must enter neither side cell.
+                    const double sliver = SEGMENT_SLIVER / piece.length;  // as a fraction
+                    double carry = 0.0;
                     return maps::traverseSegment(x0, y0, x1, y1,
                                                  [&](int cx, int cy, double tIn, double tOut, maps::Step)
-                                                 { return visit(cx, cy, tOut - tIn); });
+                                                 {
+                                                     if (tOut - tIn < sliver)
+                                                     {
+                                                         carry += tOut - tIn;
+                                                         return true;
+                                                     }
+                                                     const double amount = tOut - tIn + carry;
+                                                     carry = 0.0;
+                                                     return visit(cx, cy, amount);
+                                                 });
                 }
                 const Circle c = circleOf(piece);
                 scale = {false, 0.0, 0.0, c.radius};
