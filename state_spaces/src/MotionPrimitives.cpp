@@ -385,14 +385,26 @@ namespace
         const double dx = frame.cell.dx, dy = frame.cell.dy;
         const int maxTurn = int(options.maxTurn > 0 ? options.maxTurn : std::max(1L, std::lround(K / 16.0)));
 
-        // Every end cell within maxLength of the start.
-        std::vector<tss::CellOffset> disk;
+        // Every end cell within maxLength of the start, with its chord [m] and direction [rad],
+        // by chord (then offset, for determinism).
+        struct DiskCell
+        {
+            tss::CellOffset end;
+            double chord, angle;
+        };
+        std::vector<DiskCell> disk;
         const int nx = static_cast<int>(std::floor(maxLength / dx)), ny = static_cast<int>(std::floor(maxLength / dy));
         for (int j = -ny; j <= ny; ++j)
             for (int i = -nx; i <= nx; ++i)
-                if ((i != 0 || j != 0) && std::hypot(i * dx, j * dy) <= maxLength)
-                    disk.push_back({i, j});
-
+            {
+                const double chord = std::hypot(i * dx, j * dy);
+                if ((i != 0 || j != 0) && chord <= maxLength)
+                    disk.push_back({{i, j}, chord, std::atan2(-j * dy, i * dx)});
+            }
+        std::sort(disk.begin(), disk.end(),
+                  [](const DiskCell &a, const DiskCell &b)
+                  { return std::tie(a.chord, a.end.dy, a.end.dx) < std::tie(b.chord, b.end.dy, b.end.dx); });
+        const double side = std::max(dx, dy);  // [m]
         LatticeStates states;
         std::set<std::tuple<unsigned, unsigned, int, int>> seen;
         auto add = [&](unsigned from, unsigned to, tss::CellOffset end, tss::VehicleCurve curve)
@@ -416,22 +428,32 @@ namespace
                 const unsigned k2 = static_cast<unsigned>((int(k) + delta + int(K)) % int(K));
                 const double yaw2 = data->yaws[k2];
                 const double turn = yawGap(yaw2, yaw);  // [rad]
-                candidates.clear();
-                for (const auto &end : disk)
+                // A candidate: the space's curve to `end`, kept when it is what it claims.
+                auto consider = [&](const tss::CellOffset &end, double chord) -> bool
                 {
-                    const double ex = end.dx * dx, ey = -end.dy * dy;  // metric chord
-                    const double chord = std::hypot(ex, ey);
-                    // A curve with no loop and no backward piece turning by `turn` leaves within
-                    // about turn + 30 degrees of its heading: the rest need not be computed.
-                    if (yawGap(std::atan2(ey, ex), yaw) > turn + M_PI / 6.0)
-                        continue;
                     tss::VehicleCurve curve = states.curve(space, yaw, end, yaw2);
                     if (curve.empty() || anyReverse(curve) || !endsAt(frame, curve, end, yaw2))
-                        continue;
+                        return false;
                     const double length = tss::curveLength(curve);
-                    if (length > 1.3 * chord + radius * turn || length > maxLength * (1.0 + 1e-9) + radius * turn)
-                        continue;
+                    if (length > 1.3 * chord + radius * turn)
+                        return false;
                     candidates.push_back({end, std::move(curve), length, chord});
+                    return true;
+                };
+                // The shortest: the disk in order of chord, a lower bound of the length, so the
+                // search stops at the first chord longer than the best length found. A curve with
+                // no loop and no backward piece turning by `turn` leaves within about turn + 30
+                // degrees of its heading: the other cells are not tried.
+                candidates.clear();
+                double best = HUGE_VAL;
+                for (const auto &[end, chord, angle] : disk)
+                {
+                    if (chord > best + 1e-9)
+                        break;
+                    if (yawGap(angle, yaw) > turn + M_PI / 6.0)
+                        continue;
+                    if (consider(end, chord))
+                        best = std::min(best, candidates.back().length);
                 }
                 if (candidates.empty())
                     continue;
@@ -439,21 +461,23 @@ namespace
                 add(k, k2, candidates.front().end, candidates.front().curve);
                 if (delta == 0)
                 {
-                    // The long straight: among those at least half maxLength long, the one with
-                    // the least excess over its chord (an exact straight for lattice-aligned
-                    // headings), then the longest.
-                    const Candidate *best = nullptr;
+                    // The long straight: among the cells at least half maxLength away and at most
+                    // one cell off the heading's line, the curve with the least excess over its
+                    // chord (an exact straight for lattice-aligned headings), then the longest.
+                    candidates.clear();
+                    for (const auto &[end, chord, angle] : disk)
+                        if (chord >= 0.5 * maxLength && std::sin(std::min(M_PI_2, yawGap(angle, yaw))) * chord <= side)
+                            consider(end, chord);
+                    const Candidate *longest = nullptr;
                     for (const auto &c : candidates)
                     {
-                        if (c.chord < 0.5 * maxLength)
-                            continue;
                         const double excess = c.length - c.chord;
-                        if (best == nullptr || excess < best->length - best->chord - 1e-9 ||
-                            (excess <= best->length - best->chord + 1e-9 && c.chord > best->chord + 1e-9))
-                            best = &c;
+                        if (longest == nullptr || excess < longest->length - longest->chord - 1e-9 ||
+                            (excess <= longest->length - longest->chord + 1e-9 && c.chord > longest->chord + 1e-9))
+                            longest = &c;
                     }
-                    if (best != nullptr)
-                        add(k, k2, best->end, best->curve);
+                    if (longest != nullptr)
+                        add(k, k2, longest->end, longest->curve);
                 }
             }
         }

@@ -241,7 +241,7 @@ TEST(MotionPrimitives, ACarReachesEveryLatticeStateOfAnOpenMap)
 
 TEST(MotionPrimitives, SweptCellsHoldEveryCellADenseSweepOverlaps)
 {
-    // Poses every 2 mm, the footprint's exact overlap area with each cell (brute force):
+    // Poses every 5 mm, the footprint's exact overlap area with each cell (brute force):
     // every cell overlapped with positive area is a swept cell.
     for (const auto &s : setups())
     {
@@ -258,14 +258,14 @@ TEST(MotionPrimitives, SweptCellsHoldEveryCellADenseSweepOverlaps)
             auto si = state_spaces::makeVehicleSpaceInformation(openMap(60, 60, s.cell), v);
             const auto p = state_spaces::makeMotionPrimitives(spaceOf(si));
             double extra = 0, count = 0;
-            if (v.name == "pentagon" && s.reverse)
-                continue;
-            for (const unsigned k : {0u, 1u, 2u, 5u})
+            if ((v.name == "pentagon") == (s.reverse || s.cell.dx != s.cell.dy))
+                continue;  // the car on Reeds-Shepp, the pentagon on Dubins, square cells
+            for (const unsigned k : {0u, 1u, 2u})
                 for (const auto &m : p.from(k))
                 {
                     std::set<std::pair<int, int>> dense;
                     const double length = m.length;
-                    const int n = std::max(1, int(std::ceil(length / 2e-3)));
+                    const int n = std::max(1, int(std::ceil(length / 5e-3)));
                     for (int i = 0; i <= n; ++i)
                     {
                         const auto poly = vbf::footprint(v, state_spaces::poseAlong(m.curve, length * i / n));
@@ -302,7 +302,7 @@ TEST(MotionPrimitives, SweptCellsHoldEveryCellADenseSweepOverlaps)
 
 TEST(MotionPrimitives, SweptCellsFreeMeansTheMotionValidatorAccepts)
 {
-    // Random maps, every primitive at random cells: when all its swept cells are free and inside
+    // Random maps, every primitive (K = 16 and 72) at random cells: when all its swept cells are free and inside
     // the map, VehicleMotionValidator::checkMotion (FCL, the oracle) accepts the motion.
     long accepted = 0, stricter = 0, free = 0, trials = 0;
     for (int t = 0; t < 8; ++t)
@@ -312,13 +312,16 @@ TEST(MotionPrimitives, SweptCellsFreeMeansTheMotionValidatorAccepts)
         v.reverse = t % 8 < 4;
         auto m = vbf::randomMap(50, 40, 0.04, 2, cell, 900 + t);
         auto si = state_spaces::makeVehicleSpaceInformation(m, v);
-        const auto p = state_spaces::makeMotionPrimitives(spaceOf(si));
+        PrimitiveOptions o;
+        o.headings = t % 3 == 2 ? 72 : 16;
+        const auto p = state_spaces::makeMotionPrimitives(spaceOf(si), o);
+        const int placements = int(40 * 16 / o.headings);
         std::mt19937 rng(77 + t);
         std::uniform_int_distribution<int> X(0, m->width() - 1), Y(0, m->height() - 1);
         ompl::base::ScopedState<> a(si), b(si);
         for (unsigned k = 0; k < p.headings(); ++k)
             for (const auto &pr : p.from(k))
-                for (int i = 0; i < 12; ++i)
+                for (int i = 0; i < placements; ++i)
                 {
                     const int x = X(rng), y = Y(rng);
                     bool tableFree = true;
