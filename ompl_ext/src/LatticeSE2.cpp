@@ -68,7 +68,7 @@ namespace terraplan
                     std::string primsFile;
                     std::vector<std::pair<std::uint16_t, std::uint16_t>> ids;  ///< id -> (heading, k)
                     std::vector<std::uint32_t> firstId;                        ///< per heading
-                    std::unique_ptr<SureCells> sure;                           ///< of prims (reset before them)
+                    std::shared_ptr<SureCells> sure;                           ///< of prims (sureCellsOf)
                     // The cost table of the roads.
                     std::shared_ptr<const objectives::PrimitiveCostTable> table;
                     maps::RoadMapPtr tableRoads;
@@ -343,7 +343,7 @@ void terraplan::ompl_ext::LatticeSE2::setup()
             setup_ = false;
             return;
         }
-        s.sure = std::make_unique<dl::SureCells>(*s.prims);
+        s.sure = dl::sureCellsOf(*s.prims);
         s.table.reset();
     }
     if (!s.table || s.tableRoads != s.roads)
@@ -400,6 +400,21 @@ namespace
         while (!s.open.empty())
         {
             const dl::Entry e = s.open.pop();
+            if (e.kind == dl::BY_GOAL_BOUND)
+            {
+                // A curve to a goal, keyed by w_min x its length: costed now, queued again.
+                s.setState(e.from, shotEnd);
+                ++shotCount;
+                const double cost = opt.motionCost(shotEnd, s.goals[e.goal].state).value();
+                if (!std::isfinite(cost))
+                    continue;
+                dl::Entry q = e;
+                q.cost = e.cost + cost;
+                q.f = q.cost;
+                q.kind = dl::BY_GOAL_SHOT;
+                s.pushUnchecked(q);
+                continue;
+            }
             if (e.cell == goalNode)
             {
                 // A curve to a goal: checked now that it is the cheapest thing open.
@@ -417,6 +432,21 @@ namespace
             }
             if (s.states.flags[e.cell] & dl::STATE_CLOSED)
                 continue;
+            if (e.kind == dl::BY_START_BOUND)
+            {
+                // A curve from an off-lattice start, keyed by w_min x its length: costed now.
+                s.setState(e.cell, shotEnd);
+                ++shotCount;
+                const double cost = opt.motionCost(s.starts[e.from].state, shotEnd).value();
+                if (!std::isfinite(cost))
+                    continue;
+                dl::Entry q = e;
+                q.cost = cost;
+                q.f = cost + weight * s.heuristic(e.cell);
+                q.kind = dl::BY_START_SHOT;
+                s.pushUnchecked(q);
+                continue;
+            }
             if (e.kind == dl::BY_START_SHOT)
             {
                 s.setState(e.cell, shotEnd);
@@ -497,17 +527,13 @@ namespace
                 if (dl::metresTo(frame, s.width, c, goal.x, goal.y) > shotRadius)
                     continue;
                 s.setState(e.cell, shotEnd);
-                ++shotCount;
-                const double cost = opt.motionCost(shotEnd, goal.state).value();
-                if (!std::isfinite(cost))
-                    continue;
                 dl::Entry q;
                 q.cell = goalNode;
-                q.cost = e.cost + cost;
-                q.f = q.cost;
+                q.cost = e.cost;  // costed when it comes out (BY_GOAL_BOUND)
+                q.f = e.cost + s.wMin * s.space->curveLengthBetween(shotEnd, goal.state);
                 q.from = e.cell;
                 q.goal = static_cast<std::uint16_t>(gi);
-                q.kind = dl::BY_GOAL_SHOT;
+                q.kind = dl::BY_GOAL_BOUND;
                 s.pushUnchecked(q);
             }
         }
@@ -643,7 +669,9 @@ ob::PlannerStatus terraplan::ompl_ext::LatticeSE2::solve(const ob::PlannerTermin
                 s.open.push(q);
             continue;
         }
-        const double rx = radius / frame.cell.dx, ry = radius / frame.cell.dy;
+        // The lattice states within half the shot radius (an off-lattice goal's shots reach as far).
+        const double joinRadius = 0.5 * radius;
+        const double rx = joinRadius / frame.cell.dx, ry = joinRadius / frame.cell.dy;
         const long x0 = std::max(0L, static_cast<long>(std::floor(st.x - rx))),
                    x1 = std::min(static_cast<long>(s.width) - 1, static_cast<long>(std::ceil(st.x + rx)));
         const long y0 = std::max(0L, static_cast<long>(std::floor(st.y - ry))),
@@ -653,22 +681,20 @@ ob::PlannerStatus terraplan::ompl_ext::LatticeSE2::solve(const ob::PlannerTermin
             for (long x = x0; x <= x1; ++x)
             {
                 const auto c = static_cast<std::uint32_t>(y * s.width + x);
-                if (dl::metresTo(frame, s.width, c, st.x, st.y) > radius || !std::isfinite(s.table->weight(c)))
+                if (dl::metresTo(frame, s.width, c, st.x, st.y) > joinRadius || !std::isfinite(s.table->weight(c)))
                     continue;
                 for (unsigned k = 0; k < s.headings; ++k)
                 {
                     const std::uint32_t ls = c * s.headings + k;
                     s.setState(ls, end);
-                    ++startShots;
-                    const double cost = s.objective->motionCost(st.state, end).value();
-                    if (!std::isfinite(cost) || !s.open.improves(ls, cost))
-                        continue;
+                    // Keyed by w_min x the curve's length, costed when it comes out.
+                    const double bound = s.wMin * s.space->curveLengthBetween(st.state, end);
                     dl::Entry q;
                     q.cell = ls;
-                    q.cost = cost;
-                    q.f = cost + heuristicWeight_ * s.heuristic(ls);
+                    q.cost = 0.0;
+                    q.f = bound + heuristicWeight_ * s.heuristic(ls);
                     q.from = i;
-                    q.kind = dl::BY_START_SHOT;
+                    q.kind = dl::BY_START_BOUND;
                     s.pushUnchecked(q);
                 }
             }

@@ -39,11 +39,13 @@ namespace terraplan
                 /** How an entry was reached. */
                 enum Kind : std::uint8_t
                 {
-                    BY_PRIMITIVE = 0,   ///< a primitive from a closed state (valid by table)
-                    BY_START = 1,       ///< the start itself (a lattice state)
-                    BY_START_SHOT = 2,  ///< a curve from an off-lattice start: checked when popped
-                    BY_GOAL_SHOT = 3,   ///< a curve to a goal: checked when popped
-                    BY_DIRECT = 4       ///< the curve from an off-lattice start to a goal: checked when popped
+                    BY_PRIMITIVE = 0,    ///< a primitive from a closed state (valid by table)
+                    BY_START = 1,        ///< the start itself (a lattice state)
+                    BY_START_SHOT = 2,   ///< a curve from an off-lattice start: checked when popped
+                    BY_GOAL_SHOT = 3,    ///< a curve to a goal: checked when popped
+                    BY_DIRECT = 4,       ///< the curve from an off-lattice start to a goal: checked when popped
+                    BY_START_BOUND = 5,  ///< a start shot keyed by its lower bound: costed when popped
+                    BY_GOAL_BOUND = 6    ///< a goal shot keyed by its lower bound: costed when popped
                 };
 
                 /** The per-state arrays of the search, 7 bytes per state: the float bound of the

@@ -1,6 +1,7 @@
 #include <terraplan/ompl_ext/src/lattice/SureCells.h>
 
 #include <cmath>
+#include <map>
 
 std::vector<terraplan::state_spaces::BodyPoint> terraplan::ompl_ext::detail::lattice::shrunkFootprint(
     const std::vector<state_spaces::BodyPoint> &footprint, double margin)
@@ -49,7 +50,7 @@ std::vector<terraplan::state_spaces::BodyPoint> terraplan::ompl_ext::detail::lat
 terraplan::ompl_ext::detail::lattice::SureCells::SureCells(const state_spaces::MotionPrimitives &primitives)
     : primitives_(primitives), shrunk_(primitives.vehicle())
 {
-    constexpr double MARGIN = 0.02;  // [m]
+    constexpr double MARGIN = 0.05;  // [m]
     shrunk_.footprint = shrunkFootprint(shrunk_.footprint, MARGIN);
     // The sweep inflates each sample by (1 + |k| R) x step / 2 (k <= 1 / turning radius): a
     // tenth of the margin.
@@ -67,6 +68,7 @@ terraplan::ompl_ext::detail::lattice::SureCells::SureCells(const state_spaces::M
 const std::vector<terraplan::state_spaces::CellOffset> &terraplan::ompl_ext::detail::lattice::SureCells::of(unsigned h,
                                                                                                             unsigned k)
 {
+    const std::lock_guard<std::mutex> lock(mutex_);
     if (!done_[h][k])
     {
         if (!shrunk_.footprint.empty())
@@ -78,9 +80,23 @@ const std::vector<terraplan::state_spaces::CellOffset> &terraplan::ompl_ext::det
 
 std::size_t terraplan::ompl_ext::detail::lattice::SureCells::bytes() const
 {
+    const std::lock_guard<std::mutex> lock(mutex_);
     std::size_t b = 0;
     for (const auto &list : cells_)
         for (const auto &c : list)
             b += c.capacity() * sizeof(state_spaces::CellOffset);
     return b;
+}
+
+std::shared_ptr<terraplan::ompl_ext::detail::lattice::SureCells> terraplan::ompl_ext::detail::lattice::sureCellsOf(
+    const state_spaces::MotionPrimitives &primitives)
+{
+    static std::mutex mutex;
+    static std::map<const void *, std::shared_ptr<SureCells>> cache;  // by the primitives' shared data
+    const void *key = primitives.from(0).data();
+    const std::lock_guard<std::mutex> lock(mutex);
+    auto &entry = cache[key];
+    if (!entry)
+        entry = std::make_shared<SureCells>(primitives);
+    return entry;
 }
