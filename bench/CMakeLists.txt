@@ -55,3 +55,8 @@ add_executable(search_report search_report.cpp)
 target_link_libraries(search_report PRIVATE terraplan)
 target_include_directories(search_report PRIVATE ${PROJECT_SOURCE_DIR})
 terraplan_warnings(search_report)
+
+add_executable(lattice_bench lattice_bench.cpp)
+target_link_libraries(lattice_bench PRIVATE terraplan)
+target_include_directories(lattice_bench PRIVATE ${PROJECT_SOURCE_DIR})
+terraplan_warnings(lattice_bench)
