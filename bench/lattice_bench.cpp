@@ -19,6 +19,7 @@
 #include <terraplan/objectives/VehicleRoadObjective.h>
 #include <terraplan/ompl_ext/PlannerFigures.h>
 #include <terraplan/ompl_ext/PlannerRegistry.h>
+#include <terraplan/state_spaces/MotionPrimitives.h>
 #include <terraplan/state_spaces/VehicleModel.h>
 #include <terraplan/state_spaces/VehicleSpaceInformation.h>
 #include <terraplan/state_spaces/VehicleStateSpace.h>
@@ -52,7 +53,7 @@ namespace
     /** The paper map's cell size [m]: as vehicle_collision_bench loads the paper's maps. The
         roads there are 6 to 12 px wide, 3 to 6 m: the car (4.5 x 1.8 m) fits them. */
     constexpr double CELL = 0.5;
-    constexpr unsigned HEADINGS = 16;  // the lattice's default K; the query headings are among them
+    constexpr unsigned HEADINGS = 16;  // the lattice's default K; the query headings are among its headings
 
     double median(std::vector<double> v)
     {
@@ -104,7 +105,8 @@ namespace
 
     /** The lattice heading at (x, y) along the road: the road's axis is the direction of the
         longest free line through the point (both ways, whole degrees), the heading the lattice
-        heading nearest to it at which the car's pose is valid, pointing towards (tx, ty) for a
+        heading (K = 16, HeadingScheme::CELL_VECTORS, LatticeSE2's default) nearest to it at which
+        the car's pose is valid, pointing towards (tx, ty) for a
         start or away from it for a goal. */
     double roadHeading(const Scene &s, double x, double y, double tx, double ty, bool start)
     {
@@ -125,9 +127,9 @@ namespace
         if ((start && along < 0) || (!start && along > 0))
             axis += M_PI;
         double yaw = NAN, off = INFINITY;
-        for (unsigned k = 0; k < HEADINGS; ++k)
+        for (const double a : tp::state_spaces::latticeHeadings(HEADINGS, tp::state_spaces::HeadingScheme::CELL_VECTORS,
+                                                                s.roads->cell()))
         {
-            const double a = 2.0 * M_PI * k / HEADINGS;
             const double d = std::fabs(std::remainder(a - axis, 2.0 * M_PI));
             ob::ScopedState<> st(s.si);
             tp::state_spaces::VehicleSpace::setPose(st.get(), x, y, a);
