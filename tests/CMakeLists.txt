@@ -89,7 +89,8 @@ terraplan_test(test_ompl_ext
   ompl_ext/test_life_cycle.cpp
   ompl_ext/test_planner_figures.cpp
   ompl_ext/test_cost_to_go_field.cpp
-  ompl_ext/lattice/test_lower_bound_field.cpp)
+  ompl_ext/lattice/test_lower_bound_field.cpp
+  ompl_ext/lattice/test_lattice_heuristic.cpp)
 
 # The command line, run as a user runs it.
 terraplan_test(test_apps apps/test_plan_cli.cpp apps/test_bench_cli.cpp apps/test_limits_cli.cpp
