@@ -7,8 +7,9 @@
 //
 // usage: lattice_bench [PAPER_DIR] [SECONDS] [SEEDS] [PLANNERS] [PLANNER.param=value ...]
 //   PAPER_DIR defaults to ../shared/paper (from the repository root), SECONDS to 10, SEEDS to 10;
-//   PLANNERS a comma list of RRTstar, BITstar, LatticeSE2 (default all three; e.g. LatticeSE2
-//   alone re-runs the lattice part in seconds); then settings of the planners' parameters.
+//   PLANNERS a comma list of RRTstar, BITstar, field (the 2D lower-bound field alone), LatticeSE2
+//   (default all four; e.g. field,LatticeSE2 re-runs the lattice part in seconds); then settings
+//   of the planners' parameters.
 // Every sampling run is a child process of its own (fork) that seeds OMPL's RNG before any OMPL
 // object exists, so that run (query, planner, seed) is reproducible on its own; runs go one after
 // the other (one core).
@@ -16,7 +17,9 @@
 #include <terraplan/maps/Clearance.h>
 #include <terraplan/maps/Legend.h>
 #include <terraplan/maps/RoadMapIO.h>
+#include <terraplan/objectives/PrimitiveCosts.h>
 #include <terraplan/objectives/VehicleRoadObjective.h>
+#include <terraplan/ompl_ext/src/lattice/LowerBoundField.h>
 #include <terraplan/ompl_ext/PlannerFigures.h>
 #include <terraplan/ompl_ext/PlannerRegistry.h>
 #include <terraplan/state_spaces/MotionPrimitives.h>
@@ -38,6 +41,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -271,6 +275,81 @@ namespace
         return b;
     }
 
+    double secondsSince(std::chrono::steady_clock::time_point t0)
+    {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+
+    /** The 2D lower-bound field alone on the paper map (LatticeSE2's default primitives, one
+        relaxed move per primitive from PrimitiveCostTable's cells), seeded at each query's goal
+        cell: what it costs to build, block the tight cells and compute (medians of 5), and its
+        value at the start against w_min x the straight distance. */
+    void fieldFigures(const Scene &s, const std::vector<CarQuery> &queries)
+    {
+        namespace tl = tp::ompl_ext::detail::lattice;
+        const auto *space = tp::state_spaces::vehicleSpaceOf(s.si->getStateSpace().get());
+        const auto car = space->vehicle();
+        auto t0 = std::chrono::steady_clock::now();
+        const auto prims = tp::state_spaces::makeMotionPrimitives(*space);
+        const double primSeconds = secondsSince(t0);
+        t0 = std::chrono::steady_clock::now();
+        const tp::objectives::PrimitiveCostTable table(s.roads, prims, car.reverseFactor);
+        const double tableSeconds = secondsSince(t0);
+        std::vector<tl::RelaxedMove> moves;
+        std::size_t cells = 0;
+        for (unsigned k = 0; k < prims.headings(); ++k)
+            for (unsigned i = 0; i < prims.from(k).size(); ++i)
+            {
+                tl::RelaxedMove m;
+                m.dx = prims.from(k)[i].end.dx;
+                m.dy = prims.from(k)[i].end.dy;
+                for (const auto &cl : table.cells(k, i))
+                {
+                    m.weightedMetres += cl.metres * (cl.reverse ? car.reverseFactor : 1.0);
+                    m.cells.push_back({cl.cell.dx, cl.cell.dy});
+                }
+                cells += m.cells.size();
+                moves.push_back(std::move(m));
+            }
+        const auto weight = [&table](std::uint32_t c) { return table.weight(c); };
+        std::vector<double> build, tight, compute;
+        for (int i = 0; i < 5; ++i)
+        {
+            t0 = std::chrono::steady_clock::now();
+            tl::LowerBoundField f(s.roads->width(), s.roads->height(), weight, moves);
+            build.push_back(secondsSince(t0));
+            t0 = std::chrono::steady_clock::now();
+            f.blockTightCells(s.roads->cell(), tl::referenceRadius(car));
+            tight.push_back(secondsSince(t0));
+        }
+        tl::LowerBoundField f(s.roads->width(), s.roads->height(), weight, moves);
+        f.blockTightCells(s.roads->cell(), tl::referenceRadius(car));
+        std::printf(
+            "\nLowerBoundField on the paper map: %zu primitives (K = %u) -> %zu relaxed moves (%zu cells), "
+            "%zu displacements; primitives %.3f s, cost table %.3f s; field build %.3f s, tight cells %.3f "
+            "s (medians of 5)\n",
+            prims.size(), prims.headings(), moves.size(), cells, f.groups(), primSeconds, tableSeconds, median(build),
+            median(tight));
+        const auto cellOf = [&](double x, double y)
+        { return static_cast<std::uint32_t>(static_cast<int>(y) * s.roads->width() + static_cast<int>(x)); };
+        for (const CarQuery &q : queries)
+        {
+            compute.clear();
+            for (int i = 0; i < 5; ++i)
+            {
+                t0 = std::chrono::steady_clock::now();
+                f.compute({cellOf(q.gx, q.gy)}, std::numeric_limits<double>::infinity());
+                compute.push_back(secondsSince(t0));
+            }
+            const double straight =
+                table.minWeight() * std::hypot((q.gx - q.sx) * s.roads->cell().dx, (q.gy - q.sy) * s.roads->cell().dy);
+            std::printf(
+                "  %s: compute %.3f s (median of 5), %zu cells settled, %.1f MB; field at the start %.1f, "
+                "w_min x straight distance %.1f\n",
+                q.name.c_str(), median(compute), f.settled(), f.bytes() / 1e6, f.at(cellOf(q.sx, q.sy)), straight);
+        }
+    }
+
     /** LatticeSE2: 5 solves (each after clear()), medians of time, cost, expansions; memory per
         lattice state = the planner's working memory / (width x height x headings). */
     Row latticeRow(const Scene &s, const CarQuery &q)
@@ -350,7 +429,7 @@ int main(int argc, char **argv)
     const std::string paper = argc > 1 ? argv[1] : "../shared/paper";
     const double seconds = argc > 2 ? std::atof(argv[2]) : 10.0;
     const int seedCount = argc > 3 ? std::atoi(argv[3]) : 10;
-    const std::string planners = argc > 4 ? argv[4] : "RRTstar,BITstar,LatticeSE2";
+    const std::string planners = argc > 4 ? argv[4] : "RRTstar,BITstar,field,LatticeSE2";
     if (!(seconds > 0.0) || seedCount < 1)
     {
         std::fprintf(stderr, "usage: lattice_bench [PAPER_DIR] [SECONDS > 0] [SEEDS >= 1] [PLANNERS]\n");
@@ -395,6 +474,8 @@ int main(int argc, char **argv)
                 q.name.c_str(), q.sx, q.sy, q.syaw * 180 / M_PI, q.gx, q.gy, q.gyaw * 180 / M_PI, at(q.sx, q.sy),
                 at(q.gx, q.gy));
         }
+        if (wants("field"))
+            fieldFigures(s, queries);
         if (wants("LatticeSE2"))
         {
             if (tp::ompl_ext::PlannerRegistry::instance().has("LatticeSE2"))

@@ -120,6 +120,9 @@ namespace terraplan
                         }
                         groups_.push_back(g);
                     }
+                    // By linear offset: the loop over a cell's groups then walks memory in one direction.
+                    std::sort(groups_.begin(), groups_.end(),
+                              [](const Group &a, const Group &b) { return a.delta < b.delta; });
                 }
 
                 void LowerBoundField::blockTightCells(maps::CellSize cell, double radius, unsigned subdivisions)
@@ -128,37 +131,57 @@ namespace terraplan
                         return;
                     if (subdivisions == 0)
                         throw std::invalid_argument("LowerBoundField::blockTightCells: subdivisions must be >= 1");
-                    const unsigned s = subdivisions;
-                    const int fw = static_cast<int>(width_ * s), fh = static_cast<int>(height_ * s);
-                    std::vector<std::uint8_t> blocked(static_cast<std::size_t>(fw) * fh);
-                    for (int y = 0; y < fh; ++y)
-                        for (int x = 0; x < fw; ++x)
-                        {
-                            const std::uint32_t c = static_cast<std::uint32_t>(y / s) * width_ + x / s;
-                            blocked[static_cast<std::size_t>(y) * fw + x] = !(weight_[padded(c)] < FINF);
-                        }
-                    const maps::CellSize fine{cell.dx / s, cell.dy / s};
-                    const std::vector<float> d = maps::distanceToBlocked(fw, fh, blocked, fine);
-                    // Any point of a sub-cell is within its half diagonal of the sub-cell's centre,
-                    // and the distance is 1-Lipschitz: the sub-cell's best is at most d + half.
-                    // The margin covers the float rounding of d.
-                    const double half = 0.5 * std::hypot(fine.dx, fine.dy);
+                    const int w = static_cast<int>(width_), h = static_cast<int>(height_);
+                    std::vector<std::uint8_t> blocked(static_cast<std::size_t>(w) * h);
+                    for (std::uint32_t c = 0; c < blocked.size(); ++c)
+                        blocked[c] = !(weight_[padded(c)] < FINF);
+                    // The distance from each centre (exact, in float), then per cell: kept when its
+                    // centre is far enough; blocked when even its farthest point may not be (the
+                    // distance is 1-Lipschitz: no point is farther than the centre's distance plus the
+                    // half diagonal); otherwise decided on s x s sub-cells, each by the exact distance
+                    // of its centre (the blocked cells near it, the map's edges) plus its own half
+                    // diagonal. The margin covers the float rounding of the transform.
+                    const std::vector<float> d = maps::distanceToBlocked(w, h, blocked, cell);
+                    const double half = 0.5 * std::hypot(cell.dx, cell.dy);
                     const double margin = 1e-6 * (radius + half) + 1e-9;
-                    for (std::uint32_t y = 0; y < height_; ++y)
-                        for (std::uint32_t x = 0; x < width_; ++x)
+                    const unsigned s = subdivisions;
+                    const double subHalf = half / s;
+                    const int reachX = static_cast<int>(std::ceil(radius / cell.dx)) + 1;
+                    const int reachY = static_cast<int>(std::ceil(radius / cell.dy)) + 1;
+                    const auto exact = [&](double px, double py)  // [m], the map's corner at (0, 0), y down
+                    {
+                        double best = std::min({px, py, w * cell.dx - px, h * cell.dy - py});
+                        const int cx = static_cast<int>(px / cell.dx), cy = static_cast<int>(py / cell.dy);
+                        for (int y = std::max(0, cy - reachY); y <= std::min(h - 1, cy + reachY); ++y)
+                            for (int x = std::max(0, cx - reachX); x <= std::min(w - 1, cx + reachX); ++x)
+                                if (blocked[static_cast<std::size_t>(y) * w + x])
+                                {
+                                    const double ex = std::max({x * cell.dx - px, 0.0, px - (x + 1) * cell.dx});
+                                    const double ey = std::max({y * cell.dy - py, 0.0, py - (y + 1) * cell.dy});
+                                    best = std::min(best, std::hypot(ex, ey));
+                                }
+                        return best;
+                    };
+                    std::vector<std::uint32_t> tight;
+                    for (int y = 0; y < h; ++y)
+                        for (int x = 0; x < w; ++x)
                         {
-                            const std::uint32_t c = y * width_ + x;
-                            float &w = weight_[padded(c)];
-                            if (!(w < FINF))
+                            const std::uint32_t c = static_cast<std::uint32_t>(y * w + x);
+                            if (blocked[c] || d[c] >= radius)
                                 continue;
-                            double best = 0.0;
-                            for (unsigned j = 0; j < s; ++j)
-                                for (unsigned i = 0; i < s; ++i)
-                                    best = std::max(best, static_cast<double>(
-                                                              d[static_cast<std::size_t>(y * s + j) * fw + x * s + i]));
-                            if (best + half + margin < radius)
-                                w = FINF;
+                            bool holds = false;
+                            if (d[c] + half + margin >= radius)
+                                for (unsigned j = 0; j < s && !holds; ++j)
+                                    for (unsigned i = 0; i < s && !holds; ++i)
+                                        holds = exact((x + (i + 0.5) / s) * cell.dx, (y + (j + 0.5) / s) * cell.dy) +
+                                                    subHalf + margin >=
+                                                radius;
+                            if (!holds)
+                                tight.push_back(c);
                         }
+                    // Blocked only now: the distances above are to the map's own blocked cells.
+                    for (const std::uint32_t c : tight)
+                        weight_[padded(c)] = FINF;
                 }
 
                 double LowerBoundField::edgeCost(const Group &g, std::size_t v) const

@@ -85,11 +85,13 @@ namespace terraplan
 
                     /** \brief Mark blocked every cell that cannot hold the reference point of a
                         valid pose: each point of it is less than \e radius [m] from a blocked cell
-                        or the map's outside (exact distance transform on a grid \e subdivisions
-                        times finer, maps::distanceToBlocked, plus the sub-cells' half diagonal:
-                        never marks a cell that may hold one). \e radius <= 0 does nothing. Call
-                        before compute(); not undone. */
-                    void blockTightCells(maps::CellSize cell, double radius, unsigned subdivisions = 2);
+                        or the map's outside. Decided from the exact distance transform of the
+                        centres (maps::distanceToBlocked) and, for the cells it leaves open, the
+                        exact distance of \e subdivisions x \e subdivisions sub-cell centres plus
+                        their half diagonal: never marks a cell that may hold one (finer
+                        subdivisions mark more of those that cannot). \e radius <= 0 does nothing.
+                        Call before compute(); not undone. */
+                    void blockTightCells(maps::CellSize cell, double radius, unsigned subdivisions = 4);
 
                     /** \brief Backward Dijkstra from the seed cells (value 0) over the relaxed
                         moves, stopped once the smallest open value exceeds \e bound: unsettled
