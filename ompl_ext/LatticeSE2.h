@@ -99,10 +99,19 @@ namespace terraplan
             void setCheckInterval(unsigned n);
             /** \brief Expansions between checks of the termination condition. */
             unsigned getCheckInterval() const { return checkInterval_; }
-            /** \brief Whether a primitive the table cannot decide (its swept superset has a
-                blocked cell, but no cell the footprint surely overlaps is blocked: a grazing
-                motion) is asked to the oracle, checkMotion (true, the default: the lattice is then
-                exactly the oracle's), or taken as invalid (false: table look-ups only). */
+            /** \brief Whether the heuristic's length term is the space's curve length to the
+                goal (Dubins or Reeds-Shepp: tighter near the goal, about 10 us per generated state)
+                or the straight distance (false, the default: a few ns; the field dominates away
+                from the goal). Both are lower bounds of any path's length. */
+            void setCurveHeuristic(bool on) { curveHeuristic_ = on; }
+            /** \brief Whether the heuristic uses the curve length. */
+            bool getCurveHeuristic() const { return curveHeuristic_; }
+            /** \brief Whether a primitive the table rejects only for a cell its footprint may
+                merely graze (a blocked cell of its swept superset, MotionPrimitive::swept, but none
+                of the cells it surely overlaps, lattice/SureCells.h) is asked to the oracle,
+                checkMotion (true: the lattice is then exactly the oracle's; FCL calls cost ~10x
+                the search on road maps), or rejected (false, the default: table look-ups only,
+                valid by construction, possibly dearer than the oracle's lattice optimum). */
             void setExactValidity(bool on) { exactValidity_ = on; }
             /** \brief Whether grazing primitives are asked to the oracle. */
             bool getExactValidity() const { return exactValidity_; }
@@ -142,7 +151,8 @@ namespace terraplan
             std::string primitivesFile_;
             unsigned checkInterval_{4096};
             bool plannerDataTree_{false};
-            bool exactValidity_{true};
+            bool exactValidity_{false};
+            bool curveHeuristic_{false};
             std::unique_ptr<detail::lattice::Search> search_;
             std::atomic<std::uint64_t> expansions_{0};
             std::atomic<std::uint64_t> shots_{0};

@@ -80,6 +80,7 @@ namespace terraplan
                     std::unordered_map<std::uint32_t, std::uint32_t> startOf;  ///< state -> start index
                     std::vector<Endpoint> starts, goals;
                     double wMin{0.0};
+                    bool curveHeuristic{false};  ///< the curve length, not the straight distance
                     bool searched{false};
                     // The solution found.
                     Entry found;
@@ -145,13 +146,27 @@ namespace terraplan
                         s = (static_cast<std::uint32_t>(ry) * width + static_cast<std::uint32_t>(rx)) * headings + *k;
                         return true;
                     }
-                    /** The admissible heuristic of state \e s (scratch holds it). */
+                    /** The admissible heuristic of state \e s: max(w_min x a lower bound of the
+                        length to the nearest goal, field); the bound is the space's curve length
+                        (curveHeuristic; exact, about 10 us a call) or the straight distance (no
+                        path is shorter; a few ns). */
                     double heuristic(std::uint32_t s)
                     {
-                        setState(s, scratch);
                         double len = std::numeric_limits<double>::infinity();
-                        for (const Endpoint &g : goals)
-                            len = std::min(len, space->curveLengthBetween(scratch, g.state));
+                        if (curveHeuristic)
+                        {
+                            setState(s, scratch);
+                            for (const Endpoint &g : goals)
+                                len = std::min(len, space->curveLengthBetween(scratch, g.state));
+                        }
+                        else
+                        {
+                            const std::uint32_t c = cellOf(s);
+                            const double x = c % width + 0.5, y = c / width + 0.5;
+                            const auto &cell = space->frame().cell;
+                            for (const Endpoint &g : goals)
+                                len = std::min(len, std::hypot((g.x - x) * cell.dx, (g.y - y) * cell.dy));
+                        }
                         double h = wMin * len;
                         if (field)
                             h = std::max(h, field->at(cellOf(s)));
@@ -194,6 +209,8 @@ terraplan::ompl_ext::LatticeSE2::LatticeSE2(const ob::SpaceInformationPtr &si)
                                         &LatticeSE2::getShotRadius, "0.:1.:50.");
     detail::declareCheckedParam<unsigned>(params_, "check_interval", this, &LatticeSE2::setCheckInterval,
                                           &LatticeSE2::getCheckInterval, "1:1:1000000");
+    detail::declareCheckedParam<bool>(params_, "curve_heuristic", this, &LatticeSE2::setCurveHeuristic,
+                                      &LatticeSE2::getCurveHeuristic, "0,1");
     detail::declareCheckedParam<bool>(params_, "exact_validity", this, &LatticeSE2::setExactValidity,
                                       &LatticeSE2::getExactValidity, "0,1");
     detail::declareCheckedParam<bool>(params_, "planner_data_tree", this, &LatticeSE2::setPlannerDataTree,
@@ -629,6 +646,7 @@ ob::PlannerStatus terraplan::ompl_ext::LatticeSE2::solve(const ob::PlannerTermin
         return ob::PlannerStatus::INVALID_START;
     }
 
+    s.curveHeuristic = curveHeuristic_;
     // The state arrays (lazily allocated), the field seeded with every cell a shot may start from.
     const std::size_t n = static_cast<std::size_t>(s.width) * s.height * s.headings;
     s.states.reset(n);

@@ -226,7 +226,7 @@ namespace
 TEST(LatticeSE2, EqualsBruteForceOnRandomTinyMaps)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    int solved = 0, unreachable = 0;
+    int solved = 0, unreachable = 0, equalFast = 0;
     for (const mp::CellSize cell : {mp::CellSize{0.5, 0.5}, mp::CellSize{0.5, 0.7}})
         for (const unsigned K : {8u, 16u})
             for (const bool reverse : {true, false})
@@ -252,6 +252,8 @@ TEST(LatticeSE2, EqualsBruteForceOnRandomTinyMaps)
                     te::LatticeSE2 planner(p.si);
                     planner.setHeadings(K);
                     planner.setShotRadius(radius);
+                    planner.setExactValidity(true);  // grazing primitives asked to the oracle
+                    planner.setCurveHeuristic(seed % 2 == 0);
                     planner.setProblemDefinition(p.pdef);
                     planner.setup();
                     ASSERT_TRUE(planner.isSetup());
@@ -268,8 +270,26 @@ TEST(LatticeSE2, EqualsBruteForceOnRandomTinyMaps)
                     EXPECT_NEAR(cost, best, 1e-9 * best) << "oracle checks " << planner.oracleChecks();
                     EXPECT_NEAR(planner.bestCost(), best, 1e-9 * best);
                     ++solved;
+                    // Table look-ups only (the default): the swept cells are a superset, so never
+                    // cheaper than the oracle's optimum; valid and exactly costed all the same.
+                    p.pdef->clearSolutionPaths();
+                    te::LatticeSE2 fast(p.si);
+                    fast.setHeadings(K);
+                    fast.setShotRadius(radius);
+                    fast.setProblemDefinition(p.pdef);
+                    const ob::PlannerStatus fastStatus = fast.solve(20.0);
+                    EXPECT_EQ(fast.oracleChecks(), 0u);
+                    if (fastStatus == ob::PlannerStatus::EXACT_SOLUTION)
+                    {
+                        const double fastCost = p.checkedSolution();
+                        EXPECT_GE(fastCost, best - 1e-9 * best);
+                        equalFast += std::abs(fastCost - best) <= 1e-9 * best ? 1 : 0;
+                    }
+                    else
+                        EXPECT_EQ(fast.statusReason(), "goal unreachable");
                 }
-    std::cout << "brute force: " << solved << " solved, " << unreachable << " unreachable" << std::endl;
+    std::cout << "brute force: " << solved << " solved (" << equalFast << " also by table look-ups alone), "
+              << unreachable << " unreachable" << std::endl;
     EXPECT_GE(solved, 20);  // the comparison is mostly about found paths
 }
 
