@@ -99,8 +99,8 @@ namespace
             "planner name (default GridAStar; RRTstar with a --vehicle; see --list-planners)")(
             "set", po::value(&o.settings)->composing(), "planner setting name.param=value (repeatable)")(
             "time", po::value<std::string>(),
-            "time limit [s] (default 1; none with --iterations and for the complete grid planners GridDijkstra and "
-            "GridAStar, which end by themselves; inf or more than 1e9: no limit)")(
+            "time limit [s] (default 1; none with --iterations and for the complete searches GridDijkstra, "
+            "GridAStar and LatticeSE2, which end by themselves; inf or more than 1e9: no limit)")(
             "iterations", po::value<std::string>(),
             "end the search after N planner iterations (termination-condition checks: one per RRT* iteration, "
             "one per 4096 grid expansions), or-ed with --time: the same --seed gives the same path on any machine")(
