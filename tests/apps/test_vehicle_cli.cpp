@@ -217,6 +217,25 @@ TEST(VehicleCli, GridPlannersRefuseAVehicle)
     EXPECT_EQ(point.code, 0) << describe(point);
 }
 
+TEST(VehicleCli, LatticePlansForTheCarAndRefusesThePoint)
+{
+    const std::string dir = outDir();
+    const auto car = run("plan", planArgs({"--vehicle", "car", "--planner", "LatticeSE2", "--start", "10,30,0",
+                                           "--goal", "70,30,0", "--path", dir + "/p.csv"}));
+    EXPECT_EQ(car.code, 0) << describe(car);
+    EXPECT_NE(car.out.find("Exact solution"), std::string::npos) << car.out;
+    EXPECT_NE(car.out.find("expansions"), std::string::npos) << car.out;
+    // Without a vehicle: one line, exit 2, nothing written.
+    const std::string none = outDir();
+    const auto point =
+        run("plan",
+            planArgs({"--planner", "LatticeSE2", "--start", "10,30", "--goal", "70,30", "--path", none + "/p.csv"}));
+    EXPECT_EQ(point.code, 2) << describe(point);
+    ASSERT_EQ(lines(point.err).size(), 1u) << point.err;
+    EXPECT_NE(point.err.find("LatticeSE2 plans for a vehicle in SE(2)"), std::string::npos) << point.err;
+    EXPECT_TRUE(filesIn(none).empty());
+}
+
 TEST(VehicleCli, BenchRefusesGridPlannersAndMixedVehiclesAtConfigReading)
 {
     const std::string dir = outDir();
