@@ -533,6 +533,8 @@ namespace
                 q.cell = next;
                 q.cost = g;
                 q.f = g + weight * s.heuristic(next);
+                if (!std::isfinite(q.f))
+                    continue;  // the field proves that no lattice path reaches a shot's cell
                 q.from = s.firstId[h] + k;
                 q.kind = dl::BY_PRIMITIVE;
                 s.open.push(q);
