@@ -130,8 +130,11 @@ namespace terraplan
         /** \brief The swept cells of \e curve (metric, starting at the centre of cell (0,0)) of
             \e vehicle on \e cell: the footprint sampled every \e step [m] along each piece (ends
             included), inflated by half the largest body movement between two samples ((1 + |k|
-            R) x step / 2, k the piece's yaw rate, R the body radius), and every cell the inflated
-            polygon overlaps with positive area (exact polygon-box test). Sorted by (dy, dx). */
+            R) x step / 2 + 1e-6 m, k the piece's yaw rate, R the body radius), and every cell
+            the inflated polygon overlaps with positive area (exact: the polygon against each cell
+            grown by that much on every side, row by row: a convex polygon meets a grown cell with
+            positive area iff it meets the cell's open row strip and its open x-range there meets
+            the cell's grown columns). Sorted by (dy, dx). */
         std::vector<CellOffset> sweptCells(const VehicleModel &vehicle, maps::CellSize cell, const VehicleCurve &curve,
                                            double step);
 

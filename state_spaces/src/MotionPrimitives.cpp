@@ -51,9 +51,9 @@ namespace
         key.precision(17);
         const auto &v = space.vehicle();
         const bool rs = dynamic_cast<const tss::ReedsSheppVehicleSpace *>(&space) != nullptr;
-        key << (rs ? "rs" : "dubins") << ' ' << v.turningRadius << ' ' << v.reverse << ' ' << space.frame().cell.dx
-            << ' ' << space.frame().cell.dy << ' ' << o.headings << ' ' << o.maxLength << ' ' << int(o.scheme) << ' '
-            << o.maxTurn << ' ' << o.sweepStep << " |";
+        key << (rs ? "rs" : "dubins") << ' ' << v.name.size() << ' ' << v.name << ' ' << v.turningRadius << ' '
+            << v.reverse << ' ' << space.frame().cell.dx << ' ' << space.frame().cell.dy << ' ' << o.headings << ' '
+            << o.maxLength << ' ' << int(o.scheme) << ' ' << o.maxTurn << ' ' << o.sweepStep << " |";
         for (const auto &p : v.footprint)
             key << ' ' << p[0] << ' ' << p[1];
         return key.str();
@@ -68,62 +68,6 @@ namespace
     {
         return std::any_of(curve.begin(), curve.end(), [](const tss::CurvePiece &p) { return !p.reverse; });
     }
-
-    /** Exact positive-area overlap of a convex polygon with an axis-aligned box, by separating
-        axes: the box's two axes and the polygon's edge normals. Touching is no overlap. */
-    struct PolygonBox
-    {
-        std::vector<tss::BodyPoint> poly;
-        std::vector<std::array<double, 4>> axes;  // nx, ny, min, max of the polygon on (nx, ny)
-        double xmin{0.0}, xmax{0.0}, ymin{0.0}, ymax{0.0};
-
-        void set(std::vector<tss::BodyPoint> p)
-        {
-            poly = std::move(p);
-            axes.clear();
-            xmin = xmax = poly[0][0];
-            ymin = ymax = poly[0][1];
-            for (const auto &v : poly)
-            {
-                xmin = std::min(xmin, v[0]);
-                xmax = std::max(xmax, v[0]);
-                ymin = std::min(ymin, v[1]);
-                ymax = std::max(ymax, v[1]);
-            }
-            const std::size_t n = poly.size();
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                const auto &a = poly[i];
-                const auto &b = poly[(i + 1) % n];
-                const double nx = b[1] - a[1], ny = a[0] - b[0];
-                double lo = HUGE_VAL, hi = -HUGE_VAL;
-                for (const auto &v : poly)
-                {
-                    const double d = nx * v[0] + ny * v[1];
-                    lo = std::min(lo, d);
-                    hi = std::max(hi, d);
-                }
-                axes.push_back({nx, ny, lo, hi});
-            }
-        }
-
-        /** Whether the polygon overlaps [x0, x1] x [y0, y1] with positive area. */
-        bool overlaps(double x0, double x1, double y0, double y1) const
-        {
-            if (!(xmax > x0 && xmin < x1 && ymax > y0 && ymin < y1))
-                return false;
-            const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
-            const double hx = 0.5 * (x1 - x0), hy = 0.5 * (y1 - y0);
-            for (const auto &a : axes)
-            {
-                const double c = a[0] * cx + a[1] * cy;
-                const double r = hx * std::abs(a[0]) + hy * std::abs(a[1]);
-                if (!(c + r > a[2] && c - r < a[3]))
-                    return false;
-            }
-            return true;
-        }
-    };
 
     /** A lattice state in an SE(2) state of OMPL (allocated once per generation). */
     class LatticeStates
@@ -301,7 +245,15 @@ std::vector<tss::CellOffset> tss::sweptCells(const VehicleModel &vehicle, maps::
     const int w = c1 - c0 + 1, h = r1 - r0 + 1;
     std::vector<char> marked(static_cast<std::size_t>(w) * h, 0);
 
-    PolygonBox poly;
+    // Per row, the columns the latest sample reaching it marked (all marked already): a sample
+    // marks only what its interval adds, so the work per sample is about its rows, not its cells.
+    std::vector<int> lastA(static_cast<std::size_t>(h), 1), lastB(static_cast<std::size_t>(h), 0);
+    auto mark = [&](int r, int a, int b)
+    {
+        const std::size_t row = static_cast<std::size_t>(r - r0) * static_cast<std::size_t>(w);
+        for (int c = a; c <= b; ++c)
+            marked[row + static_cast<std::size_t>(c - c0)] = 1;
+    };
     for (const auto &piece : curve)
     {
         const int n = std::max(1, static_cast<int>(std::ceil(piece.length / step)));
@@ -312,19 +264,57 @@ std::vector<tss::CellOffset> tss::sweptCells(const VehicleModel &vehicle, maps::
         const double rho = 0.5 * (1.0 + std::abs(piece.yawRate()) * R) * hStep + 1e-6;
         for (int i = 0; i <= n; ++i)
         {
-            poly.set(footprintAt(vehicle, piece.at(i == n ? piece.length : hStep * i)));
-            const int a0 = std::max(c0, static_cast<int>(std::floor((poly.xmin - rho) / cell.dx)));
-            const int a1 = std::min(c1, static_cast<int>(std::floor((poly.xmax + rho) / cell.dx)));
-            const int b0 = std::max(r0, static_cast<int>(std::floor(-(poly.ymax + rho) / cell.dy)));
-            const int b1 = std::min(r1, static_cast<int>(std::floor(-(poly.ymin - rho) / cell.dy)));
+            const auto poly = footprintAt(vehicle, piece.at(i == n ? piece.length : hStep * i));
+            double yLow = poly[0][1], yHigh = yLow;
+            for (const auto &v : poly)
+            {
+                yLow = std::min(yLow, v[1]);
+                yHigh = std::max(yHigh, v[1]);
+            }
+            const int b0 = std::max(r0, static_cast<int>(std::floor(-(yHigh + rho) / cell.dy)));
+            const int b1 = std::min(r1, static_cast<int>(std::floor(-(yLow - rho) / cell.dy)));
             for (int r = b0; r <= b1; ++r)
-                for (int c = a0; c <= a1; ++c)
+            {
+                // Row r's cells grown by rho on every side overlap the polygon with positive area
+                // iff the polygon meets the open strip ylo < Y < yhi and the cell's grown column
+                // meets the open x-range (xa, xb) of the polygon within the strip (both convex).
+                const double ylo = -(r + 1) * cell.dy - rho, yhi = -r * cell.dy + rho;
+                if (!(yHigh > ylo && yLow < yhi))
+                    continue;
+                double xa = HUGE_VAL, xb = -HUGE_VAL;
+                const std::size_t nv = poly.size();
+                for (std::size_t e = 0; e < nv; ++e)
                 {
-                    char &m = marked[static_cast<std::size_t>(r - r0) * w + (c - c0)];
-                    if (m == 0 && poly.overlaps(c * cell.dx - rho, (c + 1) * cell.dx + rho, -(r + 1) * cell.dy - rho,
-                                                -r * cell.dy + rho))
-                        m = 1;
+                    const auto &p = poly[e];
+                    const auto &q = poly[(e + 1) % nv];
+                    if (p[1] >= ylo && p[1] <= yhi)
+                    {
+                        xa = std::min(xa, p[0]);
+                        xb = std::max(xb, p[0]);
+                    }
+                    for (const double line : {ylo, yhi})
+                        if ((p[1] - line) * (q[1] - line) < 0.0)
+                        {
+                            const double x = p[0] + (line - p[1]) * (q[0] - p[0]) / (q[1] - p[1]);
+                            xa = std::min(xa, x);
+                            xb = std::max(xb, x);
+                        }
                 }
+                if (!(xa < xb))
+                    continue;
+                const int a = std::max(c0, static_cast<int>(std::floor((xa - rho) / cell.dx)));
+                const int b = std::min(c1, static_cast<int>(std::ceil((xb + rho) / cell.dx)) - 1);
+                int &la = lastA[static_cast<std::size_t>(r - r0)], &lb = lastB[static_cast<std::size_t>(r - r0)];
+                if (la <= lb && a <= lb && b >= la)
+                {
+                    mark(r, a, la - 1);
+                    mark(r, lb + 1, b);
+                }
+                else
+                    mark(r, a, b);
+                la = a;
+                lb = b;
+            }
         }
     }
     std::vector<CellOffset> out;
@@ -337,21 +327,59 @@ std::vector<tss::CellOffset> tss::sweptCells(const VehicleModel &vehicle, maps::
 
 // --- generation --------------------------------------------------------------------------------
 
+namespace
+{
+    /** Whether \e b is \e a driven backwards: the same pieces in the opposite order, each in the
+        other direction (then it sweeps the same cells, shifted by -a's end). */
+    bool drivenBackwards(const tss::VehicleCurve &a, const tss::VehicleCurve &b)
+    {
+        if (a.size() != b.size())
+            return false;
+        for (std::size_t i = 0; i < a.size(); ++i)
+        {
+            const auto &p = a[a.size() - 1 - i];
+            const auto &q = b[i];
+            if (p.turn != q.turn || p.reverse == q.reverse || std::abs(p.length - q.length) > 1e-9)
+                return false;
+        }
+        return true;
+    }
+}  // namespace
+
 void tss::detail::finishPrimitives(MotionPrimitives::Data &data, double sweepStep)
 {
     const MetricFrame frame{data.cell};
     const double step = sweepStepFor(sweepStep, frame);
     data.reach = 0;
-    for (auto &list : data.from)
-        for (auto &p : list)
-        {
-            p.length = curveLength(p.curve);
-            p.reverse = anyReverse(p.curve);
-            p.swept = sweptCells(data.vehicle, data.cell, p.curve, step);
-            data.reach = std::max({data.reach, std::abs(p.end.dx), std::abs(p.end.dy)});
-            for (const auto &c : p.swept)
-                data.reach = std::max({data.reach, std::abs(c.dx), std::abs(c.dy)});
-        }
+    // Forward primitives first; a reverse one that drives a forward one backwards sweeps its
+    // cells shifted by minus its end (the same set of body poses), so they are not swept again.
+    std::map<std::tuple<unsigned, unsigned, int, int>, const MotionPrimitive *> forward;
+    for (const bool backwards : {false, true})
+        for (auto &list : data.from)
+            for (auto &p : list)
+            {
+                if (anyReverse(p.curve) != backwards)
+                    continue;
+                p.length = curveLength(p.curve);
+                p.reverse = backwards;
+                const auto it = forward.find({p.toHeading, p.fromHeading, -p.end.dx, -p.end.dy});
+                if (backwards && it != forward.end() && drivenBackwards(it->second->curve, p.curve))
+                {
+                    p.swept = it->second->swept;
+                    for (auto &c : p.swept)
+                    {
+                        c.dx += p.end.dx;
+                        c.dy += p.end.dy;
+                    }
+                }
+                else
+                    p.swept = sweptCells(data.vehicle, data.cell, p.curve, step);
+                if (!backwards)
+                    forward[{p.fromHeading, p.toHeading, p.end.dx, p.end.dy}] = &p;
+                data.reach = std::max({data.reach, std::abs(p.end.dx), std::abs(p.end.dy)});
+                for (const auto &c : p.swept)
+                    data.reach = std::max({data.reach, std::abs(c.dx), std::abs(c.dy)});
+            }
 }
 
 tss::VehicleCurve tss::detail::latticeCurve(const VehicleSpace &space, double yawFrom, CellOffset end, double yawTo)
