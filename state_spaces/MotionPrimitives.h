@@ -106,6 +106,8 @@ namespace terraplan
 
             /** \brief Shared, immutable data (defined in the source). */
             struct Data;
+            /** \brief No primitives, no headings (a placeholder to assign to later). */
+            MotionPrimitives();
             /** \brief From generated or read data. */
             explicit MotionPrimitives(std::shared_ptr<const Data> data);
 

@@ -134,6 +134,8 @@ namespace
 
 tss::MotionPrimitives::MotionPrimitives(std::shared_ptr<const Data> data) : data_(std::move(data)) {}
 
+tss::MotionPrimitives::MotionPrimitives() : data_(std::make_shared<const Data>()) {}
+
 unsigned tss::MotionPrimitives::headings() const
 {
     return static_cast<unsigned>(data_->yaws.size());
