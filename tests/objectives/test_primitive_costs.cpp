@@ -211,3 +211,25 @@ TEST(PrimitiveCosts, WeightsMinimumAndCellSizeChecks)
     EXPECT_THROW(PrimitiveCostTable(other, primitives, 2.0), ompl::Exception);
     EXPECT_THROW(PrimitiveCostTable(roads, primitives, 0.5), ompl::Exception);
 }
+
+TEST(PrimitiveCosts, Figures)
+{
+    // Not an assertion of size: the figures of README-primitives.md.
+    for (const unsigned K : {16u, 72u})
+    {
+        auto v = state_spaces::carVehicle();
+        auto roads = weightedMap(9, 100, 100, maps::CellSize{0.5}, 0.0);
+        auto si = state_spaces::makeVehicleSpaceInformation(roads, v);
+        state_spaces::PrimitiveOptions o;
+        o.headings = K;
+        const auto primitives = state_spaces::makeMotionPrimitives(spaceOf(si), o);
+        const PrimitiveCostTable table(roads, primitives, v.reverseFactor);
+        std::size_t cells = 0;
+        for (unsigned h = 0; h < K; ++h)
+            for (unsigned k = 0; k < primitives.from(h).size(); ++k)
+                cells += table.cells(h, k).size();
+        std::cout << "car reeds-shepp K=" << K << " 0.5 m: cost tables " << table.bytes() / 1024.0
+                  << " KiB, reference cells per primitive " << double(cells) / double(primitives.size()) << "\n";
+        EXPECT_GT(cells, primitives.size());
+    }
+}
