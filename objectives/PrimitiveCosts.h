@@ -42,8 +42,9 @@ namespace terraplan
             PrimitiveCostTable(maps::RoadMapPtr roads, const state_spaces::MotionPrimitives &primitives,
                                double reverseFactor);
 
-            /** \brief Cost [weight x m] of primitive \e k of from(\e heading) from cell \e start;
-                +inf through a blocked cell or off the map. */
+            /** \brief Cost [weight x m] of primitive \e k of from(\e heading) from cell \e start
+                (a cell of the map; k < from(heading).size()); +inf through a blocked cell or off
+                the map. */
             double cost(maps::CellIndex start, unsigned heading, unsigned k) const;
             /** \brief Whether all swept cells of that primitive from \e start are free and
                 inside the map (then VehicleMotionValidator accepts its curve). */

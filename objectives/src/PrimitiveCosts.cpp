@@ -98,6 +98,9 @@ terraplan::objectives::PrimitiveCostTable::PrimitiveCostTable(maps::RoadMapPtr r
             }
             for (const auto &c : p.swept)
                 e.sweptDelta.push_back(c.dy * w + c.dx);
+            e.refDelta.shrink_to_fit();
+            e.factor.shrink_to_fit();
+            e.sweptDelta.shrink_to_fit();
             boxOf(
                 e.cells, [](const CellLength &c) { return c.cell; }, e.refBox);
             boxOf(
