@@ -300,6 +300,45 @@ TEST(MotionPrimitives, SweptCellsHoldEveryCellADenseSweepOverlaps)
     }
 }
 
+TEST(MotionPrimitives, SweptCellsOfAStraightBoxAreTheStretchedBoxInClosedForm)
+{
+    // A 1.0 x 0.6 m box (reference point 0.2 m in front of its rear edge) driving east sweeps the
+    // box stretched by the length; grown by rho = step / 2 + 1e-6 m (a straight), the cells
+    // overlapping [X0, X1] x [Y0, Y1] with positive area are the columns floor((X0 - rho) / dx)
+    // .. ceil((X1 + rho) / dx) - 1 and the rows floor(-(Y1 + rho) / dy) .. ceil(-(Y0 - rho) / dy)
+    // - 1.
+    state_spaces::VehicleModel v = state_spaces::carVehicle();
+    v.footprint = state_spaces::rectangleFootprint(1.0, 0.6, 0.2);
+    const maps::CellSize cell{0.5, 0.7};
+    const double step = 0.01, rho = step / 2 + 1e-6;
+    auto closedForm = [&](double x0, double x1, double y0, double y1)
+    {
+        std::vector<CellOffset> want;
+        for (int r = int(std::floor(-(y1 + rho) / cell.dy)); r <= int(std::ceil(-(y0 - rho) / cell.dy)) - 1; ++r)
+            for (int c = int(std::floor((x0 - rho) / cell.dx)); c <= int(std::ceil((x1 + rho) / cell.dx)) - 1; ++c)
+                want.push_back({c, r});
+        return want;
+    };
+    state_spaces::CurvePiece piece;
+    piece.start = {0.3, -0.35, 0.0};
+    piece.length = 2.0;
+    const auto want = closedForm(0.1, 3.1, -0.65, -0.05);  // columns 0..6, rows 0
+    EXPECT_EQ(want.size(), 7u);
+    EXPECT_EQ(state_spaces::sweptCells(v, cell, {piece}, step), want);
+    // Driven backwards from the other end: the same cells.
+    piece.reverse = true;
+    piece.start = {2.3, -0.35, 0.0};
+    EXPECT_EQ(state_spaces::sweptCells(v, cell, {piece}, step), want);
+    // A box edge on a grid line (Y = 0, X = 0) takes the next row and column (rho > 0: stricter
+    // than the touching rule, by design), one 3 step short of the line X = 3 does not.
+    piece.reverse = false;
+    piece.start = {0.2, -0.3, 0.0};
+    piece.length = 2.0 - 3 * step;
+    const auto edge = closedForm(0.0, 3.0 - 3 * step, -0.6, 0.0);  // columns -1..5, rows -1..0
+    EXPECT_EQ(edge.size(), 14u);
+    EXPECT_EQ(state_spaces::sweptCells(v, cell, {piece}, step), edge);
+}
+
 TEST(MotionPrimitives, SweptCellsFreeMeansTheMotionValidatorAccepts)
 {
     // Random maps, every primitive (K = 16 and 72) at random cells: when all its swept cells are free and inside
