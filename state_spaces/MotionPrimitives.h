@@ -53,6 +53,10 @@ namespace terraplan
                 min(0.01 m, min(dx, dy) / 50). Smaller is tighter (fewer cells the oracle would
                 accept), slower to generate. */
             double sweepStep{0.0};
+            /** \brief Also a gentle turn to every end heading but k: the shortest curve ending at
+                least twice as far as the tightest turn (a wider radius, for smoother paths at the
+                price of more primitives). Off by default. */
+            bool gentleTurns{false};
         };
 
         /** \brief One motion primitive: the space's own curve (VehicleSpace::curve) from the
@@ -119,10 +123,10 @@ namespace terraplan
             forward curves to headings k, k +- 1, .., k +- maxTurn ending on cell centres within
             maxLength, those that are what they claim (no backward piece, no loop: length <= 1.3 x
             chord + turning radius x heading change), the short straight, a long straight and the
-            shortest turn of each kind; reverse copies when the vehicle may reverse. Generated once
-            per (vehicle, space kind, cell size, options) and cached process-wide (thread safe).
-            Throws ompl::Exception for bad options (K outside [4, 3600], maxTurn over K / 4, a
-            negative or non-finite length or step). */
+            shortest turn of each kind (and a gentle one with PrimitiveOptions::gentleTurns); reverse copies when the
+           vehicle may reverse. Generated once per (vehicle, space kind, cell size, options) and cached process-wide
+           (thread safe). Throws ompl::Exception for bad options (K outside [4, 3600], maxTurn over K / 4, a negative or
+           non-finite length or step). */
         MotionPrimitives makeMotionPrimitives(const VehicleSpace &space, const PrimitiveOptions &options = {});
 
         /** \brief The yaws [rad] of the K headings of \e scheme on \e cell, each normalised as

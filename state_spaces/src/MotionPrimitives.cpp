@@ -52,7 +52,8 @@ namespace
         const bool rs = dynamic_cast<const tss::ReedsSheppVehicleSpace *>(&space) != nullptr;
         key << (rs ? "rs" : "dubins") << ' ' << v.name.size() << ' ' << v.name << ' ' << v.turningRadius << ' '
             << v.reverse << ' ' << space.frame().cell.dx << ' ' << space.frame().cell.dy << ' ' << o.headings << ' '
-            << o.maxLength << ' ' << int(o.scheme) << ' ' << o.maxTurn << ' ' << o.sweepStep << " |";
+            << o.maxLength << ' ' << int(o.scheme) << ' ' << o.maxTurn << ' ' << o.sweepStep << ' ' << o.gentleTurns
+            << " |";
         for (const auto &p : v.footprint)
             key << ' ' << p[0] << ' ' << p[1];
         return key.str();
@@ -488,6 +489,27 @@ namespace
                     continue;
                 std::sort(candidates.begin(), candidates.end(), shorter);
                 add(k, k2, candidates.front().end, candidates.front().curve);
+                if (delta != 0 && options.gentleTurns)
+                {
+                    // The gentle turn: the shortest one at least twice as far as the tightest.
+                    const double from = 2.0 * candidates.front().chord;
+                    candidates.clear();
+                    best = HUGE_VAL;
+                    for (const auto &[end, chord, angle] : disk)
+                    {
+                        if (chord < from || yawGap(angle, yaw) > turn + M_PI / 6.0)
+                            continue;
+                        if (chord > best + 1e-9)
+                            break;
+                        if (consider(end, chord))
+                            best = std::min(best, candidates.back().length);
+                    }
+                    if (!candidates.empty())
+                    {
+                        std::sort(candidates.begin(), candidates.end(), shorter);
+                        add(k, k2, candidates.front().end, candidates.front().curve);
+                    }
+                }
                 if (delta == 0)
                 {
                     // The long straight: among the cells at least half maxLength away and at most

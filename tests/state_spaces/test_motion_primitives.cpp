@@ -56,15 +56,15 @@ namespace
         bool reverse;
         unsigned headings;
         maps::CellSize cell;
+        bool gentle{false};
     };
 
     const std::vector<Setup> &setups()
     {
-        static const std::vector<Setup> s = {{"rs16", true, 16, {0.5}},
-                                             {"dubins16", false, 16, {0.5}},
-                                             {"rs16_rect", true, 16, {0.5, 0.7}},
-                                             {"dubins72_rect", false, 72, {0.5, 0.7}},
-                                             {"rs72", true, 72, {0.5}}};
+        static const std::vector<Setup> s = {
+            {"rs16", true, 16, {0.5}},           {"dubins16", false, 16, {0.5}},
+            {"rs16_rect", true, 16, {0.5, 0.7}}, {"dubins72_rect", false, 72, {0.5, 0.7}},
+            {"rs72", true, 72, {0.5}},           {"rs16_gentle", true, 16, {0.5}, true}};
         return s;
     }
 
@@ -127,8 +127,13 @@ TEST(MotionPrimitives, EveryPrimitiveIsTheSpacesCurveAndWhatItClaims)
         auto si = state_spaces::makeVehicleSpaceInformation(openMap(60, 60, s.cell), v);
         PrimitiveOptions o;
         o.headings = s.headings;
+        o.gentleTurns = s.gentle;
         const auto p = state_spaces::makeMotionPrimitives(spaceOf(si), o);
         EXPECT_GT(p.bytes(), p.size() * sizeof(state_spaces::MotionPrimitive));
+        // Per heading: two straights and the tightest turn to every other end heading (and a
+        // gentle one), as many reverse copies.
+        const std::size_t turns = 2 * std::max(1L, std::lround(s.headings / 16.0));
+        EXPECT_EQ(p.size(), s.headings * (2 + turns * (s.gentle ? 2 : 1)) * (s.reverse ? 2 : 1));
         std::size_t total = 0, reverse = 0;
         for (unsigned k = 0; k < p.headings(); ++k)
         {
@@ -209,6 +214,7 @@ TEST(MotionPrimitives, ACarReachesEveryLatticeStateOfAnOpenMap)
         auto si = state_spaces::makeVehicleSpaceInformation(openMap(60, 60, s.cell), car(s.reverse));
         PrimitiveOptions o;
         o.headings = s.headings;
+        o.gentleTurns = s.gentle;
         const auto p = state_spaces::makeMotionPrimitives(spaceOf(si), o);
         const int N = 140, K = int(p.headings());
         std::vector<char> seen(std::size_t(N) * N * K, 0);
@@ -245,7 +251,7 @@ TEST(MotionPrimitives, SweptCellsHoldEveryCellADenseSweepOverlaps)
     // every cell overlapped with positive area is a swept cell.
     for (const auto &s : setups())
     {
-        if (s.headings != 16)
+        if (s.headings != 16 || s.gentle)
             continue;
         SCOPED_TRACE(s.name);
         for (const auto &v : {car(s.reverse), [&]
