@@ -53,6 +53,10 @@ namespace terraplan
                 min(0.01 m, min(dx, dy) / 50). Smaller is tighter (fewer cells the oracle would
                 accept), slower to generate. */
             double sweepStep{0.0};
+            /** \brief Also a gentle turn to every end heading but k: the shortest curve ending at
+                least twice as far as the tightest turn (a wider radius, for smoother paths at the
+                price of more primitives). Off by default. */
+            bool gentleTurns{false};
         };
 
         /** \brief One motion primitive: the space's own curve (VehicleSpace::curve) from the
@@ -106,6 +110,8 @@ namespace terraplan
 
             /** \brief Shared, immutable data (defined in the source). */
             struct Data;
+            /** \brief No primitives, no headings (a placeholder to assign to later). */
+            MotionPrimitives();
             /** \brief From generated or read data. */
             explicit MotionPrimitives(std::shared_ptr<const Data> data);
 
@@ -117,10 +123,10 @@ namespace terraplan
             forward curves to headings k, k +- 1, .., k +- maxTurn ending on cell centres within
             maxLength, those that are what they claim (no backward piece, no loop: length <= 1.3 x
             chord + turning radius x heading change), the short straight, a long straight and the
-            shortest turn of each kind; reverse copies when the vehicle may reverse. Generated once
-            per (vehicle, space kind, cell size, options) and cached process-wide (thread safe).
-            Throws ompl::Exception for bad options (K outside [4, 3600], maxTurn over K / 4, a
-            negative or non-finite length or step). */
+            shortest turn of each kind (and a gentle one with PrimitiveOptions::gentleTurns); reverse copies when the
+           vehicle may reverse. Generated once per (vehicle, space kind, cell size, options) and cached process-wide
+           (thread safe). Throws ompl::Exception for bad options (K outside [4, 3600], maxTurn over K / 4, a negative or
+           non-finite length or step). */
         MotionPrimitives makeMotionPrimitives(const VehicleSpace &space, const PrimitiveOptions &options = {});
 
         /** \brief The yaws [rad] of the K headings of \e scheme on \e cell, each normalised as
@@ -130,8 +136,11 @@ namespace terraplan
         /** \brief The swept cells of \e curve (metric, starting at the centre of cell (0,0)) of
             \e vehicle on \e cell: the footprint sampled every \e step [m] along each piece (ends
             included), inflated by half the largest body movement between two samples ((1 + |k|
-            R) x step / 2, k the piece's yaw rate, R the body radius), and every cell the inflated
-            polygon overlaps with positive area (exact polygon-box test). Sorted by (dy, dx). */
+            R) x step / 2 + 1e-6 m, k the piece's yaw rate, R the body radius), and every cell
+            the inflated polygon overlaps with positive area (exact: the polygon against each cell
+            grown by that much on every side, row by row: a convex polygon meets a grown cell with
+            positive area iff it meets the cell's open row strip and its open x-range there meets
+            the cell's grown columns). Sorted by (dy, dx). */
         std::vector<CellOffset> sweptCells(const VehicleModel &vehicle, maps::CellSize cell, const VehicleCurve &curve,
                                            double step);
 
