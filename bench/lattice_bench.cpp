@@ -360,6 +360,9 @@ namespace
         tp::ompl_ext::applySettings(*planner, settingsFor("LatticeSE2"));
         planner->setProblemDefinition(pdef);
         std::vector<double> times, costs, expansions, perState;
+        const auto setup0 = std::chrono::steady_clock::now();
+        planner->setup();  // primitives (cached process-wide after the first query), cost table, field arrays
+        const double setupSeconds = secondsSince(setup0);
         for (int i = 0; i < 5; ++i)
         {
             planner->clear();
@@ -392,8 +395,9 @@ namespace
         row.median = median(costs);
         row.best = costs.empty() ? NAN : *std::min_element(costs.begin(), costs.end());
         row.seconds = median(times);
-        row.runs = "time " + format("%.3f s", row.seconds) + ", expansions " + format("%.0f", median(expansions)) +
-                   ", memory " + format("%.2f B/state", median(perState));
+        row.runs = "setup " + format("%.3f s", setupSeconds) + ", solve " + format("%.3f s", row.seconds) +
+                   ", expansions " + format("%.0f", median(expansions)) + ", memory " +
+                   format("%.2f B/state", median(perState));
         return row;
     }
 
@@ -494,10 +498,15 @@ int main(int argc, char **argv)
                         r.runs.c_str());
         }
         if (wants("RRTstar") || wants("BITstar"))
+        {
+            std::string given;
+            for (const std::string &x : settings())
+                given += " " + x;
             std::printf(
-                "\nRRT*, BIT*: OMPL defaults, %g s per run, seeds 1..%u (one process per run), cost of the "
-                "exact solution under VehicleRoadObjective [weight x m]\n",
-                seconds, seeds);
+                "\nRRT*, BIT*: OMPL's defaults but for the settings given (%s), %g s per run, seeds 1..%u "
+                "(one process per run), cost of the exact solution under VehicleRoadObjective [weight x m]\n",
+                given.empty() ? "none" : given.c_str() + 1, seconds, seeds);
+        }
     }
     catch (const std::exception &e)
     {
