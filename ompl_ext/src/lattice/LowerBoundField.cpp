@@ -58,6 +58,10 @@ namespace terraplan
                     pad_ = static_cast<unsigned>(reach);
                     stride_ = static_cast<std::size_t>(width_) + 2 * pad_;
                     const std::size_t rows = static_cast<std::size_t>(height_) + 2 * pad_;
+                    if (stride_ * rows > std::numeric_limits<std::uint32_t>::max())
+                        throw std::invalid_argument("LowerBoundField: " + std::to_string(width_) + " x " +
+                                                    std::to_string(height_) + " cells and a border of " +
+                                                    std::to_string(pad_) + " exceed 2^32 cells");
                     weight_.assign(stride_ * rows, FINF);
                     double least = INF;
                     for (std::uint32_t y = 0; y < height_; ++y)
