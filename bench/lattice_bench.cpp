@@ -324,12 +324,19 @@ namespace
         }
         tl::LowerBoundField f(s.roads->width(), s.roads->height(), weight, moves);
         f.blockTightCells(s.roads->cell(), tl::referenceRadius(car));
+        tl::LowerBoundField loose(s.roads->width(), s.roads->height(), weight, moves);  // without the tight cells
+        std::size_t tightCells = 0, freeCells = 0;
+        for (std::uint32_t c = 0; c < s.roads->size(); ++c)
+        {
+            tightCells += std::isinf(f.weight(c)) && !std::isinf(loose.weight(c));
+            freeCells += !std::isinf(loose.weight(c));
+        }
         std::printf(
             "\nLowerBoundField on the paper map: %zu primitives (K = %u) -> %zu relaxed moves (%zu cells), "
             "%zu displacements; primitives %.3f s, cost table %.3f s; field build %.3f s, tight cells %.3f "
-            "s (medians of 5)\n",
+            "s (medians of 5); %zu of the %zu free cells tight\n",
             prims.size(), prims.headings(), moves.size(), cells, f.groups(), primSeconds, tableSeconds, median(build),
-            median(tight));
+            median(tight), tightCells, freeCells);
         const auto cellOf = [&](double x, double y)
         { return static_cast<std::uint32_t>(static_cast<int>(y) * s.roads->width() + static_cast<int>(x)); };
         for (const CarQuery &q : queries)
@@ -341,12 +348,14 @@ namespace
                 f.compute({cellOf(q.gx, q.gy)}, std::numeric_limits<double>::infinity());
                 compute.push_back(secondsSince(t0));
             }
+            loose.compute({cellOf(q.gx, q.gy)}, std::numeric_limits<double>::infinity());
             const double straight =
                 table.minWeight() * std::hypot((q.gx - q.sx) * s.roads->cell().dx, (q.gy - q.sy) * s.roads->cell().dy);
             std::printf(
                 "  %s: compute %.3f s (median of 5), %zu cells settled, %.1f MB; field at the start %.1f, "
-                "w_min x straight distance %.1f\n",
-                q.name.c_str(), median(compute), f.settled(), f.bytes() / 1e6, f.at(cellOf(q.sx, q.sy)), straight);
+                "w_min x straight distance %.1f, without tight cells %.1f\n",
+                q.name.c_str(), median(compute), f.settled(), f.bytes() / 1e6, f.at(cellOf(q.sx, q.sy)), straight,
+                loose.at(cellOf(q.sx, q.sy)));
         }
     }
 
