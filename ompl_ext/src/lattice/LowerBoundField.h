@@ -101,7 +101,8 @@ namespace terraplan
 
                     /** \brief A lower bound of the lattice cost from any state in \e cell to the
                         seeds [weight x m]: min(relaxed distance, bound); +inf when no relaxed path
-                        exists and the bound is +inf. */
+                        exists and the bound is +inf; 0 before the first compute(). \e cell <
+                        width x height (not checked: the planner's inner loop calls it). */
                     double at(std::uint32_t cell) const
                     {
                         const double v = value_[padded(cell)];
