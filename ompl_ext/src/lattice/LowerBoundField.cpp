@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -217,6 +218,16 @@ namespace terraplan
 
                 void LowerBoundField::compute(const std::vector<std::uint32_t> &seeds, double bound)
                 {
+                    std::vector<std::pair<std::uint32_t, double>> valued;
+                    valued.reserve(seeds.size());
+                    for (const std::uint32_t s : seeds)
+                        valued.emplace_back(s, 0.0);
+                    computeFrom(valued, bound);
+                }
+
+                void LowerBoundField::computeFrom(const std::vector<std::pair<std::uint32_t, double>> &seeds,
+                                                  double bound)
+                {
                     if (std::isnan(bound))
                         throw std::invalid_argument("LowerBoundField::compute: NaN bound");
                     bound_ = bound;
@@ -224,20 +235,24 @@ namespace terraplan
                     heap_.clear();
                     settled_ = 0;
                     const std::size_t cells = static_cast<std::size_t>(width_) * height_;
-                    for (const std::uint32_t s : seeds)
+                    for (const auto &[s, v] : seeds)
                     {
                         if (s >= cells)
                             throw std::invalid_argument("LowerBoundField::compute: seed cell " + std::to_string(s) +
                                                         " outside the " + std::to_string(width_) + " x " +
                                                         std::to_string(height_) + " map");
+                        if (!(v >= 0.0))
+                            throw std::invalid_argument("LowerBoundField::compute: seed cell " + std::to_string(s) +
+                                                        " has a negative or NaN value");
                         const std::size_t p = padded(s);
-                        if (value_[p] > 0.0)
+                        if (v < value_[p])
                         {
-                            value_[p] = 0.0;
-                            heap_.emplace_back(0.0, static_cast<std::uint32_t>(p));
+                            value_[p] = v;
+                            if (v <= bound)
+                                heap_.emplace_back(v, static_cast<std::uint32_t>(p));
                         }
                     }
-                    // The seeds all have value 0: already a heap.
+                    std::make_heap(heap_.begin(), heap_.end(), Later());
                     double *value = value_.data();
                     const float *weight = weight_.data();
                     const Group *gBegin = groups_.data();
@@ -281,6 +296,88 @@ namespace terraplan
                            groups_.capacity() * sizeof(Group) + moves_.capacity() * sizeof(Move) +
                            offsets_.capacity() * sizeof(std::int64_t) +
                            heap_.capacity() * sizeof(std::pair<double, std::uint32_t>);
+                }
+
+                std::vector<double> radialLowerBounds(const LowerBoundField &field, unsigned width, maps::CellSize cell,
+                                                      double gx, double gy, const std::vector<std::uint32_t> &cells)
+                {
+                    // Metric coordinates [m] with y down (distances only).
+                    const double px = gx * cell.dx, py = gy * cell.dy;
+                    const auto centreDistance = [&](std::uint32_t c)
+                    { return std::hypot((c % width + 0.5) * cell.dx - px, (c / width + 0.5) * cell.dy - py); };
+                    double reach = 0.0;
+                    for (const std::uint32_t c : cells)
+                        reach = std::max(reach, centreDistance(c));
+                    if (cells.empty())
+                        return {};
+                    const int height = static_cast<int>(field.height());
+                    const int x0 = std::max(0, static_cast<int>(std::floor((px - reach) / cell.dx)) - 1);
+                    const int x1 = std::min(static_cast<int>(width) - 1, static_cast<int>((px + reach) / cell.dx) + 1);
+                    const int y0 = std::max(0, static_cast<int>(std::floor((py - reach) / cell.dy)) - 1);
+                    const int y1 = std::min(height - 1, static_cast<int>((py + reach) / cell.dy) + 1);
+                    // Each usable cell meets the circles of radii [near, far]: events at both ends.
+                    struct Event
+                    {
+                        double r;
+                        bool start;
+                        float w;
+                    };
+                    std::vector<Event> events;
+                    for (int y = y0; y <= y1; ++y)
+                        for (int x = x0; x <= x1; ++x)
+                        {
+                            const float w = field.weight(static_cast<std::uint32_t>(y) * width + x);
+                            if (!(w < FINF))
+                                continue;
+                            const double ax = x * cell.dx, bx = (x + 1) * cell.dx, ay = y * cell.dy,
+                                         by = (y + 1) * cell.dy;
+                            const double near =
+                                std::hypot(std::max({ax - px, 0.0, px - bx}), std::max({ay - py, 0.0, py - by}));
+                            if (near > reach)
+                                continue;
+                            const double far = std::hypot(std::max(px - ax, bx - px), std::max(py - ay, by - py));
+                            events.push_back({near, true, w});
+                            events.push_back({far, false, w});
+                        }
+                    std::sort(events.begin(), events.end(), [](const Event &a, const Event &b) { return a.r < b.r; });
+                    // Breakpoints and the integral up to each: on (r_i, r_i+1) the usable cells are
+                    // those started at or before r_i and not ended at or before it.
+                    std::vector<double> at{0.0}, integral{0.0}, slope;
+                    std::multiset<float> active;
+                    std::size_t e = 0;
+                    double r = 0.0, sum = 0.0;
+                    while (r < reach)
+                    {
+                        for (; e < events.size() && events[e].r <= r; ++e)
+                            if (events[e].start)
+                                active.insert(events[e].w);
+                            else
+                                active.erase(active.find(events[e].w));
+                        const double next = e < events.size() ? std::min(events[e].r, reach) : reach;
+                        const double w = active.empty() ? INF : static_cast<double>(*active.begin());
+                        if (next > r)
+                        {
+                            slope.push_back(w);
+                            sum = std::isinf(w) ? INF : sum + w * (next - r);
+                            at.push_back(next);
+                            integral.push_back(sum);
+                        }
+                        r = next;
+                    }
+                    std::vector<double> out;
+                    out.reserve(cells.size());
+                    for (const std::uint32_t c : cells)
+                    {
+                        const double d = centreDistance(c);
+                        const std::size_t i =
+                            static_cast<std::size_t>(std::upper_bound(at.begin(), at.end(), d) - at.begin()) - 1;
+                        if (i + 1 >= at.size())
+                            out.push_back(integral[i]);
+                        else
+                            out.push_back(std::isinf(slope[i]) ? (d > at[i] ? INF : integral[i])
+                                                               : integral[i] + slope[i] * (d - at[i]));
+                    }
+                    return out;
                 }
 
                 double referenceRadius(const state_spaces::VehicleModel &vehicle)

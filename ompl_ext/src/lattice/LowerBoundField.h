@@ -47,6 +47,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace terraplan
@@ -99,6 +100,14 @@ namespace terraplan
                         (std::invalid_argument). May be called again (starts afresh). */
                     void compute(const std::vector<std::uint32_t> &seeds, double bound);
 
+                    /** \brief As compute(), each seed cell starting at its own value
+                        (>= 0; +inf: no seed; a cell given twice keeps the smaller): the field is then the
+                        least relaxed distance to a seed plus that seed's value. A lower bound of
+                        the remaining cost whenever each seed's value is a lower bound of the cost
+                        from its cell's states to the goal (e.g. radialLowerBounds for the cells of
+                        the final analytic shot). */
+                    void computeFrom(const std::vector<std::pair<std::uint32_t, double>> &seeds, double bound);
+
                     /** \brief A lower bound of the lattice cost from any state in \e cell to the
                         seeds [weight x m]: min(relaxed distance, bound); +inf when no relaxed path
                         exists and the bound is +inf; 0 before the first compute(). \e cell <
@@ -111,6 +120,11 @@ namespace terraplan
 
                     /** \brief The weight as the field sees it (+inf blocked, also tight cells). */
                     float weight(std::uint32_t cell) const { return weight_[padded(cell)]; }
+
+                    /** \brief The map's width [cells]. */
+                    unsigned width() const { return width_; }
+                    /** \brief The map's height [cells]. */
+                    unsigned height() const { return height_; }
 
                     /** \brief Cells settled by the last compute(). */
                     std::size_t settled() const { return settled_; }
@@ -159,6 +173,20 @@ namespace terraplan
                     double bound_{0.0};
                     std::size_t settled_{0};
                 };
+
+                /** \brief Lower bounds [weight x m] of the cost of any valid curve of the
+                    reference point from the centre of each of \e cells to the point (\e gx, \e gy)
+                    [pixels], on cells \e cell [m] of a map \e width cells wide, with the weights
+                    \e field sees (blocked and tight cells unusable: no valid pose has its reference
+                    point there). Why: a curve from distance d [m] of the goal crosses every circle
+                    around the goal of radius r < d, and runs at least dr between the circles r and
+                    r + dr (the distance to the goal changes by at most the length travelled), in
+                    cells that meet those circles; so it costs at least the integral over [0, d] of
+                    w(r), the least usable weight among the cells meeting the circle of radius r
+                    (+inf once a circle meets none: no valid curve crosses it). Exact for a
+                    straight line over one uniform weight. */
+                std::vector<double> radialLowerBounds(const LowerBoundField &field, unsigned width, maps::CellSize cell,
+                                                      double gx, double gy, const std::vector<std::uint32_t> &cells);
 
                 /** \brief The radius [m] of the largest disc centred on the reference point inside
                     \e vehicle's footprint (the distance from the origin to the nearest edge of the

@@ -1,6 +1,9 @@
 // The 2D lower-bound field of LatticeSE2 (ompl_ext/src/lattice/LowerBoundField.h): equal to a
-// Bellman-Ford over the same relaxed graph on random maps and move sets, the bound, the seeds,
-// and the tight cells (every marked cell checked against a brute-force distance on dense points).
+// Bellman-Ford over the same relaxed graph on random maps and move sets, the bound, the seeds
+// (also with values), the tight cells (every marked cell checked against a brute-force distance on
+// dense points), and the radial lower bounds of the final shot (against exact line integrals).
+#include <terraplan/maps/RoadMap.h>
+#include <terraplan/objectives/RoadCost.h>
 #include <terraplan/ompl_ext/src/lattice/LowerBoundField.h>
 
 #include <gtest/gtest.h>
@@ -75,7 +78,7 @@ namespace
         move out of a free cell v whose cells are all inside and free, costing weightedMetres x
         their least weight. */
     std::vector<double> bellmanFord(const RandomMap &m, const std::vector<tl::RelaxedMove> &moves,
-                                    const std::vector<std::uint32_t> &seeds)
+                                    const std::vector<std::pair<std::uint32_t, double>> &seeds)
     {
         struct Edge
         {
@@ -108,8 +111,8 @@ namespace
                         edges.push_back({y * m.w + x, ty * m.w + tx, mv.weightedMetres * least});
                 }
         std::vector<double> d(m.w * m.h, INF);
-        for (auto s : seeds)
-            d[s] = 0.0;
+        for (const auto &[s, v] : seeds)
+            d[s] = std::min(d[s], v);
         for (int round = 0; round < m.w * m.h; ++round)
         {
             bool changed = false;
@@ -151,7 +154,10 @@ TEST(LowerBoundField, EqualsBellmanFordOnRandomMapsAndMoves)
         std::vector<std::uint32_t> seeds;
         for (int i = nSeeds(rng); i > 0; --i)
             seeds.push_back(cell(rng));
-        const auto truth = bellmanFord(m, moves, seeds);
+        std::vector<std::pair<std::uint32_t, double>> zero;
+        for (auto c : seeds)
+            zero.emplace_back(c, 0.0);
+        const auto truth = bellmanFord(m, moves, zero);
         auto field = fieldOf(m, moves);
         field.compute(seeds, INF);
         for (int c = 0; c < m.w * m.h; ++c)
@@ -313,4 +319,127 @@ TEST(LowerBoundField, TightCellsCloseARoadNarrowerThanTheCar)
             free += !std::isinf(field.weight(c));
         EXPECT_EQ(free, rows == 3 ? 0 : 2 * (20 - 2)) << rows << " rows";
     }
+}
+
+TEST(LowerBoundField, SeedValuesEqualBellmanFordFromThem)
+{
+    std::mt19937 rng(1604);
+    std::uniform_real_distribution<double> value(0.0, 20.0);
+    for (int trial = 0; trial < 100; ++trial)
+    {
+        const RandomMap m = randomMap(rng, 0.15);
+        const auto moves = randomMoves(rng);
+        std::uniform_int_distribution<int> cell(0, m.w * m.h - 1), nSeeds(1, 6);
+        std::vector<std::pair<std::uint32_t, double>> seeds;
+        for (int i = nSeeds(rng); i > 0; --i)
+            seeds.emplace_back(cell(rng), i == 1 ? INF : value(rng));        // +inf: no seed
+        seeds.push_back({seeds.front().first, seeds.front().second + 1.0});  // twice: the smaller counts
+        const auto truth = bellmanFord(m, moves, seeds);
+        auto field = fieldOf(m, moves);
+        field.computeFrom(seeds, INF);
+        for (int c = 0; c < m.w * m.h; ++c)
+            expectNear(field.at(c), truth[c], "seed values", trial, c);
+        if (::testing::Test::HasFailure())
+            return;
+    }
+    RandomMap m{3, 1, {1.f, 1.f, 1.f}};
+    auto field = fieldOf(m, {tl::RelaxedMove{1, 0, 1.0, {{0, 0}, {1, 0}}}});
+    EXPECT_THROW(field.computeFrom(std::vector<std::pair<std::uint32_t, double>>{{0, -1.0}}, INF),
+                 std::invalid_argument);
+    EXPECT_THROW(field.computeFrom(std::vector<std::pair<std::uint32_t, double>>{{0, std::nan("")}}, INF),
+                 std::invalid_argument);
+}
+
+namespace
+{
+    terraplan::maps::RoadMap roadMapOf(const RandomMap &m, terraplan::maps::CellSize cell)
+    {
+        std::vector<float> w(m.weight);
+        for (float &v : w)
+            if (std::isinf(v))
+                v = terraplan::maps::BLOCKED;
+        return terraplan::maps::RoadMap(m.w, m.h, std::move(w), cell, "random");
+    }
+}  // namespace
+
+TEST(LowerBoundField, RadialBoundsExactOnOneWeight)
+{
+    RandomMap m{20, 14, std::vector<float>(20 * 14, 2.5f)};
+    auto field = fieldOf(m, {tl::RelaxedMove{1, 0, 1.0, {{0, 0}, {1, 0}}}});
+    const terraplan::maps::CellSize cell{0.5, 0.7};
+    std::vector<std::uint32_t> cells;
+    for (std::uint32_t c = 0; c < 20 * 14; ++c)
+        cells.push_back(c);
+    const double gx = 7.3, gy = 5.9;
+    const auto b = tl::radialLowerBounds(field, 20, cell, gx, gy, cells);
+    ASSERT_EQ(b.size(), cells.size());
+    for (std::uint32_t c = 0; c < cells.size(); ++c)
+    {
+        const double d = std::hypot((c % 20 + 0.5 - gx) * cell.dx, (c / 20 + 0.5 - gy) * cell.dy);
+        EXPECT_NEAR(b[c], 2.5 * d, 1e-9) << c;
+    }
+}
+
+TEST(LowerBoundField, RadialBoundsBelowEveryValidPolyline)
+{
+    // Random maps: the bound at each cell centre <= the exact line integral of straight lines and
+    // of two-segment polylines (through a random point) from that centre to the goal that cross
+    // only free cells; +inf beyond a closed ring of blocked cells.
+    std::mt19937 rng(1605);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int compared = 0, tight = 0;
+    for (int trial = 0; trial < 30; ++trial)
+    {
+        const RandomMap m = randomMap(rng, 0.15);
+        const terraplan::maps::CellSize cell{0.5, trial % 2 ? 0.7 : 0.5};
+        const auto roads = roadMapOf(m, cell);
+        auto field = fieldOf(m, {tl::RelaxedMove{1, 0, 1.0, {{0, 0}, {1, 0}}}});
+        const double gx = u(rng) * m.w, gy = u(rng) * m.h;
+        if (std::isinf(m.weight[static_cast<int>(gy) * m.w + static_cast<int>(gx)]))
+            continue;
+        std::vector<std::uint32_t> cells;
+        for (std::uint32_t c = 0; c < m.weight.size(); ++c)
+            if (!std::isinf(m.weight[c]))
+                cells.push_back(c);
+        const auto b = tl::radialLowerBounds(field, m.w, cell, gx, gy, cells);
+        for (std::size_t i = 0; i < cells.size(); ++i)
+        {
+            const double cx = cells[i] % m.w + 0.5, cy = cells[i] / m.w + 0.5;
+            const double line = terraplan::objectives::exactSegmentCost(roads, cx, cy, gx, gy);
+            if (std::isfinite(line))
+            {
+                ++compared;
+                EXPECT_LE(b[i], line * (1 + 1e-9) + 1e-12) << "trial " << trial << " cell " << cells[i];
+                tight += b[i] > 0.5 * line;
+            }
+            for (int k = 0; k < 5; ++k)
+            {
+                const double mx = u(rng) * m.w, my = u(rng) * m.h;
+                const double poly = terraplan::objectives::exactSegmentCost(roads, cx, cy, mx, my) +
+                                    terraplan::objectives::exactSegmentCost(roads, mx, my, gx, gy);
+                if (std::isfinite(poly))
+                {
+                    ++compared;
+                    EXPECT_LE(b[i], poly * (1 + 1e-9) + 1e-12) << "trial " << trial << " cell " << cells[i];
+                }
+            }
+        }
+        if (::testing::Test::HasFailure())
+            return;
+    }
+    EXPECT_GT(compared, 1000);
+    EXPECT_GT(tight, 100);  // not vacuous: often above half the straight line's cost
+
+    // A ring of blocked cells around the goal's cell: +inf outside, finite inside.
+    const float X = std::numeric_limits<float>::infinity();
+    RandomMap ring{9, 9, std::vector<float>(81, 1.f)};
+    for (int i = 2; i <= 6; ++i)
+        for (int c : {2 * 9 + i, 6 * 9 + i, i * 9 + 2, i * 9 + 6})
+            ring.weight[c] = X;
+    auto field = fieldOf(ring, {tl::RelaxedMove{1, 0, 1.0, {{0, 0}, {1, 0}}}});
+    const auto b = tl::radialLowerBounds(field, 9, {0.5, 0.5}, 4.5, 4.5, {4 * 9 + 4, 4 * 9 + 5, 0, 8 * 9 + 8});
+    EXPECT_DOUBLE_EQ(b[0], 0.0);
+    EXPECT_DOUBLE_EQ(b[1], 0.5);
+    EXPECT_TRUE(std::isinf(b[2]));
+    EXPECT_TRUE(std::isinf(b[3]));
 }
