@@ -349,13 +349,34 @@ namespace
                 compute.push_back(secondsSince(t0));
             }
             loose.compute({cellOf(q.gx, q.gy)}, std::numeric_limits<double>::infinity());
+            // Seeded as LatticeSE2 seeds it: every usable cell within its default shot radius (2 x
+            // the turning radius) of the goal, at 0, or at its radial lower bound of the shot.
+            std::vector<std::uint32_t> shotCells;
+            const double radius = 2.0 * car.turningRadius;
+            for (std::uint32_t c = 0; c < s.roads->size(); ++c)
+                if (std::hypot((c % s.roads->width() + 0.5 - q.gx) * s.roads->cell().dx,
+                               (c / s.roads->width() + 0.5 - q.gy) * s.roads->cell().dy) <= radius &&
+                    std::isfinite(f.weight(c)))
+                    shotCells.push_back(c);
+            tl::LowerBoundField shot(s.roads->width(), s.roads->height(), weight, moves);
+            shot.blockTightCells(s.roads->cell(), tl::referenceRadius(car));
+            shot.compute(shotCells, std::numeric_limits<double>::infinity());
+            const double zeroSeeds = shot.at(cellOf(q.sx, q.sy));
+            const auto radial = tl::radialLowerBounds(shot, s.roads->width(), s.roads->cell(), q.gx, q.gy, shotCells);
+            std::vector<std::pair<std::uint32_t, double>> valued;
+            for (std::size_t i = 0; i < shotCells.size(); ++i)
+                valued.emplace_back(shotCells[i], radial[i]);
+            shot.computeFrom(valued, std::numeric_limits<double>::infinity());
+            const double radialSeeds = shot.at(cellOf(q.sx, q.sy));
             const double straight =
                 table.minWeight() * std::hypot((q.gx - q.sx) * s.roads->cell().dx, (q.gy - q.sy) * s.roads->cell().dy);
             std::printf(
                 "  %s: compute %.3f s (median of 5), %zu cells settled, %.1f MB; field at the start %.1f, "
-                "w_min x straight distance %.1f, without tight cells %.1f\n",
+                "w_min x straight distance %.1f, without tight cells %.1f; seeded within %.0f m of the goal: at 0 "
+                "%.1f, "
+                "at the shot's radial bound %.1f\n",
                 q.name.c_str(), median(compute), f.settled(), f.bytes() / 1e6, f.at(cellOf(q.sx, q.sy)), straight,
-                loose.at(cellOf(q.sx, q.sy)));
+                loose.at(cellOf(q.sx, q.sy)), radius, zeroSeeds, radialSeeds);
         }
     }
 
