@@ -271,10 +271,12 @@ namespace terraplan
                         for (const Group *g = gBegin; g != gEnd; ++g)
                         {
                             const std::size_t v = static_cast<std::size_t>(static_cast<std::int64_t>(u) - g->delta);
-                            if (value[v] <= f + g->leastMetres * minWeight_)
-                                continue;  // no edge of this group can improve it
+                            // Blocked first: most cells of a road map are, and the weights are
+                            // the smaller array.
                             if (!(weight[v] < FINF))
                                 continue;  // blocked, or outside the map
+                            if (value[v] <= f + g->leastMetres * minWeight_)
+                                continue;  // no edge of this group can improve it
                             const double c = edgeCost(*g, v);
                             const double nf = f + c;
                             if (nf < value[v])
