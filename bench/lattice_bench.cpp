@@ -324,12 +324,19 @@ namespace
         }
         tl::LowerBoundField f(s.roads->width(), s.roads->height(), weight, moves);
         f.blockTightCells(s.roads->cell(), tl::referenceRadius(car));
+        tl::LowerBoundField loose(s.roads->width(), s.roads->height(), weight, moves);  // without the tight cells
+        std::size_t tightCells = 0, freeCells = 0;
+        for (std::uint32_t c = 0; c < s.roads->size(); ++c)
+        {
+            tightCells += std::isinf(f.weight(c)) && !std::isinf(loose.weight(c));
+            freeCells += !std::isinf(loose.weight(c));
+        }
         std::printf(
             "\nLowerBoundField on the paper map: %zu primitives (K = %u) -> %zu relaxed moves (%zu cells), "
             "%zu displacements; primitives %.3f s, cost table %.3f s; field build %.3f s, tight cells %.3f "
-            "s (medians of 5)\n",
+            "s (medians of 5); %zu of the %zu free cells tight\n",
             prims.size(), prims.headings(), moves.size(), cells, f.groups(), primSeconds, tableSeconds, median(build),
-            median(tight));
+            median(tight), tightCells, freeCells);
         const auto cellOf = [&](double x, double y)
         { return static_cast<std::uint32_t>(static_cast<int>(y) * s.roads->width() + static_cast<int>(x)); };
         for (const CarQuery &q : queries)
@@ -341,12 +348,35 @@ namespace
                 f.compute({cellOf(q.gx, q.gy)}, std::numeric_limits<double>::infinity());
                 compute.push_back(secondsSince(t0));
             }
+            loose.compute({cellOf(q.gx, q.gy)}, std::numeric_limits<double>::infinity());
+            // Seeded as LatticeSE2 seeds it: every usable cell within its default shot radius (2 x
+            // the turning radius) of the goal, at 0, or at its radial lower bound of the shot.
+            std::vector<std::uint32_t> shotCells;
+            const double radius = 2.0 * car.turningRadius;
+            for (std::uint32_t c = 0; c < s.roads->size(); ++c)
+                if (std::hypot((c % s.roads->width() + 0.5 - q.gx) * s.roads->cell().dx,
+                               (c / s.roads->width() + 0.5 - q.gy) * s.roads->cell().dy) <= radius &&
+                    std::isfinite(f.weight(c)))
+                    shotCells.push_back(c);
+            tl::LowerBoundField shot(s.roads->width(), s.roads->height(), weight, moves);
+            shot.blockTightCells(s.roads->cell(), tl::referenceRadius(car));
+            shot.compute(shotCells, std::numeric_limits<double>::infinity());
+            const double zeroSeeds = shot.at(cellOf(q.sx, q.sy));
+            const auto radial = tl::radialLowerBounds(shot, s.roads->width(), s.roads->cell(), q.gx, q.gy, shotCells);
+            std::vector<std::pair<std::uint32_t, double>> valued;
+            for (std::size_t i = 0; i < shotCells.size(); ++i)
+                valued.emplace_back(shotCells[i], radial[i]);
+            shot.computeFrom(valued, std::numeric_limits<double>::infinity());
+            const double radialSeeds = shot.at(cellOf(q.sx, q.sy));
             const double straight =
                 table.minWeight() * std::hypot((q.gx - q.sx) * s.roads->cell().dx, (q.gy - q.sy) * s.roads->cell().dy);
             std::printf(
                 "  %s: compute %.3f s (median of 5), %zu cells settled, %.1f MB; field at the start %.1f, "
-                "w_min x straight distance %.1f\n",
-                q.name.c_str(), median(compute), f.settled(), f.bytes() / 1e6, f.at(cellOf(q.sx, q.sy)), straight);
+                "w_min x straight distance %.1f, without tight cells %.1f; seeded within %.0f m of the goal: at 0 "
+                "%.1f, "
+                "at the shot's radial bound %.1f\n",
+                q.name.c_str(), median(compute), f.settled(), f.bytes() / 1e6, f.at(cellOf(q.sx, q.sy)), straight,
+                loose.at(cellOf(q.sx, q.sy)), radius, zeroSeeds, radialSeeds);
         }
     }
 
@@ -360,6 +390,9 @@ namespace
         tp::ompl_ext::applySettings(*planner, settingsFor("LatticeSE2"));
         planner->setProblemDefinition(pdef);
         std::vector<double> times, costs, expansions, perState;
+        const auto setup0 = std::chrono::steady_clock::now();
+        planner->setup();  // primitives (cached process-wide after the first query), cost table, field arrays
+        const double setupSeconds = secondsSince(setup0);
         for (int i = 0; i < 5; ++i)
         {
             planner->clear();
@@ -392,8 +425,9 @@ namespace
         row.median = median(costs);
         row.best = costs.empty() ? NAN : *std::min_element(costs.begin(), costs.end());
         row.seconds = median(times);
-        row.runs = "time " + format("%.3f s", row.seconds) + ", expansions " + format("%.0f", median(expansions)) +
-                   ", memory " + format("%.2f B/state", median(perState));
+        row.runs = "setup " + format("%.3f s", setupSeconds) + ", solve " + format("%.3f s", row.seconds) +
+                   ", expansions " + format("%.0f", median(expansions)) + ", memory " +
+                   format("%.2f B/state", median(perState));
         return row;
     }
 
@@ -494,10 +528,15 @@ int main(int argc, char **argv)
                         r.runs.c_str());
         }
         if (wants("RRTstar") || wants("BITstar"))
+        {
+            std::string given;
+            for (const std::string &x : settings())
+                given += " " + x;
             std::printf(
-                "\nRRT*, BIT*: OMPL defaults, %g s per run, seeds 1..%u (one process per run), cost of the "
-                "exact solution under VehicleRoadObjective [weight x m]\n",
-                seconds, seeds);
+                "\nRRT*, BIT*: OMPL's defaults but for the settings given (%s), %g s per run, seeds 1..%u "
+                "(one process per run), cost of the exact solution under VehicleRoadObjective [weight x m]\n",
+                given.empty() ? "none" : given.c_str() + 1, seconds, seeds);
+        }
     }
     catch (const std::exception &e)
     {
