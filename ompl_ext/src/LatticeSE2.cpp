@@ -658,15 +658,26 @@ ob::PlannerStatus terraplan::ompl_ext::LatticeSE2::solve(const ob::PlannerTermin
     const double radius = shotRadiusUsed();
     const auto &frame = s.space->frame();
     {
-        std::vector<std::uint32_t> seeds;
-        for (std::uint32_t c = 0; c < s.width * s.height; ++c)
-            for (const auto &g : s.goals)
+        // Each seed at a lower bound of the rest from there: the least radial bound
+        // (radialLowerBounds) of a curve from its centre to a goal it may shoot at or reach.
+        std::unordered_map<std::uint32_t, double> value;
+        for (const auto &g : s.goals)
+        {
+            std::vector<std::uint32_t> cells;
+            for (std::uint32_t c = 0; c < s.width * s.height; ++c)
                 if (dl::metresTo(frame, s.width, c, g.x, g.y) <= radius || (g.onLattice && s.cellOf(g.lattice) == c))
-                {
-                    seeds.push_back(c);
-                    break;
-                }
-        s.field->compute(seeds, std::numeric_limits<double>::infinity());
+                    cells.push_back(c);
+            const std::vector<double> bounds = dl::radialLowerBounds(*s.field, s.width, frame.cell, g.x, g.y, cells);
+            for (std::size_t i = 0; i < cells.size(); ++i)
+            {
+                const auto it = value.find(cells[i]);
+                if (it == value.end() || bounds[i] < it->second)
+                    value[cells[i]] = bounds[i];
+            }
+        }
+        std::vector<std::pair<std::uint32_t, double>> seeds(value.begin(), value.end());
+        std::sort(seeds.begin(), seeds.end());
+        s.field->computeFrom(seeds, std::numeric_limits<double>::infinity());
     }
 
     if (ptc())  // already over (e.g. Ctrl-C before the search)
