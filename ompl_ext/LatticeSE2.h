@@ -35,21 +35,24 @@ namespace terraplan
 
             Start and goal: states anywhere (GoalState or GoalStates). A start that is a lattice
             state (cell centre, lattice heading) is searched from; any other is joined by the
-            space's curves to every lattice state whose cell centre lies within shot_radius, each
-            costed exactly (motionCost) and checked (checkMotion) when its state is expanded. From
+            space's curves to every lattice state whose cell centre lies within half the
+            shot_radius, each costed exactly (motionCost) and checked (checkMotion) when it comes
+            out of the open set. From
             every expanded state whose cell centre lies within shot_radius of a goal the planner
             tries the curve to the goal (analytic expansion), costed exactly and checked when it
             comes out of the open set; the search stops when a solution comes out of the open set,
             i.e. when its cost is <= the least f of the open set: optimal over the lattice plus
             these shots when heuristic_weight is 1.
 
-            Heuristic h(s) = max(w_min x curve length s -> goal, field(cell of s)): the first bounds
-            any path's cost because no path s -> goal is shorter than the shortest curve of the
-            space and every metre costs at least w_min (x the reverse factor >= 1 when reversing);
-            the second is the 2D lower-bound field (ompl_ext/src/lattice/LowerBoundField.h), the
-            cost of the relaxed problem without headings, seeded with every cell a final shot may
-            start from: every lattice path to a goal crosses such a cell and then pays at least
-            the shot's cost >= 0. Both are lower bounds, so is their maximum.
+            Heuristic h(s) = max(w_min x L(s), field(cell of s)), L the straight distance to the
+            goal [m] (or, with curve_heuristic, the space's curve length): the first bounds any
+            path's cost because no path s -> goal is shorter than either and every metre costs at
+            least w_min (x the reverse factor >= 1 when reversing); the second is the 2D lower-bound
+            field (ompl_ext/src/lattice/LowerBoundField.h), the cost of the relaxed problem without
+            headings, seeded with every cell a final shot may start from at the radial lower bound
+            of a curve from its centre to the goal (radialLowerBounds): every lattice path to a
+            goal reaches such a cell and then pays at least that. Both are lower bounds, so is
+            their maximum. States whose field is +inf are not queued.
 
             Life cycle as GridPlanner: solve() again without clear() returns the same solution and
             does not add it twice; the termination condition is checked every check_interval
