@@ -78,6 +78,7 @@ namespace terraplan
                     LatticeStates states;
                     BinaryHeapQueue<Entry> open;
                     std::unordered_map<std::uint32_t, std::uint32_t> startOf;  ///< state -> start index
+                    std::unordered_map<std::uint32_t, ob::State *> treeIndex;  ///< planner data's tree states
                     std::vector<Endpoint> starts, goals;
                     double wMin{0.0};
                     bool curveHeuristic{false};  ///< the curve length, not the straight distance
@@ -297,6 +298,7 @@ void terraplan::ompl_ext::LatticeSE2::freeTreeStates() const
     for (ob::State *s : treeStates_)
         si_->freeState(s);
     treeStates_.clear();
+    search_->treeIndex.clear();
 }
 
 void terraplan::ompl_ext::LatticeSE2::setup()
@@ -838,9 +840,9 @@ void terraplan::ompl_ext::LatticeSE2::getPlannerData(ob::PlannerData &data) cons
     detail::addSolutionPlannerData(data, *si_, pdef_, solved ? s.lastPath.get() : nullptr);
     if (!plannerDataTree_ || !s.searched || !s.prims)
         return;
-    // The search tree: every closed state and the edge from its parent primitive.
-    freeTreeStates();
-    std::unordered_map<std::uint32_t, ob::State *> at;
+    // The search tree: every closed state and the edge from its parent primitive (the states
+    // stay the planner's until the next solve() or clear(), as GridPlanner's).
+    std::unordered_map<std::uint32_t, ob::State *> &at = search_->treeIndex;
     const auto stateOf = [&](std::uint32_t i)
     {
         auto it = at.find(i);

@@ -402,6 +402,13 @@ TEST(LatticeSE2, SolveTwiceAddsTheSolutionOnceAndPlannerDataHasTheTree)
     EXPECT_GE(data.numVertices(), inner->expansions());
     EXPECT_GE(data.numEdges(), inner->expansions() - 1);
     EXPECT_EQ(data.properties["expansions INTEGER"], std::to_string(inner->expansions()));
+    // Asked again: the same tree, and the first one's states stay valid (the planner keeps them).
+    ob::PlannerData again(p.si);
+    planner->getPlannerData(again);
+    EXPECT_EQ(again.numVertices(), data.numVertices());
+    EXPECT_EQ(again.numEdges(), data.numEdges());
+    for (unsigned i = 0; i < data.numVertices(); ++i)
+        EXPECT_TRUE(p.si->satisfiesBounds(data.getVertex(i).getState())) << i;
     // clear(): solves again from scratch, the same cost.
     planner->clear();
     p.pdef->clearSolutionPaths();
