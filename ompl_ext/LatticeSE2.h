@@ -54,8 +54,9 @@ namespace terraplan
             goal reaches such a cell and then pays at least that. Both are lower bounds, so is
             their maximum. States whose field is +inf are not queued.
 
-            Life cycle as GridPlanner: solve() again without clear() returns the same solution and
-            does not add it twice; the termination condition is checked every check_interval
+            Life cycle as GridPlanner: solve() again without clear() returns the same solution (at
+            once when the problem's start states, goal and the parameters are unchanged) and does
+            not add it twice; the termination condition is checked every check_interval
             expansions; statusReason() says why a solve() aborted; getPlannerData() gives the
             solution and, with planner_data_tree, every closed state and the edge from its parent.
 

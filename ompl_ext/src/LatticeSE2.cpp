@@ -89,6 +89,7 @@ namespace terraplan
                     std::uint32_t lastStart{0}, lastGoal{0};
                     std::shared_ptr<ompl::geometric::PathGeometric> lastPath;
                     const ob::ProblemDefinition *lastProblem{nullptr};
+                    std::vector<double> lastKey;  ///< the problem's and settings' figures then
                     ob::State *scratch{nullptr};
                     ob::State *from{nullptr};  ///< the oracle's motion start
                     ob::State *to{nullptr};    ///< and end
@@ -601,6 +602,23 @@ ob::PlannerStatus terraplan::ompl_ext::LatticeSE2::solve(const ob::PlannerTermin
         }
     }
 
+    // The same problem and settings as the last solve(), whose solution the problem still holds:
+    // the search would give the same answer again (it is deterministic), so it is not repeated.
+    std::vector<double> key = {static_cast<double>(pdef_->getStartStateCount()),
+                               static_cast<double>(reinterpret_cast<std::uintptr_t>(pdef_->getGoal().get())),
+                               static_cast<double>(headings_),
+                               heuristicWeight_,
+                               shotRadius_,
+                               exactValidity_ ? 1.0 : 0.0,
+                               curveHeuristic_ ? 1.0 : 0.0};
+    for (unsigned i = 0; i < pdef_->getStartStateCount(); ++i)  // the same start states
+        key.push_back(static_cast<double>(reinterpret_cast<std::uintptr_t>(pdef_->getStartState(i))));
+    if (s.lastPath && s.lastProblem == pdef_.get() && s.lastKey == key && detail::holdsSolution(*pdef_, s.lastPath))
+    {
+        s.searched = true;  // the arrays still hold that search (its tree for the planner data)
+        return ob::PlannerStatus::EXACT_SOLUTION;
+    }
+
     // Goals: GoalState or GoalStates.
     s.goals.clear();
     const ob::Goal *goal = pdef_->getGoal().get();
@@ -827,6 +845,7 @@ ob::PlannerStatus terraplan::ompl_ext::LatticeSE2::solve(const ob::PlannerTermin
     s.lastGoal = goalIndex;
     s.lastPath = path;
     s.lastProblem = pdef_.get();
+    s.lastKey = key;
     return ob::PlannerStatus::EXACT_SOLUTION;
 }
 
