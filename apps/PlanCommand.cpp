@@ -99,8 +99,8 @@ namespace
             "planner name (default GridAStar; RRTstar with a --vehicle; see --list-planners)")(
             "set", po::value(&o.settings)->composing(), "planner setting name.param=value (repeatable)")(
             "time", po::value<std::string>(),
-            "time limit [s] (default 1; none with --iterations and for the complete grid planners GridDijkstra and "
-            "GridAStar, which end by themselves; inf or more than 1e9: no limit)")(
+            "time limit [s] (default 1; none with --iterations and for the complete searches GridDijkstra, "
+            "GridAStar and LatticeSE2, which end by themselves; inf or more than 1e9: no limit)")(
             "iterations", po::value<std::string>(),
             "end the search after N planner iterations (termination-condition checks: one per RRT* iteration, "
             "one per 4096 grid expansions), or-ed with --time: the same --seed gives the same path on any machine")(
@@ -183,9 +183,11 @@ namespace
                 throw std::invalid_argument("--path-cells is for the point robot's paths (a " + vehicle.name +
                                             "'s path has states with headings)");
         }
+        else if (const std::string refusal = vehiclePlannerRefusal(o.planner, vehicle); !refusal.empty())
+            throw std::invalid_argument(refusal);  // LatticeSE2 without a vehicle
         if (vm.count("time"))
             o.time = timeLimitArgument("--time", vm["time"].as<std::string>());
-        else if (o.planner == "GridDijkstra" || o.planner == "GridAStar")
+        else if (o.planner == "GridDijkstra" || o.planner == "GridAStar" || o.planner == "LatticeSE2")
             o.time = std::numeric_limits<double>::infinity();  // a complete search ends by itself
         if (vm.count("iterations"))
         {

@@ -56,7 +56,13 @@ target_link_libraries(search_report PRIVATE terraplan)
 target_include_directories(search_report PRIVATE ${PROJECT_SOURCE_DIR})
 terraplan_warnings(search_report)
 
-# terraplan weights against a green/white reference map (README-weights.md's real data check).
+# terraplan weights against a green/white reference map (docs/weights.md's real data check).
 add_executable(weights_compare weights_compare.cpp)
 target_link_libraries(weights_compare PRIVATE GDAL::GDAL opencv_core opencv_imgproc opencv_imgcodecs)
 terraplan_warnings(weights_compare)
+
+# LatticeSE2 against RRT* and BIT* on three car queries of the paper map (docs/benchmarks.md).
+add_executable(lattice_bench lattice_bench.cpp)
+target_link_libraries(lattice_bench PRIVATE terraplan)
+target_include_directories(lattice_bench PRIVATE ${PROJECT_SOURCE_DIR})
+terraplan_warnings(lattice_bench)

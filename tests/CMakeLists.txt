@@ -56,7 +56,8 @@ terraplan_test(test_state_spaces
   state_spaces/test_vehicle_state_space.cpp
   state_spaces/test_vehicle_collision.cpp
   state_spaces/test_vehicle_validity_checker.cpp
-  state_spaces/test_vehicle_motion_validator.cpp)
+  state_spaces/test_vehicle_motion_validator.cpp
+  state_spaces/test_motion_primitives.cpp)
 terraplan_test(test_objectives
   objectives/test_road_cost.cpp
   objectives/test_road_cost_objective.cpp
@@ -65,7 +66,8 @@ terraplan_test(test_objectives
   objectives/test_lattice_view_long_edges.cpp
   objectives/test_vehicle_curve_cost.cpp
   objectives/test_vehicle_objectives.cpp
-  objectives/test_weighted_slope_objective.cpp)
+  objectives/test_weighted_slope_objective.cpp
+  objectives/test_primitive_costs.cpp)
 terraplan_test(test_ompl_ext
   ompl_ext/test_benchmark_log.cpp
   ompl_ext/test_grid_vs_brute_force.cpp
@@ -83,6 +85,7 @@ terraplan_test(test_ompl_ext
   ompl_ext/test_every_planner.cpp
   ompl_ext/test_terrain_planning.cpp
   ompl_ext/test_vehicle_planning.cpp
+  ompl_ext/test_lattice_se2.cpp
   ompl_ext/search/SearchLattices.cpp
   ompl_ext/search/test_grid_search.cpp
   ompl_ext/search/test_dijkstra_queue.cpp
@@ -95,7 +98,9 @@ terraplan_test(test_ompl_ext
   ompl_ext/test_path_simplification.cpp
   ompl_ext/test_life_cycle.cpp
   ompl_ext/test_planner_figures.cpp
-  ompl_ext/test_cost_to_go_field.cpp)
+  ompl_ext/test_cost_to_go_field.cpp
+  ompl_ext/lattice/test_lower_bound_field.cpp
+  ompl_ext/lattice/test_lattice_heuristic.cpp)
 
 # The command line, run as a user runs it.
 terraplan_test(test_apps apps/test_plan_cli.cpp apps/test_bench_cli.cpp apps/test_limits_cli.cpp
