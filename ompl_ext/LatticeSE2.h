@@ -81,8 +81,9 @@ namespace terraplan
             void setHeadings(unsigned k);
             /** \brief Headings K of the lattice. */
             unsigned getHeadings() const { return headings_; }
-            /** \brief Multiplies the heuristic (>= 1; 1: optimal over the lattice; > 1: weighted
-                A*, within that factor of it); throws ompl::Exception for < 1 or not finite. */
+            /** \brief Multiplies the heuristic (1 to 1e6; 1: optimal over the lattice; > 1: weighted
+                A*, within that factor of it); throws ompl::Exception outside that range (a larger
+                weight would overflow the keys to +infinity). */
             void setHeuristicWeight(double w);
             /** \brief The heuristic's weight. */
             double getHeuristicWeight() const { return heuristicWeight_; }
@@ -95,8 +96,11 @@ namespace terraplan
             /** \brief The radius the planner uses [m] (automatic: 2 turning radii). */
             double shotRadiusUsed() const;
             /** \brief A primitives file to read instead of generating the primitives (empty:
-                generate; state_spaces/MotionPrimitives.h documents the format). */
-            void setPrimitivesFile(const std::string &file) { primitivesFile_ = file; }
+                generate; state_spaces/MotionPrimitives.h documents the format). On a vehicle
+                space the file is read at once, and a file that cannot be read or does not fit the
+                space throws ompl::Exception with the reader's FILE:LINE message (so a bad file is
+                refused when the parameter is set); it is read again at setup(). */
+            void setPrimitivesFile(const std::string &file);
             /** \brief The primitives file (empty: generated). */
             const std::string &getPrimitivesFile() const { return primitivesFile_; }
             /** \brief Expansions between checks of the termination condition (>= 1). */

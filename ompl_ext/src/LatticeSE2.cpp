@@ -217,9 +217,8 @@ terraplan::ompl_ext::LatticeSE2::LatticeSE2(const ob::SpaceInformationPtr &si)
                                       &LatticeSE2::getExactValidity, "0,1");
     detail::declareCheckedParam<bool>(params_, "planner_data_tree", this, &LatticeSE2::setPlannerDataTree,
                                       &LatticeSE2::getPlannerDataTree, "0,1");
-    params_.declareParam<std::string>(
-        "primitives_file", [this](const std::string &f) { setPrimitivesFile(f); },
-        [this] { return getPrimitivesFile(); });
+    detail::declareCheckedParam<std::string>(params_, "primitives_file", this, &LatticeSE2::setPrimitivesFile,
+                                             &LatticeSE2::getPrimitivesFile, "");
     addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(expansions()); });
     addPlannerProgressProperty("working memory bytes INTEGER", [this] { return std::to_string(memoryBytes()); });
     addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(bestCost()); });
@@ -241,9 +240,26 @@ void terraplan::ompl_ext::LatticeSE2::setHeadings(unsigned k)
 
 void terraplan::ompl_ext::LatticeSE2::setHeuristicWeight(double w)
 {
-    if (!(w >= 1.0) || !std::isfinite(w))
-        throw ompl::Exception(getName() + ": heuristic_weight must be a finite number >= 1");
+    if (!(w >= 1.0 && w <= 1e6))
+        throw ompl::Exception(getName() + ": heuristic_weight must be a number from 1 to 1e6");
     heuristicWeight_ = w;
+}
+
+void terraplan::ompl_ext::LatticeSE2::setPrimitivesFile(const std::string &file)
+{
+    const auto *space = state_spaces::vehicleSpaceOf(si_->getStateSpace().get());
+    if (!file.empty() && space)
+    {
+        try
+        {
+            (void)state_spaces::readMotionPrimitivesFile(file, *space);
+        }
+        catch (const std::exception &e)
+        {
+            throw ompl::Exception(getName() + ": " + e.what());
+        }
+    }
+    primitivesFile_ = file;
 }
 
 void terraplan::ompl_ext::LatticeSE2::setShotRadius(double metres)
@@ -791,6 +807,15 @@ ob::PlannerStatus terraplan::ompl_ext::LatticeSE2::solve(const ob::PlannerTermin
     }
     if (outcome == dl::Outcome::EXHAUSTED)
     {
+        if (expansions() == 0)
+        {
+            OMPL_WARN(
+                "%s: goal unreachable: no valid curve joins the start to a lattice state within %g m "
+                "(a start at a cell centre with one of the lattice's headings needs none)",
+                name.c_str(), 0.5 * radius);
+            reason_ = "goal unreachable: the start joins no lattice state";
+            return ob::PlannerStatus::ABORT;
+        }
         OMPL_WARN("%s: goal unreachable: search exhausted after %llu expansions", name.c_str(),
                   static_cast<unsigned long long>(expansions()));
         reason_ = "goal unreachable";

@@ -22,10 +22,12 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -435,12 +437,32 @@ TEST(LatticeSE2, ParametersAreChecked)
     EXPECT_GT(planner.primitiveCount(), 72u);
     ASSERT_EQ(planner.solve(20.0), ob::PlannerStatus::EXACT_SOLUTION);
     p.checkedSolution();
-    // A primitives file that does not exist: setup fails with one message, solve aborts.
+    // A primitives file that does not exist is refused when the parameter is set, naming it.
     te::LatticeSE2 other(p.si);
-    ASSERT_TRUE(other.params().setParam("primitives_file", "/nonexistent/prims.txt"));
+    EXPECT_FALSE(other.params().setParam("primitives_file", "/nonexistent/prims.txt"));
+    try
+    {
+        other.setPrimitivesFile("/nonexistent/prims.txt");
+        ADD_FAILURE() << "a missing primitives file was accepted";
+    }
+    catch (const ompl::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("/nonexistent/prims.txt"), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(other.getPrimitivesFile().empty());
+    // A good file is accepted; gone by setup(): setup fails with one message, solve aborts.
+    const std::string file = ::testing::TempDir() + "lattice_se2_prims.txt";
+    ss::PrimitiveOptions o;
+    o.headings = 16;
+    ss::writeMotionPrimitivesFile(file, ss::makeMotionPrimitives(p.space(), o));
+    ASSERT_TRUE(other.params().setParam("primitives_file", file));
+    std::remove(file.c_str());
     other.setProblemDefinition(p.pdef);
     EXPECT_EQ(other.solve(1.0), ob::PlannerStatus::ABORT);
     EXPECT_NE(other.statusReason().find("primitives"), std::string::npos) << other.statusReason();
+    // heuristic_weight: 1 to 1e6 (a larger one would overflow the keys).
+    EXPECT_FALSE(other.params().setParam("heuristic_weight", "1e308"));
+    EXPECT_TRUE(other.params().setParam("heuristic_weight", "1e6"));
 }
 
 TEST(LatticeSE2, RefusesThePointAndOtherObjectivesClearly)
