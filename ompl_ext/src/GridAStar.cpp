@@ -29,6 +29,7 @@ void terraplan::ompl_ext::GridAStar::setLandmarks(int n)
 void terraplan::ompl_ext::GridAStar::setHeuristicWeight(double w)
 {
     // Below 1 the heuristic is weakened, not wrong, but 1 is already optimal: a value below is a mistake.
-    detail::requireRange("heuristic_weight", w, 1.0, std::numeric_limits<double>::max());
+    // Above 1e6 the keys g + w h overflow to +infinity and the search would call the goal unreachable.
+    detail::requireRange("heuristic_weight", w, 1.0, 1e6);
     heuristicWeight_ = w;
 }

@@ -68,6 +68,7 @@ TEST(PlannerRegistry, OutOfRangeSettingsAreRejectedWithTheReason)
     const auto map = terraplan::test::mapFromArt({"...."});
     const auto si = terraplan::state_spaces::makeRoadSpaceInformation(map);
     const std::vector<std::pair<std::string, std::string>> cases = {{"GridAStar", "GridAStar.heuristic_weight=0.5"},
+                                                                    {"GridAStar", "GridAStar.heuristic_weight=1e308"},
                                                                     {"GridDijkstra", "check_interval=0"},
                                                                     {"NIACO", "NIACO.q0_start=1.5"}};
     for (const auto &c : cases)
