@@ -649,17 +649,19 @@ ob::PlannerStatus terraplan::ompl_ext::LatticeSE2::solve(const ob::PlannerTermin
         OMPL_ERROR("%s: the goal must be a state (GoalState or GoalStates)", name.c_str());
         return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
     }
-    for (const ob::State *g : goalStates)
+    // A start or goal state as the search sees it: its pose, and its lattice state if it is one.
+    const auto endpointOf = [&s](const ob::State *st)
     {
-        if (!si_->satisfiesBounds(g) || !si_->isValid(g))
-            continue;
         dl::Endpoint ep;
-        ep.state = g;
-        ep.onLattice = s.latticeStateOf(g, ep.lattice);
-        ep.x = g->as<ob::SE2StateSpace::StateType>()->getX();
-        ep.y = g->as<ob::SE2StateSpace::StateType>()->getY();
-        s.goals.push_back(ep);
-    }
+        ep.state = st;
+        ep.onLattice = s.latticeStateOf(st, ep.lattice);
+        ep.x = st->as<ob::SE2StateSpace::StateType>()->getX();
+        ep.y = st->as<ob::SE2StateSpace::StateType>()->getY();
+        return ep;
+    };
+    for (const ob::State *g : goalStates)
+        if (si_->satisfiesBounds(g) && si_->isValid(g))
+            s.goals.push_back(endpointOf(g));
     if (s.goals.empty())
     {
         OMPL_ERROR("%s: no valid goal state (the footprint collides or lies off the map)", name.c_str());
@@ -669,14 +671,8 @@ ob::PlannerStatus terraplan::ompl_ext::LatticeSE2::solve(const ob::PlannerTermin
     for (unsigned i = 0; i < pdef_->getStartStateCount(); ++i)
     {
         const ob::State *st = pdef_->getStartState(i);
-        if (!si_->satisfiesBounds(st) || !si_->isValid(st))
-            continue;
-        dl::Endpoint ep;
-        ep.state = st;
-        ep.onLattice = s.latticeStateOf(st, ep.lattice);
-        ep.x = st->as<ob::SE2StateSpace::StateType>()->getX();
-        ep.y = st->as<ob::SE2StateSpace::StateType>()->getY();
-        s.starts.push_back(ep);
+        if (si_->satisfiesBounds(st) && si_->isValid(st))
+            s.starts.push_back(endpointOf(st));
     }
     if (s.starts.empty())
     {
