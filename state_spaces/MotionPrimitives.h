@@ -144,7 +144,7 @@ namespace terraplan
         std::vector<CellOffset> sweptCells(const VehicleModel &vehicle, maps::CellSize cell, const VehicleCurve &curve,
                                            double step);
 
-        /** \brief Write \e primitives as a text file (format in README-primitives.md):
+        /** \brief Write \e primitives as a text file (format in docs/lattice.md, "The primitives file"):
 
             \code
             terraplan-primitives 1

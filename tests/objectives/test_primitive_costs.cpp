@@ -214,7 +214,7 @@ TEST(PrimitiveCosts, WeightsMinimumAndCellSizeChecks)
 
 TEST(PrimitiveCosts, Figures)
 {
-    // Not an assertion of size: the figures of README-primitives.md.
+    // Not an assertion of size: the figures of docs/lattice.md.
     for (const unsigned K : {16u, 72u})
     {
         auto v = state_spaces::carVehicle();

@@ -511,7 +511,7 @@ TEST(MotionPrimitives, FileRoundTripsAndBadLinesNameFileAndLine)
 
 TEST(MotionPrimitives, Figures)
 {
-    // Not an assertion of time: the figures of README-primitives.md.
+    // Not an assertion of time: the figures of docs/lattice.md.
     for (const unsigned K : {16u, 72u})
         for (const bool reverse : {false, true})
         {
