@@ -176,6 +176,10 @@ namespace
             const std::string refusal = vehiclePlannerRefusal(o.planner, vehicle);
             if (!refusal.empty())
                 throw std::invalid_argument(refusal);
+            if (o.planner == "LatticeSE2" && !o.problem.dem.empty())
+                throw std::invalid_argument(
+                    "LatticeSE2 plans on road maps only: the terrain's slope cost (--dem) is "
+                    "not supported; use RRTstar or BITstar on terrain");
             if (o.simplify)
                 throw std::invalid_argument("--simplify is for the point robot's paths (not for the " + vehicle.name +
                                             "'s curves)");

@@ -507,6 +507,20 @@ TEST(VehicleCli, OnTerrainTheSmallerGradeLimitWins)
     EXPECT_EQ(grade("0.1"), "0.1");  // --max-grade's
 }
 
+TEST(VehicleCli, LatticeRefusesTerrainInOneLine)
+{
+    std::vector<float> z(80 * 40, 10.0f);
+    const std::string dem = terraplan::test::writeFloatTiff(
+        "vehicle_flat.tif", 80, 40, z, std::nullopt, std::array<double, 6>{500000, 0.5, 0, 5000000, 0, -0.5}, 32633);
+    const std::string none = outDir();
+    const auto r = run("plan", {"--roads", openMap(), "--dem", dem, "--vehicle", "car", "--planner", "LatticeSE2",
+                                "--start", "10,30,0", "--goal", "60,30,0", "--path", none + "/p.csv"});
+    EXPECT_EQ(r.code, 2) << describe(r);
+    ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
+    EXPECT_NE(r.err.find("LatticeSE2 plans on road maps only"), std::string::npos) << r.err;
+    EXPECT_TRUE(filesIn(none).empty());
+}
+
 TEST(VehicleCli, OmplAppThetaIsAVehiclesHeadingInRadians)
 {
     const std::string dir = outDir();
