@@ -408,9 +408,13 @@ TEST(BenchCli, AKilledRunsFolderIsReportedAndRemovedOnRequest)
     const std::string cfg = config("killed.cfg", "", 20, "[planner.RRTstar]\n");
     const std::string out = tempDir() + "/bench_killed";
     fs::remove_all(out);
-    const auto killed = runCli(
-        "sh", {"-c", shellQuoted(TERRAPLAN_BINARY) + " bench " + shellQuoted(cfg) + " --output " + shellQuoted(out) +
-                         " --time 0.5 & p=$!; " + WAIT_UNTIL_CATCHING + "kill -KILL $p; wait $p; echo $p"});
+    const auto killed =
+        runCli("sh", {"-c", shellQuoted(TERRAPLAN_BINARY) + " bench " + shellQuoted(cfg) + " --output " +
+                                shellQuoted(out) + " --time 0.5 & p=$!; " + WAIT_UNTIL_CATCHING +
+                                // and until its running folder exists (signals are caught before the
+                                // config is read: a kill at once could come before the folder is made)
+                                "for i in $(seq 1 200); do [ -d " + shellQuoted(out) +
+                                ".running-$p ] && break; sleep 0.05; done; kill -KILL $p; wait $p; echo $p"});
     const std::string pid = killed.out.substr(0, killed.out.find('\n'));
     const std::string stale = out + ".running-" + pid;
     ASSERT_TRUE(fs::exists(stale)) << killed.out;
