@@ -29,7 +29,7 @@ namespace
 
     const char *const BENCHMARK_KEYS =
         "time_limit, memory_limit (or OMPL.app's mem_limit), run_count, seed, output, iterations, simplify, plots, "
-        "save_paths";
+        "save_paths, isolate";
 
     /** The config's sections: INI as OMPL.app's benchmark configs (apps/IniFile.h), in which
         OMPL.app's single [planner] section names a planner once per instance (rrtconnect= twice
@@ -87,12 +87,12 @@ namespace
                 w.fail(k, echoedText(v) + " is not a whole number from 1 to " + std::to_string(MAX_ITERATIONS));
             c.iterations = *n;
         }
-        else if (k == "simplify" || k == "plots")
+        else if (k == "simplify" || k == "plots" || k == "isolate")
         {
             const auto on = parseSwitch(v);
             if (!on)
                 w.fail(k, echoedText(v) + " is not true or false");
-            (k == "simplify" ? c.simplify : c.plots) = *on;
+            (k == "simplify" ? c.simplify : k == "plots" ? c.plots : c.isolate) = *on;
         }
         else if (k == "save_paths")
         {
@@ -393,7 +393,9 @@ config (INI; '#' or ';' starts a comment; paths relative to the config file):
                  is planned by OMPL's planners only (not GridDijkstra, GridAStar, NIACO)
   [benchmark]    time_limit [s] (inf: none), memory_limit or mem_limit [MB], run_count,
                  seed, output (results folder), plots = true | false,
-                 save_paths = none | all | shortest
+                 save_paths = none | all | shortest, isolate = true | false (each run
+                 in a child process of its own, so that a planner's crash is one run's
+                 status Crash; default true)
   [planner.NAME] type = REGISTRY_NAME (default NAME), then PARAM = VALUE lines
 OMPL.app's form (ompl_benchmark) is read too:
   [problem]      name = QUERY, start.x, start.y, goal.x, goal.y (pixels, as above),

@@ -1,11 +1,13 @@
 #include "apps/BenchRun.h"
 
 #include "apps/BenchPicture.h"
+#include "apps/BenchRecorder.h"
 #include "apps/BenchResults.h"
+#include "apps/ChildProcess.h"
 #include "apps/Interrupt.h"
 #include "apps/Iterations.h"
 #include "apps/RunLimits.h"
-#include "apps/Simplify.h"
+#include "apps/RunTransfer.h"
 #include "apps/VehicleProblem.h"
 #include <terraplan/ompl_ext/BenchmarkGlue.h>
 #include <terraplan/ompl_ext/GuardedPlanner.h>
@@ -17,14 +19,21 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/tools/benchmark/MachineSpecs.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <ompl/util/String.h>
+#include <ompl/util/Time.h>
 
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <map>
 #include <memory>
+#include <iostream>
+#include <optional>
 #include <sstream>
+#include <unistd.h>
 
 namespace
 {
@@ -83,120 +92,41 @@ namespace
         }
     };
 
-    /** Adds every configured planner to \e bench; returns them in config order. Runs are told
-        apart by the planner object that made them, not by its name: a planner may rename itself
-        (OMPL's BIT* calls itself kBITstar when k-nearest). */
-    std::vector<const ompl::base::Planner *> addPlanners(const BenchConfig &config, const Problem &problem,
-                                                         const std::shared_ptr<IterationLimit> &iterations,
-                                                         Benchmark &bench)
+    /** A planner of configuration \e pc, set up as bench runs it: its settings, its name, and a
+        stop condition that a Ctrl-C or the iteration budget fires (Benchmark makes the runs' own
+        conditions). */
+    ompl::base::PlannerPtr makePlanner(const BenchPlanner &pc, const Problem &problem,
+                                       const std::shared_ptr<IterationLimit> &iterations)
     {
-        std::vector<const ompl::base::Planner *> configured;
-        for (const auto &pc : config.planners)
-        {
-            auto planner = terraplan::ompl_ext::PlannerRegistry::instance().allocate(pc.type, problem.si);
-            configured.push_back(planner.get());
-            terraplan::ompl_ext::applySettings(*planner, pc.settings);
-            // A Ctrl-C ends the run in progress too (Benchmark makes the runs' own conditions).
-            if (auto *guarded = dynamic_cast<terraplan::ompl_ext::GuardedPlanner *>(planner.get()))
-                guarded->setStopCondition([iterations] { return interruptSignal() != 0 || (*iterations)(); });
-            planner->setName(pc.name);
-            bench.addPlanner(planner);
-        }
-        return configured;
+        auto planner = terraplan::ompl_ext::PlannerRegistry::instance().allocate(pc.type, problem.si);
+        terraplan::ompl_ext::applySettings(*planner, pc.settings);
+        if (auto *guarded = dynamic_cast<terraplan::ompl_ext::GuardedPlanner *>(planner.get()))
+            guarded->setStopCondition([iterations] { return interruptSignal() != 0 || (*iterations)(); });
+        planner->setName(pc.name);
+        return planner;
     }
 
-    BenchPoints pointsOf(const ompl::base::PathPtr &solution)
+    /** Per-run recording on \e bench: \e recorder's properties, a progress step after each run,
+        the iteration budget reset before each; a pending Ctrl-C leaves between runs. */
+    void recordRuns(Benchmark &bench, BenchRecorder &recorder, BenchProgress *progress,
+                    const std::shared_ptr<IterationLimit> &iterations)
     {
-        BenchPoints pts;
-        const auto *path = solution->as<ompl::geometric::PathGeometric>();
-        const bool vehicle =
-            terraplan::state_spaces::vehicleSpaceOf(path->getSpaceInformation()->getStateSpace().get()) != nullptr;
-        for (std::size_t i = 0; i < path->getStateCount(); ++i)
-        {
-            if (vehicle)
+        terraplan::ompl_ext::recordRunProperties(
+            bench,
+            [&recorder](const ompl::base::PlannerPtr &planner, Benchmark::RunProperties &run)
+            { recorder.record(planner, run); },
+            [progress]
             {
-                const auto *s = path->getState(i)->as<ompl::base::SE2StateSpace::StateType>();
-                pts.push_back({s->getX(), s->getY()});
-                continue;
-            }
-            const auto *v = path->getState(i)->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-            pts.push_back({v[0], v[1]});
-        }
-        return pts;
-    }
-
-    /** \e v as a run property with all its digits, if finite. */
-    void recordReal(Benchmark::RunProperties &run, const char *key, double v)
-    {
-        std::ostringstream text;
-        text << std::setprecision(17) << v;
-        if (std::isfinite(v))
-            run[key] = text.str();
-    }
-
-    /** What the post-run event keeps of one query's runs: our properties of each run, each
-        configuration's best path (for the picture) and, with save_paths = all, every solution. */
-    class RunRecorder
-    {
-    public:
-        RunRecorder(const BenchConfig &config, const Problem &problem,
-                    std::vector<const ompl::base::Planner *> configured, std::shared_ptr<IterationLimit> iterations)
-            : config_(config), problem_(problem), configured_(std::move(configured)), iterations_(std::move(iterations))
-        {
-        }
-
-        void record(const ompl::base::PlannerPtr &planner, Benchmark::RunProperties &run);
-
-        std::map<std::size_t, BestPath> best;
-        std::vector<SavedPath> saved;
-
-    private:
-        const BenchConfig &config_;
-        const Problem &problem_;
-        std::vector<const ompl::base::Planner *> configured_;
-        std::shared_ptr<IterationLimit> iterations_;
-        std::map<std::size_t, std::size_t> runsDone_;
-    };
-
-    void RunRecorder::record(const ompl::base::PlannerPtr &planner, Benchmark::RunProperties &run)
-    {
-        const auto &pdef = planner->getProblemDefinition();
-        const auto at = std::find(configured_.begin(), configured_.end(), planner.get());
-        if (at == configured_.end())
-            return;  // not one of ours (Benchmark runs only the planners added)
-        const auto index = static_cast<std::size_t>(at - configured_.begin());
-        if (config_.iterations != 0)
-            run["iteration limit reached BOOLEAN"] = std::to_string(iterations_->reached());
-        const std::size_t runIndex = runsDone_[index]++;
-        if (config_.savePaths == "all" && pdef->hasSolution())  // approximate ones too, as OMPL.app
-            saved.push_back({index, runIndex, pointsOf(pdef->getSolutionPath()),
-                             pathYaws(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>())});
-        if (!pdef->hasExactSolution())
-            return;
-        const BenchPoints pts = pointsOf(pdef->getSolutionPath());
-        if (problem_.forVehicle())
-        {
-            // A vehicle's curve: its objective's cost (the step model is the point's; the
-            // simplifier is the point's too).
-            const auto &path = *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-            const auto v = scoreVehicle(problem_, path);
-            recordReal(run, "path cost REAL", v.cost);
-            recordReal(run, "path length m REAL", v.lengthMetres);
-            run["cusps INTEGER"] = std::to_string(v.cusps);
-            auto &b = best[index];
-            if (b.points.empty() || v.cost < b.cost)
-                b = {v.cost, pts, runIndex, std::make_shared<ompl::geometric::PathGeometric>(path)};
-            return;
-        }
-        const auto score = problem_.score(pts);
-        recordReal(run, "path cost REAL", score.exact);
-        recordReal(run, "paper cost REAL", score.paper);
-        if (config_.simplify)
-            recordSimplifiedRun(problem_, *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>(),
-                                pdef->getGoal(), run);
-        auto &b = best[index];
-        if (b.points.empty() || score.exact < b.cost)
-            b = {score.exact, pts, runIndex, nullptr};
+                // A run cut short by a signal is no run: it leaves before Benchmark records it.
+                throwIfInterrupted();
+                if (progress)
+                    progress->step();
+            },
+            [iterations]
+            {
+                throwIfInterrupted();
+                iterations->reset();
+            });
     }
 
     /** Benchmark::benchmark, then the log. Interrupted: the runs that finished are logged (if
@@ -221,36 +151,192 @@ namespace
         }
         terraplan::ompl_ext::saveBenchmarkLog(bench, log);
     }
+
+    /** Request::simplify off: OMPL's simplifier shortens by length (raising costs); [benchmark]
+        simplify runs ours, with the objective, in the post-run event. */
+    Benchmark::Request benchRequest(const BenchConfig &config, unsigned runs)
+    {
+        return Benchmark::Request(benchmarkMaxTime(config.timeLimit), benchmarkMaxMemory(config.memoryLimit), runs,
+                                  0.05, false, false, false);
+    }
+
+    /** Every run in this process, by one ompl::tools::Benchmark ([benchmark] isolate = false). */
+    std::vector<std::string> benchInProcess(const BenchConfig &config, const Problem &problem, const BenchQuery &query,
+                                            Shard shard, unsigned runs, const std::string &dir, BenchProgress &progress)
+    {
+        QueryBenchmark qb(problem, query, shard);
+        // Each run's iteration budget (reset before every run), or-ed with Benchmark's time limit.
+        const auto iterations = std::make_shared<IterationLimit>(config.iterations);
+        std::vector<const ompl::base::Planner *> configured;
+        for (const auto &pc : config.planners)
+        {
+            auto planner = makePlanner(pc, problem, iterations);
+            configured.push_back(planner.get());
+            qb.bench.addPlanner(planner);
+        }
+        BenchRecorder recorder(config, problem, configured, iterations);
+        recordRuns(qb.bench, recorder, &progress, iterations);
+        const std::string suffix = shardSuffix(shard.index, shard.count);
+        runAndLog(qb.bench, benchRequest(config, runs), dir + "/logs/" + query.name + suffix + ".log");
+        return writeQueryPicture(config, problem, query, suffix, dir, recorder.best, std::move(recorder.saved));
+    }
+
+    /** One run of \e planner in this (child) process: a Benchmark of that planner alone, one
+        run; what it recorded, as bytes for the parent. */
+    std::string runOne(const BenchConfig &config, const Problem &problem, const BenchQuery &query, Shard shard,
+                       std::size_t index, std::size_t run, const ompl::base::PlannerPtr &planner,
+                       const std::shared_ptr<IterationLimit> &iterations)
+    {
+        QueryBenchmark qb(problem, query, shard);
+        qb.bench.addPlanner(planner);
+        std::vector<const ompl::base::Planner *> configured(config.planners.size(), nullptr);
+        configured[index] = planner.get();
+        BenchRecorder recorder(config, problem, configured, iterations);
+        recorder.nextRunIs(index, run);
+        recordRuns(qb.bench, recorder, nullptr, iterations);
+        qb.bench.benchmark(benchRequest(config, 1));
+        const auto &pe = qb.bench.getRecordedExperimentData().planners.at(0);
+        if (pe.runs.size() != 1)
+            throw std::runtime_error("the run was not recorded");
+        RunTransfer t{pe.runs[0], pe.common, std::nullopt, std::nullopt, std::move(recorder.saved)};
+        if (!pe.runsProgressData.empty())
+            t.progress = pe.runsProgressData[0];
+        const auto best = recorder.best.find(index);
+        if (best != recorder.best.end())
+            t.best = best->second;
+        return encodeRunTransfer(t);
+    }
+
+    /** The record of a run whose process ended before it reported: status Crash, the time it
+        took, how it ended. */
+    Benchmark::RunProperties crashedRun(const ChildOutcome &end, double seconds)
+    {
+        Benchmark::RunProperties run;
+        run["time REAL"] = ompl::toString(seconds);
+        run["status ENUM"] = std::to_string(static_cast<int>(ompl::base::PlannerStatus::CRASH));
+        run["solved BOOLEAN"] = "0";
+        if (end.signal != 0)
+            run["crash signal INTEGER"] = std::to_string(end.signal);
+        return run;
+    }
+
+    /** Every run in a child process of its own ([benchmark] isolate = true): a planner that
+        crashes the process (OMPL 1.5.2's BIT*, now and then) or is killed (the out-of-memory
+        killer) costs that run, recorded with status Crash, and the bench goes on. Each run gets
+        a new planner, made here before the fork so that its random-number generator, and those
+        the child makes, come from this process's sequence: the runs differ, and a seed
+        reproduces them. */
+    std::vector<std::string> benchIsolated(const BenchConfig &config, const Problem &problem, const BenchQuery &query,
+                                           Shard shard, unsigned runs, const std::string &dir, BenchProgress &progress)
+    {
+        QueryBenchmark qb(problem, query, shard);
+        const auto iterations = std::make_shared<IterationLimit>(config.iterations);
+        Benchmark::CompleteExperiment exp;
+        exp.name = query.name;
+        exp.parameters = qb.bench.getRecordedExperimentData().parameters;
+        exp.host = ompl::machine::getHostname();
+        exp.cpuInfo = ompl::machine::getCPUInfo();
+        exp.seed = ompl::RNG::getSeed();
+        exp.maxTime = benchmarkMaxTime(config.timeLimit);
+        exp.maxMem = benchmarkMaxMemory(config.memoryLimit);
+        exp.runCount = runs;
+        exp.startTime = ompl::time::now();
+        exp.planners.resize(config.planners.size());
+        std::ostringstream setupInfo;
+        qb.setup.print(setupInfo);
+        setupInfo << std::endl << "Properties of benchmarked planners:" << std::endl;
+
+        std::map<std::size_t, BestPath> best;
+        std::vector<SavedPath> saved;
+        const std::string suffix = shardSuffix(shard.index, shard.count);
+        const std::string log = dir + "/logs/" + query.name + suffix + ".log";
+        auto finish = [&]
+        {
+            exp.setupInfo = setupInfo.str();
+            exp.totalDuration = ompl::time::seconds(ompl::time::now() - exp.startTime);
+            terraplan::ompl_ext::writeBenchmarkLog(exp, log);
+        };
+        bool any = false;
+        for (std::size_t i = 0; i < config.planners.size(); ++i)
+        {
+            auto &pe = exp.planners[i];
+            for (unsigned j = 0; j < runs; ++j)
+            {
+                const auto planner = makePlanner(config.planners[i], problem, iterations);
+                if (j == 0)
+                {
+                    pe.name = "geometric_" + planner->getName();
+                    planner->printProperties(setupInfo);
+                    pe.progressPropertyNames.emplace_back("time REAL");
+                    for (const auto &property : planner->getPlannerProgressProperties())
+                        pe.progressPropertyNames.push_back(property.first);
+                    std::sort(pe.progressPropertyNames.begin(), pe.progressPropertyNames.end());
+                }
+                const auto started = ompl::time::now();
+                const ChildOutcome end = runInChild(
+                    [&]
+                    {
+                        try
+                        {
+                            sendToParent(runOne(config, problem, query, shard, i, j, planner, iterations));
+                        }
+                        catch (const Interrupted &)
+                        {
+                            std::cout.flush();
+                            _exit(130);
+                        }
+                    });
+                if (interruptSignal() != 0)
+                {
+                    // The run was cut short: it is no run. The finished ones are logged.
+                    if (any)
+                        finish();
+                    throw Interrupted();
+                }
+                const double seconds = ompl::time::seconds(ompl::time::now() - started);
+                std::optional<RunTransfer> t;
+                if (end.finished())
+                    t = decodeRunTransfer(end.output, problem.si);
+                if (t)
+                {
+                    if (pe.common.empty())
+                        pe.common = t->common;
+                    pe.runs.push_back(t->run);
+                    if (t->progress)
+                        pe.runsProgressData.push_back(*t->progress);
+                    if (t->best && (best.count(i) == 0 || t->best->cost < best[i].cost))
+                        best[i] = *t->best;
+                    saved.insert(saved.end(), t->saved.begin(), t->saved.end());
+                }
+                else
+                {
+                    std::cerr << "terraplan: warning: run " << j + 1 << " of " << config.planners[i].name
+                              << " on query " << query.name << " ended the process running it (" << describeEnd(end)
+                              << "); recorded as status Crash" << std::endl;
+                    pe.runs.push_back(crashedRun(end, seconds));
+                    if (!planner->getPlannerProgressProperties().empty())
+                        pe.runsProgressData.emplace_back();
+                }
+                any = true;
+                progress.step();
+            }
+            if (pe.common.empty())  // every run crashed: the parameters as set
+            {
+                const auto planner = makePlanner(config.planners[i], problem, iterations);
+                planner->params().getParams(pe.common);
+                problem.si->params().getParams(pe.common);
+            }
+        }
+        finish();
+        return writeQueryPicture(config, problem, query, suffix, dir, best, std::move(saved));
+    }
 }  // namespace
 
 std::vector<std::string> terraplan::apps::runBenchQuery(const BenchConfig &config, const Problem &problem,
                                                         const BenchQuery &query, Shard shard, unsigned runs,
                                                         const std::string &dir, BenchProgress &progress)
 {
-    const std::string suffix = shardSuffix(shard.index, shard.count);
-    QueryBenchmark qb(problem, query, shard);
-    // Each run's iteration budget (reset before every run), or-ed with Benchmark's time limit.
-    const auto iterations = std::make_shared<IterationLimit>(config.iterations);
-    RunRecorder recorder(config, problem, addPlanners(config, problem, iterations, qb.bench), iterations);
-    ompl_ext::recordRunProperties(
-        qb.bench,
-        [&recorder](const ompl::base::PlannerPtr &planner, Benchmark::RunProperties &run)
-        { recorder.record(planner, run); },
-        [&progress]
-        {
-            // A run cut short by a signal is no run: it leaves before Benchmark records it.
-            throwIfInterrupted();
-            progress.step();
-        },
-        [iterations]
-        {
-            throwIfInterrupted();
-            iterations->reset();
-        });
-    // Request::simplify off: OMPL's simplifier shortens by length (raising costs); [benchmark]
-    // simplify runs ours, with the objective, in the post-run event above.
-    const Benchmark::Request request(benchmarkMaxTime(config.timeLimit), benchmarkMaxMemory(config.memoryLimit), runs,
-                                     0.05, false, false, false);
-    runAndLog(qb.bench, request, dir + "/logs/" + query.name + suffix + ".log");
-    return writeQueryPicture(config, problem, query, suffix, dir, recorder.best, std::move(recorder.saved));
+    if (config.isolate)
+        return benchIsolated(config, problem, query, shard, runs, dir, progress);
+    return benchInProcess(config, problem, query, shard, runs, dir, progress);
 }

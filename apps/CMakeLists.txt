@@ -5,10 +5,12 @@ add_executable(terraplan_app
   BenchConfig.cpp
   BenchPicture.cpp
   BenchProgress.cpp
+  BenchRecorder.cpp
   BenchResults.cpp
   BenchRun.cpp
   BenchRunKeys.cpp
   BenchTable.cpp
+  ChildProcess.cpp
   CommandLine.cpp
   IniFile.cpp
   Interrupt.cpp
@@ -31,6 +33,7 @@ add_executable(terraplan_app
   ProblemKeys.cpp
   ResultsFolder.cpp
   RunLimits.cpp
+  RunTransfer.cpp
   SharedGoals.cpp
   ShellCommand.cpp
   Simplify.cpp

@@ -28,11 +28,18 @@ namespace terraplan
             std::function<void(const ompl::base::PlannerPtr &, ompl::tools::Benchmark::RunProperties &)> extra,
             std::function<void()> progress = nullptr, std::function<void()> beforeRun = nullptr);
 
-        /** \brief Benchmark::saveResultsToFile, then the "OMPL version" line filled in (Debian's
-            OMPL 1.5.2 defines OMPL_VERSION as an empty string) so that ompl_benchmark_statistics
-            and Planner Arena show it, and the status ABORT named "Aborted" (1.5.2 names it
-            "Unknown status"). Throws std::runtime_error naming the file on failure. */
+        /** \brief The benchmark's log as Benchmark::saveResultsToFile writes it, but with the
+            "OMPL version" line filled in (Debian's OMPL 1.5.2 defines OMPL_VERSION as an empty
+            string) so that ompl_benchmark_statistics and Planner Arena show it, and the status
+            ABORT named "Aborted" (1.5.2 names it "Unknown status"). Throws std::runtime_error
+            naming the file on failure. */
         void saveBenchmarkLog(const ompl::tools::Benchmark &benchmark, const std::string &path);
+
+        /** \brief Writes \e experiment as OMPL's benchmark log (the text of
+            Benchmark::saveResultsToStream, field for field, with the two names above filled in),
+            for experiments put together from runs made elsewhere (bench's child processes).
+            Throws std::runtime_error naming the file on failure. */
+        void writeBenchmarkLog(const ompl::tools::Benchmark::CompleteExperiment &experiment, const std::string &path);
 
         /** \brief "1.5.2", from the OMPL_*_VERSION numbers. */
         std::string omplVersion();

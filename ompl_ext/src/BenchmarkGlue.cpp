@@ -3,8 +3,10 @@
 #include <terraplan/ompl_ext/PlannerFigures.h>
 
 #include <ompl/config.h>
+#include <ompl/util/Time.h>
 
 #include <fstream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -46,28 +48,87 @@ std::string terraplan::ompl_ext::omplVersion()
            std::to_string(OMPL_PATCH_VERSION);
 }
 
+void terraplan::ompl_ext::writeBenchmarkLog(const ompl::tools::Benchmark::CompleteExperiment &exp,
+                                            const std::string &path)
+{
+    // Benchmark::saveResultsToStream's format, field for field, with two names filled in.
+    std::ostringstream out;
+    out << "OMPL version " << omplVersion() << '\n';  // Debian's OMPL_VERSION is empty
+    out << "Experiment " << (exp.name.empty() ? "NO_NAME" : exp.name) << '\n';
+    out << exp.parameters.size() << " experiment properties\n";
+    for (const auto &parameter : exp.parameters)
+        out << parameter.first << " = " << parameter.second << '\n';
+    out << "Running on " << (exp.host.empty() ? "UNKNOWN" : exp.host) << '\n';
+    out << "Starting at " << ompl::time::as_string(exp.startTime) << '\n';
+    out << "<<<|\n" << exp.setupInfo << "|>>>\n";
+    out << "<<<|\n" << exp.cpuInfo << "|>>>\n";
+    out << exp.seed << " is the random seed\n";
+    out << exp.maxTime << " seconds per run\n";
+    out << exp.maxMem << " MB per run\n";
+    out << exp.runCount << " runs per planner\n";
+    out << exp.totalDuration << " seconds spent to collect the data\n";
+    out << "1 enum type\nstatus";
+    for (int i = 0; i < ompl::base::PlannerStatus::TYPE_COUNT; ++i)
+    {
+        const auto status = static_cast<ompl::base::PlannerStatus::StatusType>(i);
+        // 1.5.2's asString() calls ABORT (our grid planners' "goal unreachable") "Unknown status",
+        // like UNKNOWN.
+        out << '|'
+            << (status == ompl::base::PlannerStatus::ABORT ? "Aborted" : ompl::base::PlannerStatus(status).asString());
+    }
+    out << '\n' << exp.planners.size() << " planners\n";
+    for (const auto &planner : exp.planners)
+    {
+        out << planner.name << '\n';
+        out << planner.common.size() << " common properties\n";  // a std::map: sorted
+        for (const auto &property : planner.common)
+            out << property.first << " = " << property.second << '\n';
+        std::map<std::string, bool> seen;
+        for (const auto &run : planner.runs)
+            for (const auto &property : run)
+                seen[property.first] = true;
+        out << seen.size() << " properties for each run\n";
+        for (const auto &property : seen)
+            out << property.first << '\n';
+        out << planner.runs.size() << " runs\n";
+        for (const auto &run : planner.runs)
+        {
+            for (const auto &property : seen)
+            {
+                const auto it = run.find(property.first);
+                if (it != run.end())
+                    out << it->second;
+                out << "; ";
+            }
+            out << '\n';
+        }
+        if (!planner.runsProgressData.empty())
+        {
+            out << planner.progressPropertyNames.size() << " progress properties for each run\n";
+            for (const auto &name : planner.progressPropertyNames)
+                out << name << '\n';
+            out << planner.runsProgressData.size() << " runs\n";
+            for (const auto &run : planner.runsProgressData)
+            {
+                for (const auto &point : run)
+                {
+                    for (const auto &value : point)
+                        out << value.second << ',';
+                    out << ';';
+                }
+                out << '\n';
+            }
+        }
+        out << ".\n";
+    }
+    std::ofstream file(path, std::ios::binary | std::ios::trunc);
+    file << out.str();
+    file.close();
+    if (!file)
+        throw std::runtime_error(path + ": cannot write the benchmark log");
+}
+
 void terraplan::ompl_ext::saveBenchmarkLog(const ompl::tools::Benchmark &benchmark, const std::string &path)
 {
-    if (!benchmark.saveResultsToFile(path.c_str()))
-        throw std::runtime_error(path + ": cannot write the benchmark log");
-    std::ifstream in(path);
-    std::ostringstream text;
-    text << in.rdbuf();
-    in.close();
-    std::string log = text.str();
-    // The writer prints "OMPL version " followed by OMPL_VERSION: empty in Debian's build.
-    const std::string empty = "OMPL version \n";
-    const auto at = log.find(empty);
-    if (at != std::string::npos)
-        log.replace(at, empty.size(), "OMPL version " + omplVersion() + "\n");
-    // The status enum names each PlannerStatus by asString(), which in 1.5.2 calls ABORT (our grid
-    // planners' "goal unreachable") "Unknown status", like UNKNOWN: name it.
-    const std::string abort = "|Crash|Unknown status\n";
-    const auto enumAt = log.find(abort);
-    if (enumAt != std::string::npos)
-        log.replace(enumAt, abort.size(), "|Crash|Aborted\n");
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out << log;
-    if (!out)
-        throw std::runtime_error(path + ": cannot write the benchmark log");
+    writeBenchmarkLog(benchmark.getRecordedExperimentData(), path);
 }

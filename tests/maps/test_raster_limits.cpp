@@ -83,6 +83,11 @@ TEST(RasterLimits, EmptyOrNegativeSizesAreRefused)
 
 TEST(RasterLimits, AvailableMemoryHonoursTheAddressSpaceLimit)
 {
+#if defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer's allocator maps memory on demand: under a lowered RLIMIT_AS its next
+    // mmap fails and it aborts the child ("ERROR: Failed to mmap"), as CI saw once.
+    GTEST_SKIP() << "needs an address-space limit, which AddressSanitizer cannot run under";
+#endif
     const auto before = terraplan::maps::availableMemory();
     ASSERT_TRUE(before) << "no /proc/meminfo";
     EXPECT_GT(before->bytes, 0u);
