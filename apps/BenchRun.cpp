@@ -310,9 +310,9 @@ namespace
                 }
                 else
                 {
-                    std::cerr << "terraplan: warning: run " << j + 1 << " of " << config.planners[i].name
-                              << " on query " << query.name << " ended the process running it (" << describeEnd(end)
-                              << "); recorded as status Crash" << std::endl;
+                    std::cerr << "terraplan: warning: run " << j + 1 << " of " << config.planners[i].name << " on query "
+                              << query.name << " ended the process running it, " << describeEnd(end)
+                              << ": recorded as status Crash" << std::endl;
                     pe.runs.push_back(crashedRun(end, seconds));
                     if (!planner->getPlannerProgressProperties().empty())
                         pe.runsProgressData.emplace_back();

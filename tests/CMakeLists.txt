@@ -117,7 +117,11 @@ terraplan_test(test_apps apps/test_plan_cli.cpp apps/test_bench_cli.cpp apps/tes
                apps/test_queries_cli.cpp
                apps/test_query_file.cpp
                apps/test_weights_cli.cpp imagery/SyntheticSurfaces.cpp
+               apps/test_child_process.cpp
                ${PROJECT_SOURCE_DIR}/apps/AtomicFile.cpp
+               ${PROJECT_SOURCE_DIR}/apps/ChildProcess.cpp
+               ${PROJECT_SOURCE_DIR}/apps/Interrupt.cpp
+               ${PROJECT_SOURCE_DIR}/apps/RunTransfer.cpp
                ${PROJECT_SOURCE_DIR}/apps/PathFile.cpp
                ${PROJECT_SOURCE_DIR}/apps/CommandLine.cpp
                ${PROJECT_SOURCE_DIR}/apps/IniFile.cpp

@@ -428,3 +428,93 @@ TEST(BenchCli, AKilledRunsFolderIsReportedAndRemovedOnRequest)
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_FALSE(fs::exists(stale));
 }
+
+// Each run is a child process of its own ([benchmark] isolate, default true): a run whose
+// process is killed (as by the out-of-memory killer, or a planner's segmentation fault) is one
+// run with status Crash, and the bench finishes.
+TEST(BenchCli, ARunWhoseProcessDiesIsOneCrashedRun)
+{
+    const std::string cfg = config("crashing.cfg", "", 2, "[planner.RRTstar]\n[planner.GridDijkstra]\n");
+    const std::string out = tempDir() + "/bench_crashing";
+    fs::remove_all(out);
+    // The first run (RRT*, 1 s) runs in the bench's first child: kill it once it is there.
+    const auto r = runCli(
+        "sh", {"-c", shellQuoted(TERRAPLAN_BINARY) + " bench " + shellQuoted(cfg) + " --output " + shellQuoted(out) +
+                         " --time 1 & p=$!; c=; for i in $(seq 1 400); do c=$(cat /proc/$p/task/*/children "
+                         "2>/dev/null | tr -s ' ' '\\n' | head -n 1); [ -n \"$c\" ] && break; sleep 0.01; done; "
+                         "sleep 0.3; kill -KILL $c; wait $p; echo rc=$?"});
+    EXPECT_NE(r.out.find("rc=0"), std::string::npos) << r.out << r.err;
+    EXPECT_NE(r.err.find("terraplan: warning: run 1 of RRTstar on query first ended the process running it, "
+                         "signal 9 (Killed): recorded as status Crash"),
+              std::string::npos)
+        << r.err;
+    const std::string db = out + "/benchmark.db";
+    EXPECT_EQ(sql(db, "SELECT count(*) FROM runs"), "8");  // 2 queries x 2 planners x 2 runs
+    const std::string byPlanner = " FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id ";
+    EXPECT_EQ(sql(db, "SELECT count(*)" + byPlanner + "WHERE runs.status = 7 AND plannerConfigs.name LIKE '%RRTstar'"),
+              "1");  // PlannerStatus::CRASH
+    EXPECT_EQ(sql(db, "SELECT count(*) FROM runs WHERE status = 7"), "1");
+    EXPECT_EQ(sql(db, "SELECT count(*) FROM runs WHERE crash_signal = 9"), "1");
+    EXPECT_EQ(sql(db, "SELECT count(*)" + byPlanner + "WHERE plannerConfigs.name LIKE '%GridDijkstra' AND solved = 1"),
+              "4");
+    // RRT*'s progress rows still line up with its runs: the crashed run has none.
+    EXPECT_EQ(sql(db, "SELECT count(DISTINCT runid) FROM progress"), "3");
+}
+
+namespace
+{
+    /** config()'s problem and queries, with \e benchmark lines of [benchmark] and \e planners. */
+    std::string benchmarkConfig(const std::string &name, const std::string &benchmark, const std::string &planners)
+    {
+        return terraplan::test::writeTextFile(name, "[problem]\nmap = " + benchMap() +
+                                                        "\nlegend = paper\ncost = paper\n"
+                                                        "[query.first]\nstart = 1,4\ngoal = 25,18\n"
+                                                        "[query.second]\nstart = 2,15\ngoal = 28,1\n"
+                                                        "[benchmark]\nseed = 3\n" +
+                                                        benchmark + planners);
+    }
+}  // namespace
+
+TEST(BenchCli, RunsInChildProcessesRecordWhatRunsInOneProcessRecord)
+{
+    std::vector<std::string> costs, columns;
+    for (const std::string isolate : {"true", "false"})
+    {
+        const std::string cfg = benchmarkConfig("isolate_" + isolate + ".cfg",
+                                                "time_limit = 0.2\nrun_count = 2\nisolate = " + isolate + "\n",
+                                                "[planner.GridDijkstra]\n[planner.GridAStar]\n[planner.RRTstar]\n"
+                                                "[planner.NIACO]\niterations = 5\n");
+        const std::string out = tempDir() + "/bench_isolate_" + isolate;
+        const auto r = bench({cfg, "--output", out, "--overwrite"});
+        ASSERT_EQ(r.code, 0) << r.err;
+        const std::string db = out + "/benchmark.db";
+        costs.push_back(sql(db,
+                            "SELECT group_concat(c, ' ') FROM (SELECT plannerConfigs.name || '=' || "
+                            "runs.path_cost || '/' || ifnull(runs.expansions, '-') || '/' || ifnull(runs.iterations, "
+                            "'-') AS c FROM runs "
+                            "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id WHERE plannerConfigs.name "
+                            "NOT LIKE '%RRTstar' ORDER BY runs.id)"));
+        columns.push_back(sql(db,
+                              "SELECT group_concat(name, ' ') FROM (SELECT name FROM pragma_table_info('runs') "
+                              "ORDER BY name)"));
+        EXPECT_EQ(sql(db, "SELECT count(*) FROM runs WHERE status = 6"), "16") << isolate;  // exact solutions
+        EXPECT_NE(sql(db, "SELECT count(*) FROM progress"), "0") << isolate;                // RRT*'s best cost
+    }
+    EXPECT_NE(costs[0].find("NIACO="), std::string::npos) << costs[0];
+    EXPECT_EQ(costs[0], costs[1]);
+    EXPECT_EQ(columns[0], columns[1]);
+}
+
+TEST(BenchCli, EachChildProcessRunsWithRandomNumbersOfItsOwn)
+{
+    // Every run is forked from the same bench: were the random-number generators the child's
+    // copy of one state, every RRT* run would be the same run.
+    const std::string cfg = benchmarkConfig(
+        "isolated_seeds.cfg", "time_limit = inf\nrun_count = 4\niterations = 2000\n", "[planner.RRTstar]\n");
+    const std::string out = tempDir() + "/bench_isolated_seeds";
+    const auto r = bench({cfg, "--output", out, "--overwrite"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string db = out + "/benchmark.db";
+    EXPECT_EQ(sql(db, "SELECT count(*) FROM runs WHERE status = 6"), "8");
+    EXPECT_EQ(sql(db, "SELECT count(DISTINCT path_cost) FROM runs"), "8");
+}

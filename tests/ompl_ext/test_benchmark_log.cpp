@@ -9,10 +9,13 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
 
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
+#include <sstream>
 
 using terraplan::test::PlanningProblem;
 
@@ -96,4 +99,38 @@ TEST(BenchmarkLog, MalformedLogsNameTheFileAndLine)
                   .find("fewer values"),
               std::string::npos);
     EXPECT_NE(failureOf("").find("bad.log: line 0: ends early"), std::string::npos) << failureOf("");
+}
+
+TEST(BenchmarkLog, OurWriterWritesWhatOmplWrites)
+{
+    // OMPL's own writer is the reference: writeBenchmarkLog's text is Benchmark::saveResultsToStream's,
+    // with the two names it fills in. RRT* reports progress properties.
+    PlanningProblem p(terraplan::test::mapFromArt({"..........", ".####.....", "..........", "....2222.."}),
+                      terraplan::objectives::CostModel::EXACT, 0.5, 0.5, 9.5, 3.5);
+    ompl::geometric::SimpleSetup ss(p.si);
+    ss.setStartAndGoalStates(
+        ompl::base::ScopedState<>(p.si->getStateSpace(), p.pdef->getStartState(0)),
+        ompl::base::ScopedState<>(p.si->getStateSpace(), p.pdef->getGoal()->as<ompl::base::GoalState>()->getState()));
+    ss.setOptimizationObjective(p.opt);
+    ompl::tools::Benchmark bench(ss, "tiny");
+    bench.addExperimentParameter("map", "VARCHAR", "art; with a semicolon");
+    bench.addPlanner(std::make_shared<terraplan::ompl_ext::GridDijkstra>(p.si));
+    bench.addPlanner(std::make_shared<ompl::geometric::RRTstar>(p.si));
+    bench.benchmark(ompl::tools::Benchmark::Request(0.2, 1024, 2, 0.05, false, false, false));
+    std::ostringstream omplText;
+    ASSERT_TRUE(bench.saveResultsToStream(omplText));
+    std::string expected = omplText.str();
+    const std::string version = "OMPL version \n";
+    ASSERT_EQ(expected.find(version), 0u) << "Debian's OMPL_VERSION is no longer empty: drop the fix";
+    expected.replace(0, version.size(), "OMPL version " + terraplan::ompl_ext::omplVersion() + "\n");
+    const std::string abort = "|Crash|Unknown status\n";
+    ASSERT_NE(expected.find(abort), std::string::npos);
+    expected.replace(expected.find(abort), abort.size(), "|Crash|Aborted\n");
+    ASSERT_NE(expected.find("progress properties for each run"), std::string::npos);
+
+    const std::string path = terraplan::test::tempDir() + "/ours.log";
+    terraplan::ompl_ext::writeBenchmarkLog(bench.getRecordedExperimentData(), path);
+    std::ifstream in(path, std::ios::binary);
+    const std::string ours((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(ours, expected);
 }
