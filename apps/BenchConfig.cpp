@@ -87,12 +87,19 @@ namespace
                 w.fail(k, echoedText(v) + " is not a whole number from 1 to " + std::to_string(MAX_ITERATIONS));
             c.iterations = *n;
         }
-        else if (k == "simplify" || k == "plots" || k == "isolate")
+        else if (k == "simplify" || k == "plots")
         {
             const auto on = parseSwitch(v);
             if (!on)
                 w.fail(k, echoedText(v) + " is not true or false");
-            (k == "simplify" ? c.simplify : k == "plots" ? c.plots : c.isolate) = *on;
+            (k == "simplify" ? c.simplify : c.plots) = *on;
+        }
+        else if (k == "isolate")
+        {
+            const auto on = parseSwitch(v);
+            if (v != "ompl" && v != "all" && v != "none" && !on)
+                w.fail(k, echoedText(v) + " is not ompl, all or none");
+            c.isolate = on ? (*on ? "all" : "none") : v;
         }
         else if (k == "save_paths")
         {
@@ -393,9 +400,9 @@ config (INI; '#' or ';' starts a comment; paths relative to the config file):
                  is planned by OMPL's planners only (not GridDijkstra, GridAStar, NIACO)
   [benchmark]    time_limit [s] (inf: none), memory_limit or mem_limit [MB], run_count,
                  seed, output (results folder), plots = true | false,
-                 save_paths = none | all | shortest, isolate = true | false (each run
-                 in a child process of its own, so that a planner's crash is one run's
-                 status Crash; default true)
+                 save_paths = none | all | shortest, isolate = ompl | all | none
+                 (which planners run each run in a child process of its own, so that
+                 a crash is that run's status Crash: ompl = all but terraplan's own)
   [planner.NAME] type = REGISTRY_NAME (default NAME), then PARAM = VALUE lines
 OMPL.app's form (ompl_benchmark) is read too:
   [problem]      name = QUERY, start.x, start.y, goal.x, goal.y (pixels, as above),

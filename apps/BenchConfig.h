@@ -53,7 +53,7 @@ namespace terraplan
             bool simplify{true};                  ///< simplify each solution with the objective (apps/Simplify.h)
             std::string output;                   ///< results folder
             bool plots{true};                     ///< plots.pdf and summary.png ([benchmark] plots; bench --no-plots)
-            bool isolate{true};                   ///< each run in a child process (apps/ChildProcess.h)
+            std::string isolate{"ompl"};          ///< ompl | all | none: whose runs run in child processes
             std::string savePaths{"none"};        ///< none | all | shortest (OMPL.app's save_paths)
             std::optional<double> costThreshold;  ///< OMPL.app's objective.threshold, in cost units
             int vehicleLine{0};                   ///< the config line of [problem] vehicle = (0: none), for messages

@@ -129,56 +129,12 @@ namespace
             });
     }
 
-    /** Benchmark::benchmark, then the log. Interrupted: the runs that finished are logged (if
-        any), and Interrupted is rethrown. */
-    void runAndLog(Benchmark &bench, const Benchmark::Request &request, const std::string &log)
-    {
-        ompl::msg::OutputHandler *handler = ompl::msg::getOutputHandler();
-        try
-        {
-            bench.benchmark(request);
-        }
-        catch (const Interrupted &)
-        {
-            // Benchmark left its quiet output handler in place; the runs that finished are kept.
-            ompl::msg::useOutputHandler(handler);
-            bool any = false;
-            for (const auto &pe : bench.getRecordedExperimentData().planners)
-                any = any || !pe.runs.empty();
-            if (any)
-                terraplan::ompl_ext::saveBenchmarkLog(bench, log);
-            throw;
-        }
-        terraplan::ompl_ext::saveBenchmarkLog(bench, log);
-    }
-
     /** Request::simplify off: OMPL's simplifier shortens by length (raising costs); [benchmark]
         simplify runs ours, with the objective, in the post-run event. */
     Benchmark::Request benchRequest(const BenchConfig &config, unsigned runs)
     {
         return Benchmark::Request(benchmarkMaxTime(config.timeLimit), benchmarkMaxMemory(config.memoryLimit), runs,
                                   0.05, false, false, false);
-    }
-
-    /** Every run in this process, by one ompl::tools::Benchmark ([benchmark] isolate = false). */
-    std::vector<std::string> benchInProcess(const BenchConfig &config, const Problem &problem, const BenchQuery &query,
-                                            Shard shard, unsigned runs, const std::string &dir, BenchProgress &progress)
-    {
-        QueryBenchmark qb(problem, query, shard);
-        // Each run's iteration budget (reset before every run), or-ed with Benchmark's time limit.
-        const auto iterations = std::make_shared<IterationLimit>(config.iterations);
-        std::vector<const ompl::base::Planner *> configured;
-        for (const auto &pc : config.planners)
-        {
-            auto planner = makePlanner(pc, problem, iterations);
-            configured.push_back(planner.get());
-            qb.bench.addPlanner(planner);
-        }
-        BenchRecorder recorder(config, problem, configured, iterations);
-        recordRuns(qb.bench, recorder, &progress, iterations);
-        const std::string suffix = shardSuffix(shard.index, shard.count);
-        runAndLog(qb.bench, benchRequest(config, runs), dir + "/logs/" + query.name + suffix + ".log");
-        return writeQueryPicture(config, problem, query, suffix, dir, recorder.best, std::move(recorder.saved));
     }
 
     /** One run of \e planner in this (child) process: a Benchmark of that planner alone, one
@@ -220,57 +176,136 @@ namespace
         return run;
     }
 
-    /** Every run in a child process of its own ([benchmark] isolate = true): a planner that
-        crashes the process (OMPL 1.5.2's BIT*, now and then) or is killed (the out-of-memory
-        killer) costs that run, recorded with status Crash, and the bench goes on. Each run gets
-        a new planner, made here before the fork so that its random-number generator, and those
-        the child makes, come from this process's sequence: the runs differ, and a seed
-        reproduces them. */
-    std::vector<std::string> benchIsolated(const BenchConfig &config, const Problem &problem, const BenchQuery &query,
-                                           Shard shard, unsigned runs, const std::string &dir, BenchProgress &progress)
+    /** A query's experiment, put together planner by planner (in config order) from runs made
+        in this process and in child processes, as one Benchmark would have recorded it; then its
+        log, picture and saved paths. */
+    class QueryExperiment
     {
-        QueryBenchmark qb(problem, query, shard);
-        const auto iterations = std::make_shared<IterationLimit>(config.iterations);
-        Benchmark::CompleteExperiment exp;
-        exp.name = query.name;
-        exp.parameters = qb.bench.getRecordedExperimentData().parameters;
-        exp.host = ompl::machine::getHostname();
-        exp.cpuInfo = ompl::machine::getCPUInfo();
-        exp.seed = ompl::RNG::getSeed();
-        exp.maxTime = benchmarkMaxTime(config.timeLimit);
-        exp.maxMem = benchmarkMaxMemory(config.memoryLimit);
-        exp.runCount = runs;
-        exp.startTime = ompl::time::now();
-        exp.planners.resize(config.planners.size());
-        std::ostringstream setupInfo;
-        qb.setup.print(setupInfo);
-        setupInfo << std::endl << "Properties of benchmarked planners:" << std::endl;
+    public:
+        QueryExperiment(const BenchConfig &config, const Problem &problem, const BenchQuery &query, Shard shard,
+                        unsigned runs, BenchProgress &progress)
+            : config_(config),
+              problem_(problem),
+              query_(query),
+              shard_(shard),
+              runs_(runs),
+              progress_(progress),
+              iterations_(std::make_shared<IterationLimit>(config.iterations))
+        {
+            QueryBenchmark qb(problem, query, shard);
+            exp_.name = query.name;
+            exp_.parameters = qb.bench.getRecordedExperimentData().parameters;
+            exp_.host = ompl::machine::getHostname();
+            exp_.cpuInfo = ompl::machine::getCPUInfo();
+            exp_.seed = ompl::RNG::getSeed();
+            exp_.maxTime = benchmarkMaxTime(config.timeLimit);
+            exp_.maxMem = benchmarkMaxMemory(config.memoryLimit);
+            exp_.runCount = runs;
+            exp_.startTime = ompl::time::now();
+            exp_.planners.resize(config.planners.size());
+            for (std::size_t i = 0; i < config.planners.size(); ++i)  // an interrupted log names them all
+                exp_.planners[i].name = "geometric_" + config.planners[i].name;
+            qb.setup.print(setupInfo_);
+            setupInfo_ << std::endl << "Properties of benchmarked planners:" << std::endl;
+        }
 
-        std::map<std::size_t, BestPath> best;
-        std::vector<SavedPath> saved;
-        const std::string suffix = shardSuffix(shard.index, shard.count);
-        const std::string log = dir + "/logs/" + query.name + suffix + ".log";
-        auto finish = [&]
+        /** Every run of configuration \e i, in this process or each in a child process. */
+        void runPlanner(std::size_t i, bool isolated)
         {
-            exp.setupInfo = setupInfo.str();
-            exp.totalDuration = ompl::time::seconds(ompl::time::now() - exp.startTime);
-            terraplan::ompl_ext::writeBenchmarkLog(exp, log);
-        };
-        bool any = false;
-        for (std::size_t i = 0; i < config.planners.size(); ++i)
+            if (isolated)
+                runIsolated(i);
+            else
+                runHere(i);
+        }
+
+        /** Whether any run was recorded. */
+        bool anyRun() const
         {
-            auto &pe = exp.planners[i];
-            for (unsigned j = 0; j < runs; ++j)
+            for (const auto &pe : exp_.planners)
+                if (!pe.runs.empty())
+                    return true;
+            return false;
+        }
+
+        /** The log, logs/<query><shard suffix>.log in \e dir. */
+        void writeLog(const std::string &dir)
+        {
+            exp_.setupInfo = setupInfo_.str();
+            exp_.totalDuration = ompl::time::seconds(ompl::time::now() - exp_.startTime);
+            terraplan::ompl_ext::writeBenchmarkLog(exp_, dir + "/logs/" + query_.name + suffix() + ".log");
+        }
+
+        /** The picture and saved paths; returns the picture's legend. */
+        std::vector<std::string> writePicture(const std::string &dir)
+        {
+            return writeQueryPicture(config_, problem_, query_, suffix(), dir, best_, std::move(saved_));
+        }
+
+    private:
+        std::string suffix() const { return shardSuffix(shard_.index, shard_.count); }
+
+        void keepBest(std::size_t i, const BestPath &b)
+        {
+            const auto at = best_.find(i);
+            if (at == best_.end() || b.cost < at->second.cost)
+                best_[i] = b;
+        }
+
+        /** All runs by one Benchmark in this process, as OMPL runs them. */
+        void runHere(std::size_t i)
+        {
+            QueryBenchmark qb(problem_, query_, shard_);
+            const auto planner = makePlanner(config_.planners[i], problem_, iterations_);
+            planner->printProperties(setupInfo_);
+            qb.bench.addPlanner(planner);
+            std::vector<const ompl::base::Planner *> configured(config_.planners.size(), nullptr);
+            configured[i] = planner.get();
+            BenchRecorder recorder(config_, problem_, configured, iterations_);
+            recordRuns(qb.bench, recorder, &progress_, iterations_);
+            ompl::msg::OutputHandler *handler = ompl::msg::getOutputHandler();
+            auto keep = [&]
             {
-                const auto planner = makePlanner(config.planners[i], problem, iterations);
+                const auto &planners = qb.bench.getRecordedExperimentData().planners;
+                if (!planners.empty())
+                    exp_.planners[i] = planners[0];
+                for (const auto &[index, b] : recorder.best)
+                    keepBest(index, b);
+                saved_.insert(saved_.end(), recorder.saved.begin(), recorder.saved.end());
+            };
+            try
+            {
+                qb.bench.benchmark(benchRequest(config_, runs_));
+            }
+            catch (const Interrupted &)
+            {
+                // Benchmark left its quiet output handler in place; the runs that finished are kept.
+                ompl::msg::useOutputHandler(handler);
+                keep();
+                throw;
+            }
+            keep();
+        }
+
+        /** Each run in a child process of its own: a planner that crashes the process (OMPL
+            1.5.2's BIT*, now and then) or is killed (the out-of-memory killer) costs that run,
+            recorded with status Crash, and the bench goes on. Each run gets a new planner, made
+            here before the fork so that its random-number generator, and those the child makes,
+            come from this process's sequence: the runs differ, and a seed reproduces them. */
+        void runIsolated(std::size_t i)
+        {
+            auto &pe = exp_.planners[i];
+            bool progressReported = false;
+            for (unsigned j = 0; j < runs_; ++j)
+            {
+                const auto planner = makePlanner(config_.planners[i], problem_, iterations_);
                 if (j == 0)
                 {
-                    pe.name = "geometric_" + planner->getName();
-                    planner->printProperties(setupInfo);
+                    planner->printProperties(setupInfo_);
                     pe.progressPropertyNames.emplace_back("time REAL");
                     for (const auto &property : planner->getPlannerProgressProperties())
                         pe.progressPropertyNames.push_back(property.first);
                     std::sort(pe.progressPropertyNames.begin(), pe.progressPropertyNames.end());
+                    progressReported = !planner->getPlannerProgressProperties().empty();
                 }
                 const auto started = ompl::time::now();
                 const ChildOutcome end = runInChild(
@@ -278,65 +313,90 @@ namespace
                     {
                         try
                         {
-                            sendToParent(runOne(config, problem, query, shard, i, j, planner, iterations));
+                            sendToParent(runOne(config_, problem_, query_, shard_, i, j, planner, iterations_));
                         }
                         catch (const Interrupted &)
                         {
-                            std::cout.flush();
                             _exit(130);
                         }
                     });
-                if (interruptSignal() != 0)
-                {
-                    // The run was cut short: it is no run. The finished ones are logged.
-                    if (any)
-                        finish();
-                    throw Interrupted();
-                }
+                // A run cut short by a signal is no run.
+                throwIfInterrupted();
                 const double seconds = ompl::time::seconds(ompl::time::now() - started);
-                std::optional<RunTransfer> t;
-                if (end.finished())
-                    t = decodeRunTransfer(end.output, problem.si);
-                if (t)
+                std::string failure = end.finished() ? "" : describeEnd(end);
+                RunTransfer t;
+                if (failure.empty())
+                    try
+                    {
+                        t = decodeRunTransfer(end.output, problem_.si);
+                    }
+                    catch (const std::runtime_error &e)
+                    {
+                        failure = e.what();
+                    }
+                if (failure.empty())
                 {
                     if (pe.common.empty())
-                        pe.common = t->common;
-                    pe.runs.push_back(t->run);
-                    if (t->progress)
-                        pe.runsProgressData.push_back(*t->progress);
-                    if (t->best && (best.count(i) == 0 || t->best->cost < best[i].cost))
-                        best[i] = *t->best;
-                    saved.insert(saved.end(), t->saved.begin(), t->saved.end());
+                        pe.common = t.common;
+                    pe.runs.push_back(t.run);
+                    if (t.progress)
+                        pe.runsProgressData.push_back(*t.progress);
+                    if (t.best)
+                        keepBest(i, *t.best);
+                    saved_.insert(saved_.end(), t.saved.begin(), t.saved.end());
                 }
                 else
                 {
-                    std::cerr << "terraplan: warning: run " << j + 1 << " of " << config.planners[i].name << " on query "
-                              << query.name << " ended the process running it, " << describeEnd(end)
+                    std::cerr << "terraplan: warning: run " << j + 1 << " of " << config_.planners[i].name
+                              << " on query " << query_.name << " ended the process running it, " << failure
                               << ": recorded as status Crash" << std::endl;
                     pe.runs.push_back(crashedRun(end, seconds));
-                    if (!planner->getPlannerProgressProperties().empty())
-                        pe.runsProgressData.emplace_back();
+                    if (progressReported)
+                        pe.runsProgressData.emplace_back();  // the progress rows line up with the runs
                 }
-                any = true;
-                progress.step();
+                progress_.step();
             }
             if (pe.common.empty())  // every run crashed: the parameters as set
             {
-                const auto planner = makePlanner(config.planners[i], problem, iterations);
+                const auto planner = makePlanner(config_.planners[i], problem_, iterations_);
                 planner->params().getParams(pe.common);
-                problem.si->params().getParams(pe.common);
+                problem_.si->params().getParams(pe.common);
             }
         }
-        finish();
-        return writeQueryPicture(config, problem, query, suffix, dir, best, std::move(saved));
-    }
+
+        const BenchConfig &config_;
+        const Problem &problem_;
+        const BenchQuery &query_;
+        Shard shard_;
+        unsigned runs_;
+        BenchProgress &progress_;
+        std::shared_ptr<IterationLimit> iterations_;
+        Benchmark::CompleteExperiment exp_;
+        std::ostringstream setupInfo_;
+        std::map<std::size_t, BestPath> best_;
+        std::vector<SavedPath> saved_;
+    };
 }  // namespace
 
 std::vector<std::string> terraplan::apps::runBenchQuery(const BenchConfig &config, const Problem &problem,
                                                         const BenchQuery &query, Shard shard, unsigned runs,
                                                         const std::string &dir, BenchProgress &progress)
 {
-    if (config.isolate)
-        return benchIsolated(config, problem, query, shard, runs, dir, progress);
-    return benchInProcess(config, problem, query, shard, runs, dir, progress);
+    QueryExperiment experiment(config, problem, query, shard, runs, progress);
+    try
+    {
+        for (std::size_t i = 0; i < config.planners.size(); ++i)
+        {
+            const bool own = ompl_ext::PlannerRegistry::instance().isOwn(config.planners[i].type);
+            experiment.runPlanner(i, config.isolate == "all" || (config.isolate == "ompl" && !own));
+        }
+    }
+    catch (const Interrupted &)
+    {
+        if (experiment.anyRun())  // the runs that finished are logged
+            experiment.writeLog(dir);
+        throw;
+    }
+    experiment.writeLog(dir);
+    return experiment.writePicture(dir);
 }

@@ -26,6 +26,7 @@ namespace
         prctl(PR_SET_PDEATHSIG, SIGKILL);
         if (getppid() != parent)  // the parent died before prctl
             _exit(71);
+        terraplan::apps::quietInterrupts();  // the parent tells the user
         int code = 0;
         try
         {

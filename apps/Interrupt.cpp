@@ -9,11 +9,12 @@ namespace
 {
     std::atomic<int> stopSignal{0};
     std::string stopMessage;  // written from the handler: prepared before it is installed
+    std::atomic<bool> quiet{false};
 
     extern "C" void onSignal(int signal)
     {
         stopSignal.store(signal);
-        if (!stopMessage.empty())
+        if (!stopMessage.empty() && !quiet.load())
         {
             const ssize_t n = ::write(2, stopMessage.data(), stopMessage.size());
             (void)n;
@@ -31,6 +32,11 @@ void terraplan::apps::catchInterrupts(const std::string &message)
     action.sa_flags = SA_RESETHAND;  // a second signal: the default action, at once
     sigaction(SIGINT, &action, nullptr);
     sigaction(SIGTERM, &action, nullptr);
+}
+
+void terraplan::apps::quietInterrupts()
+{
+    quiet.store(true);
 }
 
 int terraplan::apps::interruptSignal()

@@ -15,6 +15,10 @@ namespace terraplan
             at once (the default action). */
         void catchInterrupts(const std::string &message);
 
+        /** \brief Signals are still caught, but print nothing (a child process: its parent has
+            said it). */
+        void quietInterrupts();
+
         /** \brief The signal that asked to stop (SIGINT, SIGTERM), or 0. */
         int interruptSignal();
 

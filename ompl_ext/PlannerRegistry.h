@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -48,11 +49,17 @@ namespace terraplan
             void add(const std::string &name, ompl::base::PlannerAllocator alloc);
             /** \brief Remove a planner; false if \e name was not registered. */
             bool remove(const std::string &name);
+            /** \brief Whether \e name is one of terraplan's own planners (GridDijkstra, GridAStar,
+                GridAnyAngle, NIACO, LatticeSE2, tested under AddressSanitizer and fuzzed), not
+                OMPL's or one user code added or replaced. bench runs the others in child
+                processes ([benchmark] isolate = ompl). */
+            bool isOwn(const std::string &name) const;
 
         private:
             PlannerRegistry();
             mutable std::mutex mutex_;
             std::map<std::string, ompl::base::PlannerAllocator> allocators_;
+            std::set<std::string> own_;
         };
 
         /** \brief Apply settings "param=value" or "Planner.param=value" to a planner through its

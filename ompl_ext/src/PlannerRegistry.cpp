@@ -100,6 +100,7 @@ terraplan::ompl_ext::PlannerRegistry::PlannerRegistry()
     add("LBKPIECE1", alloc<og::LBKPIECE1>());
     add("STRIDE", alloc<og::STRIDE>());
     add("SST", alloc<og::SST>());
+    own_ = {"GridDijkstra", "GridAStar", "GridAnyAngle", "NIACO", "LatticeSE2"};
 }
 
 terraplan::ompl_ext::PlannerRegistry &terraplan::ompl_ext::PlannerRegistry::instance()
@@ -117,12 +118,20 @@ void terraplan::ompl_ext::PlannerRegistry::add(const std::string &name, ompl::ba
         throw RegistryError("planner '" + name + "' cannot be registered without an allocator");
     const std::lock_guard<std::mutex> lock(mutex_);
     allocators_[name] = std::move(alloc);
+    own_.erase(name);  // user code's now
 }
 
 bool terraplan::ompl_ext::PlannerRegistry::remove(const std::string &name)
 {
     const std::lock_guard<std::mutex> lock(mutex_);
+    own_.erase(name);
     return allocators_.erase(name) != 0;
+}
+
+bool terraplan::ompl_ext::PlannerRegistry::isOwn(const std::string &name) const
+{
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return own_.count(name) != 0;
 }
 
 bool terraplan::ompl_ext::PlannerRegistry::has(const std::string &name) const

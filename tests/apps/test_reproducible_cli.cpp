@@ -266,7 +266,10 @@ TEST(ReproducibleCli, BenchRejectsBadIterationsAndSimplify)
         {"iterations = 0", "iterations: '0' is not a whole number from 1 to 4294967295"},
         {"iterations = -3", "iterations: '-3' is not a whole number from 1 to 4294967295"},
         {"iterations = many", "iterations: 'many' is not a whole number from 1 to 4294967295"},
-        {"simplify = maybe", "simplify: 'maybe' is not true or false"}};
+        {"simplify = maybe", "simplify: 'maybe' is not true or false"},
+        {"isolate = some", "isolate: 'some' is not ompl, all or none"},
+        {"isolate = OMPL", "isolate: 'OMPL' is not ompl, all or none"},
+        {"isolate =", "isolate: '' is not ompl, all or none"}};
     for (const auto &c : cases)
     {
         const std::string cfg = demoConfig("bad.cfg", c.first);

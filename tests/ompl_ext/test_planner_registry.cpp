@@ -1,8 +1,11 @@
+#include <terraplan/ompl_ext/GridDijkstra.h>
 #include <terraplan/ompl_ext/PlannerRegistry.h>
 #include "tests/support/PlanningProblem.h"
 #include "tests/support/TestRasters.h"
 
 #include <gtest/gtest.h>
+
+#include <cstdlib>
 
 namespace te = terraplan::ompl_ext;
 
@@ -16,6 +19,29 @@ TEST(PlannerRegistry, HasOursAndOmplsPlanners)
     const auto si = terraplan::state_spaces::makeRoadSpaceInformation(map);
     for (const auto &n : r.names())
         EXPECT_EQ(r.allocate(n, si)->getName(), n);  // registry names are OMPL's own names
+}
+
+TEST(PlannerRegistry, OwnPlannersAreTerraplansUntilUserCodeReplacesThem)
+{
+    auto &r = te::PlannerRegistry::instance();
+    for (const char *n : {"GridDijkstra", "GridAStar", "GridAnyAngle", "NIACO", "LatticeSE2"})
+        EXPECT_TRUE(r.isOwn(n)) << n;
+    for (const char *n : {"RRTstar", "BITstar", "PRMstar", "NoSuchPlanner"})
+        EXPECT_FALSE(r.isOwn(n)) << n;
+    // A user's planner under one of our names is the user's (bench isolates it).
+    r.add("MyGridPlanner", [](const ompl::base::SpaceInformationPtr &si)
+          { return te::PlannerRegistry::instance().allocate("GridDijkstra", si); });
+    EXPECT_FALSE(r.isOwn("MyGridPlanner"));
+    r.remove("MyGridPlanner");
+    // Replacing one of ours (in a child process: the registry is this test program's too).
+    EXPECT_EXIT(
+        {
+            r.add("GridAnyAngle", [](const ompl::base::SpaceInformationPtr &si)
+                  { return std::make_shared<terraplan::ompl_ext::GridDijkstra>(si); });
+            std::_Exit(r.isOwn("GridAnyAngle") ? 1 : 0);
+        },
+        ::testing::ExitedWithCode(0), "");
+    EXPECT_TRUE(r.isOwn("GridAnyAngle"));
 }
 
 TEST(PlannerRegistry, UnknownPlannerListsValidNames)
