@@ -34,21 +34,39 @@ namespace
         }
         return "(no error)";
     }
+
+    /** A Benchmark "tiny" on a 10 x 4 map, corner to corner, of GridDijkstra and \e T, with the
+        experiment property map = \e map. */
+    template <class T>
+    struct TinyBenchmark
+    {
+        PlanningProblem p{terraplan::test::mapFromArt({"..........", ".####.....", "..........", "....2222.."}),
+                          terraplan::objectives::CostModel::EXACT,
+                          0.5,
+                          0.5,
+                          9.5,
+                          3.5};
+        ompl::geometric::SimpleSetup ss{p.si};
+        ompl::tools::Benchmark bench{ss, "tiny"};
+
+        explicit TinyBenchmark(const std::string &map)
+        {
+            bench.addExperimentParameter("map", "VARCHAR", map);
+            bench.addPlanner(std::make_shared<terraplan::ompl_ext::GridDijkstra>(p.si));
+            bench.addPlanner(std::make_shared<T>(p.si));
+            ss.setStartAndGoalStates(
+                ompl::base::ScopedState<>(p.si->getStateSpace(), p.pdef->getStartState(0)),
+                ompl::base::ScopedState<>(p.si->getStateSpace(),
+                                          p.pdef->getGoal()->as<ompl::base::GoalState>()->getState()));
+            ss.setOptimizationObjective(p.opt);
+        }
+    };
 }  // namespace
 
 TEST(BenchmarkLog, ReadsBackWhatOmplWrites)
 {
-    PlanningProblem p(terraplan::test::mapFromArt({"..........", ".####.....", "..........", "....2222.."}),
-                      terraplan::objectives::CostModel::EXACT, 0.5, 0.5, 9.5, 3.5);
-    ompl::geometric::SimpleSetup ss(p.si);
-    ss.setStartAndGoalStates(
-        ompl::base::ScopedState<>(p.si->getStateSpace(), p.pdef->getStartState(0)),
-        ompl::base::ScopedState<>(p.si->getStateSpace(), p.pdef->getGoal()->as<ompl::base::GoalState>()->getState()));
-    ss.setOptimizationObjective(p.opt);
-    ompl::tools::Benchmark bench(ss, "tiny");
-    bench.addExperimentParameter("map", "VARCHAR", "art");
-    bench.addPlanner(std::make_shared<terraplan::ompl_ext::GridDijkstra>(p.si));
-    bench.addPlanner(std::make_shared<ompl::geometric::RRTConnect>(p.si));
+    TinyBenchmark<ompl::geometric::RRTConnect> tiny("art");
+    auto &bench = tiny.bench;
     terraplan::ompl_ext::recordRunProperties(
         bench, [](const ompl::base::PlannerPtr &, ompl::tools::Benchmark::RunProperties &run)
         { run["path cost REAL"] = "12.5"; });
@@ -105,17 +123,8 @@ TEST(BenchmarkLog, OurWriterWritesWhatOmplWrites)
 {
     // OMPL's own writer is the reference: writeBenchmarkLog's text is Benchmark::saveResultsToStream's,
     // with the two names it fills in. RRT* reports progress properties.
-    PlanningProblem p(terraplan::test::mapFromArt({"..........", ".####.....", "..........", "....2222.."}),
-                      terraplan::objectives::CostModel::EXACT, 0.5, 0.5, 9.5, 3.5);
-    ompl::geometric::SimpleSetup ss(p.si);
-    ss.setStartAndGoalStates(
-        ompl::base::ScopedState<>(p.si->getStateSpace(), p.pdef->getStartState(0)),
-        ompl::base::ScopedState<>(p.si->getStateSpace(), p.pdef->getGoal()->as<ompl::base::GoalState>()->getState()));
-    ss.setOptimizationObjective(p.opt);
-    ompl::tools::Benchmark bench(ss, "tiny");
-    bench.addExperimentParameter("map", "VARCHAR", "art; with a semicolon");
-    bench.addPlanner(std::make_shared<terraplan::ompl_ext::GridDijkstra>(p.si));
-    bench.addPlanner(std::make_shared<ompl::geometric::RRTstar>(p.si));
+    TinyBenchmark<ompl::geometric::RRTstar> tiny("art; with a semicolon");
+    auto &bench = tiny.bench;
     bench.benchmark(ompl::tools::Benchmark::Request(0.2, 1024, 2, 0.05, false, false, false));
     std::ostringstream omplText;
     ASSERT_TRUE(bench.saveResultsToStream(omplText));
