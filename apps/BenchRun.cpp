@@ -137,12 +137,21 @@ namespace
                                   0.05, false, false, false);
     }
 
-    /** One run of \e planner in this (child) process: a Benchmark of that planner alone, one
-        run; what it recorded, as bytes for the parent. */
+    /** One run of configuration \e index in this (child) process: OMPL's random generator
+        seeded with \e seed, a new planner, a Benchmark of it alone, one run; what it recorded, as
+        bytes for the parent. */
     std::string runOne(const BenchConfig &config, const Problem &problem, const BenchQuery &query, Shard shard,
-                       std::size_t index, std::size_t run, const ompl::base::PlannerPtr &planner,
+                       std::size_t index, std::size_t run, std::uint32_t seed,
                        const std::shared_ptr<IterationLimit> &iterations)
     {
+        ompl::msg::OutputHandler *handler = ompl::msg::getOutputHandler();
+        ompl::msg::noOutputHandler();
+        // Every generator of this run (the planner's, its samplers', the simplifier's) draws from
+        // this seed: 1.5.2 reseeds its sequence after saying that seeds were already given out.
+        ompl::RNG::setSeed(seed);
+        if (run == 0)
+            ompl::msg::useOutputHandler(handler);  // the setup's warnings once per configuration
+        const auto planner = makePlanner(config.planners[index], problem, iterations);
         QueryBenchmark qb(problem, query, shard);
         qb.bench.addPlanner(planner);
         std::vector<const ompl::base::Planner *> configured(config.planners.size(), nullptr);
@@ -154,7 +163,8 @@ namespace
         const auto &pe = qb.bench.getRecordedExperimentData().planners.at(0);
         if (pe.runs.size() != 1)
             throw std::runtime_error("the run was not recorded");
-        RunTransfer t{pe.runs[0], pe.common, std::nullopt, std::nullopt, std::move(recorder.saved)};
+        RunTransfer t{pe.runs[0],   pe.common,    pe.progressPropertyNames,
+                      std::nullopt, std::nullopt, std::move(recorder.saved)};
         if (!pe.runsProgressData.empty())
             t.progress = pe.runsProgressData[0];
         const auto best = recorder.best.find(index);
@@ -288,42 +298,51 @@ namespace
 
         /** Each run in a child process of its own: a planner that crashes the process (OMPL
             1.5.2's BIT*, now and then) or is killed (the out-of-memory killer) costs that run,
-            recorded with status Crash, and the bench goes on. Each run gets a new planner, made
-            here before the fork so that its random-number generator, and those the child makes,
-            come from this process's sequence: the runs differ, and a seed reproduces them. */
+            recorded with status Crash, and the bench goes on. Each run draws its seed here, from
+            this process's seeded generator, before the fork; the child seeds OMPL's generator
+            with it and makes its planner. A fork copies OMPL's seed sequence: without the seed,
+            every child would draw the same numbers. */
         void runIsolated(std::size_t i)
         {
             auto &pe = exp_.planners[i];
-            bool progressReported = false;
+            // This process's copy of the planner, never run: its properties for the log's setup
+            // text, its progress property names until a run reports them, its parameters if no
+            // run does.
+            const auto prototype = makePlanner(config_.planners[i], problem_, iterations_);
+            prototype->printProperties(setupInfo_);
+            pe.progressPropertyNames.emplace_back("time REAL");
+            for (const auto &property : prototype->getPlannerProgressProperties())
+                pe.progressPropertyNames.push_back(property.first);
+            std::sort(pe.progressPropertyNames.begin(), pe.progressPropertyNames.end());
+            bool reportsProgress = !prototype->getPlannerProgressProperties().empty(), namesFromRun = false;
             for (unsigned j = 0; j < runs_; ++j)
             {
-                const auto planner = makePlanner(config_.planners[i], problem_, iterations_);
-                if (j == 0)
-                {
-                    planner->printProperties(setupInfo_);
-                    pe.progressPropertyNames.emplace_back("time REAL");
-                    for (const auto &property : planner->getPlannerProgressProperties())
-                        pe.progressPropertyNames.push_back(property.first);
-                    std::sort(pe.progressPropertyNames.begin(), pe.progressPropertyNames.end());
-                    progressReported = !planner->getPlannerProgressProperties().empty();
-                }
+                const auto seed = static_cast<std::uint32_t>(seeds_.uniformInt(1, 1000000000));
                 const auto started = ompl::time::now();
-                const ChildOutcome end = runInChild(
-                    [&]
-                    {
-                        try
+                ChildOutcome end;
+                std::string failure;
+                try
+                {
+                    end = runInChild(
+                        [&]
                         {
-                            sendToParent(runOne(config_, problem_, query_, shard_, i, j, planner, iterations_));
-                        }
-                        catch (const Interrupted &)
-                        {
-                            _exit(130);
-                        }
-                    });
-                // A run cut short by a signal is no run.
-                throwIfInterrupted();
+                            try
+                            {
+                                sendToParent(runOne(config_, problem_, query_, shard_, i, j, seed, iterations_));
+                            }
+                            catch (const Interrupted &)
+                            {
+                                _exit(130);
+                            }
+                        });
+                    if (!end.finished())
+                        failure = "ended the process running it, " + describeEnd(end);
+                }
+                catch (const std::runtime_error &e)  // no process or pipe
+                {
+                    failure = std::string("could not run: ") + e.what();
+                }
                 const double seconds = ompl::time::seconds(ompl::time::now() - started);
-                std::string failure = end.finished() ? "" : describeEnd(end);
                 RunTransfer t;
                 if (failure.empty())
                     try
@@ -334,10 +353,16 @@ namespace
                     {
                         failure = e.what();
                     }
+                if (!failure.empty() && interruptSignal() != 0)
+                    throw Interrupted();  // cut short by the signal: no run
                 if (failure.empty())
                 {
                     if (pe.common.empty())
                         pe.common = t.common;
+                    if (!namesFromRun)
+                        pe.progressPropertyNames = t.progressNames;  // as the set-up planner reports them
+                    namesFromRun = true;
+                    reportsProgress = t.progress.has_value();
                     pe.runs.push_back(t.run);
                     if (t.progress)
                         pe.runsProgressData.push_back(*t.progress);
@@ -348,18 +373,18 @@ namespace
                 else
                 {
                     std::cerr << "terraplan: warning: run " << j + 1 << " of " << config_.planners[i].name
-                              << " on query " << query_.name << " ended the process running it, " << failure
-                              << ": recorded as status Crash" << std::endl;
+                              << " on query " << query_.name << " " << failure << ": recorded as status Crash"
+                              << std::endl;
                     pe.runs.push_back(crashedRun(end, seconds));
-                    if (progressReported)
+                    if (reportsProgress)
                         pe.runsProgressData.emplace_back();  // the progress rows line up with the runs
                 }
                 progress_.step();
+                throwIfInterrupted();  // after a finished run, which is kept
             }
-            if (pe.common.empty())  // every run crashed: the parameters as set
+            if (pe.common.empty())  // no run reported: the parameters as set
             {
-                const auto planner = makePlanner(config_.planners[i], problem_, iterations_);
-                planner->params().getParams(pe.common);
+                prototype->params().getParams(pe.common);
                 problem_.si->params().getParams(pe.common);
             }
         }
@@ -371,6 +396,7 @@ namespace
         unsigned runs_;
         BenchProgress &progress_;
         std::shared_ptr<IterationLimit> iterations_;
+        ompl::RNG seeds_;  ///< the isolated runs' seeds, from OMPL's seeded sequence
         Benchmark::CompleteExperiment exp_;
         std::ostringstream setupInfo_;
         std::map<std::size_t, BestPath> best_;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fcntl.h>
 #include <iostream>
 #include <poll.h>
 #include <stdexcept>
@@ -47,7 +48,8 @@ namespace
         _exit(code);
     }
 
-    /** Reads the pipe to its end, passing an interrupt on to the child once. */
+    /** Reads the pipe to its end, passing an interrupt on to the child once. If the pipe fails,
+        the child is killed (it could block on a full pipe, and the parent wait for it forever). */
     std::string readAll(int readEnd, pid_t child)
     {
         std::string output;
@@ -63,14 +65,22 @@ namespace
             pollfd p{readEnd, POLLIN, 0};
             const int ready = poll(&p, 1, 50);
             if (ready < 0 && errno != EINTR)
+            {
+                kill(child, SIGKILL);
                 break;
+            }
             if (ready <= 0)
                 continue;
             const ssize_t n = read(readEnd, buffer, sizeof buffer);
             if (n > 0)
                 output.append(buffer, static_cast<std::size_t>(n));
-            else if (n == 0 || errno != EINTR)
+            else if (n == 0)
                 break;  // end of file: the child exited or closed its end
+            else if (errno != EINTR)
+            {
+                kill(child, SIGKILL);
+                break;
+            }
         }
         return output;
     }
@@ -79,7 +89,9 @@ namespace
 terraplan::apps::ChildOutcome terraplan::apps::runInChild(const std::function<void()> &body)
 {
     int fds[2];
-    if (pipe(fds) != 0)
+    // Close-on-exec: a program the child starts (OMPL's Benchmark runs lscpu) must not hold the
+    // write end, or the parent would wait for it too.
+    if (pipe2(fds, O_CLOEXEC) != 0)
         throw std::runtime_error(std::string("cannot make a pipe for a child process: ") + std::strerror(errno));
     // What is buffered now would be written twice, by both processes.
     std::cout.flush();

@@ -125,6 +125,9 @@ std::string terraplan::apps::encodeRunTransfer(const RunTransfer &t)
     Writer w;
     w.properties(t.run);
     w.properties(t.common);
+    w.count(t.progressNames.size());
+    for (const auto &name : t.progressNames)
+        w.text(name);
     w.count(t.progress ? 1 : 0);
     if (t.progress)
     {
@@ -168,6 +171,9 @@ terraplan::apps::RunTransfer terraplan::apps::decodeRunTransfer(const std::strin
     {
         t.run = r.properties();
         t.common = r.properties();
+        t.progressNames.resize(r.count());
+        for (auto &name : t.progressNames)
+            name = r.text();
         if (r.count() != 0)
         {
             t.progress.emplace(r.count());

@@ -21,7 +21,8 @@ namespace terraplan
         struct RunTransfer
         {
             ompl::tools::Benchmark::RunProperties run;
-            std::map<std::string, std::string> common;                        ///< the planner's parameters, as logged
+            std::map<std::string, std::string> common;  ///< the planner's parameters, as logged
+            std::vector<std::string> progressNames;     ///< its progress properties' names, as logged
             std::optional<ompl::tools::Benchmark::RunProgressData> progress;  ///< if it reports any
             std::optional<BestPath> best;
             std::vector<SavedPath> saved;

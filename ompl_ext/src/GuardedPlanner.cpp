@@ -111,11 +111,13 @@ void terraplan::ompl_ext::GuardedPlanner::getPlannerData(ompl::base::PlannerData
 
 void terraplan::ompl_ext::GuardedPlanner::printProperties(std::ostream &out) const
 {
+    inner_->setName(getName());  // a name given since the last setup(): "Planner NAME specs:"
     inner_->printProperties(out);
 }
 
 void terraplan::ompl_ext::GuardedPlanner::printSettings(std::ostream &out) const
 {
+    inner_->setName(getName());
     inner_->printSettings(out);
 }
 

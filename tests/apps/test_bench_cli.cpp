@@ -429,7 +429,7 @@ TEST(BenchCli, AKilledRunsFolderIsReportedAndRemovedOnRequest)
     EXPECT_FALSE(fs::exists(stale));
 }
 
-// Each run is a child process of its own ([benchmark] isolate, default true): a run whose
+// Each run of an OMPL planner is a child process of its own ([benchmark] isolate = ompl, the default): a run whose
 // process is killed (as by the out-of-memory killer, or a planner's segmentation fault) is one
 // run with status Crash, and the bench finishes.
 TEST(BenchCli, ARunWhoseProcessDiesIsOneCrashedRun)
@@ -440,9 +440,10 @@ TEST(BenchCli, ARunWhoseProcessDiesIsOneCrashedRun)
     // The first run (RRT*, 1 s) runs in the bench's first child: kill it once it is there.
     const auto r = runCli(
         "sh", {"-c", shellQuoted(TERRAPLAN_BINARY) + " bench " + shellQuoted(cfg) + " --output " + shellQuoted(out) +
-                         " --time 1 & p=$!; c=; for i in $(seq 1 400); do c=$(cat /proc/$p/task/*/children "
-                         "2>/dev/null | tr -s ' ' '\\n' | head -n 1); [ -n \"$c\" ] && break; sleep 0.01; done; "
-                         "sleep 0.3; kill -KILL $c; wait $p; echo rc=$?"});
+                         " --time 1 & p=$!; k=; for i in $(seq 1 400); do for c in $(cat /proc/$p/task/*/children "
+                         "2>/dev/null); do [ \"$(cat /proc/$c/comm 2>/dev/null)\" = terraplan ] && k=$c; done; "
+                         // a forked run is a terraplan; lscpu (OMPL's machine description) is not
+                         "[ -n \"$k\" ] && break; sleep 0.01; done; sleep 0.3; kill -KILL $k; wait $p; echo rc=$?"});
     EXPECT_NE(r.out.find("rc=0"), std::string::npos) << r.out << r.err;
     EXPECT_NE(r.err.find("terraplan: warning: run 1 of RRTstar on query first ended the process running it, "
                          "signal 9 (Killed): recorded as status Crash"),

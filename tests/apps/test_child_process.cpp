@@ -97,6 +97,7 @@ namespace
         terraplan::apps::RunTransfer t;
         t.run = {{"time REAL", "0.10000000000000001"}, {"status ENUM", "6"}, {"odd: key\n", "a; b\nc:d"}};
         t.common = {{"range", "20"}, {"", ""}};
+        t.progressNames = {"best cost REAL", "time REAL", ""};
         t.progress = ompl::tools::Benchmark::RunProgressData{{{"best cost REAL", "inf"}, {"time REAL", "0.05"}},
                                                              {{"best cost REAL", "361.5"}, {"time REAL", "0.1"}}};
         auto path = std::make_shared<ompl::geometric::PathGeometric>(si);
@@ -132,6 +133,7 @@ TEST(RunTransfer, DecodesToWhatWasEncoded)
     const auto back = terraplan::apps::decodeRunTransfer(terraplan::apps::encodeRunTransfer(t), si);
     EXPECT_EQ(back.run, t.run);
     EXPECT_EQ(back.common, t.common);
+    EXPECT_EQ(back.progressNames, t.progressNames);
     ASSERT_TRUE(back.progress);
     EXPECT_EQ(*back.progress, *t.progress);
     ASSERT_TRUE(back.best);
