@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <cstdint>
 #include <sstream>
 #include <cstdlib>
 #include <stdexcept>
@@ -40,7 +41,8 @@ TEST(ChildProcess, TheAnswerArrivesWholeWhateverItsSize)
 
 TEST(ChildProcess, ACrashEndsTheChildOnly)
 {
-    int *volatile nowhere = nullptr;
+    // Not null, which UndefinedBehaviorSanitizer would report first: an address never mapped.
+    int *volatile nowhere = reinterpret_cast<int *>(std::uintptr_t{16});
     const ChildOutcome segv = runInChild(
         [&]
         {
