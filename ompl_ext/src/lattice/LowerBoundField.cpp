@@ -110,10 +110,12 @@ namespace terraplan
                             // Cells far from both ends first: there a narrow road is blocked soonest
                             // (both end cells are usually free), so blocked moves stop early.
                             std::vector<std::array<int, 2>> c = *cells;
-                            const auto away = [&end](const std::array<int, 2> &o)
+                            // A copy: C++17 lambdas cannot capture a structured binding (clang refuses).
+                            const auto to = end;
+                            const auto away = [to](const std::array<int, 2> &o)
                             {
                                 const int a = std::max(std::abs(o[0]), std::abs(o[1]));
-                                const int b = std::max(std::abs(o[0] - end.first), std::abs(o[1] - end.second));
+                                const int b = std::max(std::abs(o[0] - to.first), std::abs(o[1] - to.second));
                                 return std::min(a, b);
                             };
                             std::stable_sort(c.begin(), c.end(),
