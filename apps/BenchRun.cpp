@@ -14,8 +14,6 @@
 #include <terraplan/ompl_ext/PlannerRegistry.h>
 
 #include <ompl/base/goals/GoalState.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
@@ -28,9 +26,9 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <iostream>
 #include <map>
 #include <memory>
-#include <iostream>
 #include <optional>
 #include <sstream>
 #include <unistd.h>
@@ -205,8 +203,10 @@ namespace
             QueryBenchmark qb(problem, query, shard);
             exp_.name = query.name;
             exp_.parameters = qb.bench.getRecordedExperimentData().parameters;
-            exp_.host = ompl::machine::getHostname();
-            exp_.cpuInfo = ompl::machine::getCPUInfo();
+            // Once per process: OMPL asks lscpu for the machine's description.
+            static const std::string host = ompl::machine::getHostname(), cpuInfo = ompl::machine::getCPUInfo();
+            exp_.host = host;
+            exp_.cpuInfo = cpuInfo;
             exp_.seed = ompl::RNG::getSeed();
             exp_.maxTime = benchmarkMaxTime(config.timeLimit);
             exp_.maxMem = benchmarkMaxMemory(config.memoryLimit);
